@@ -1,1 +1,93 @@
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
+//! # bearing-vibration — simulate and diagnose rolling-element bearing vibration
+//!
+//! One crate to depend on: it re-exports the workspace's three crates
+//! ([`ode`], [`bearing_model`], [`diagnostics`]) together with [`nalgebra`] and
+//! [`num_complex`], and adds what a user needs around them:
+//!
+//! | module | what it holds |
+//! |---|---|
+//! | [`scenario`] | the high-level path: [`Scenario`] (bearing, speed, load, defects, duration, sample rate, integrator) → [`Signal`] → [`ScenarioResult`] with the envelope analysis |
+//! | [`analysis`] | band-pass → envelope → envelope spectrum → fault-line amplitudes with a local background ([`EnvelopeAnalysis`]) |
+//! | [`sweep`] | parallel, deterministic sweeps of defect angle, speed or load |
+//! | [`study`] | the paper's study (`paper_reproduction`) and the CWRU validation as functions returning result structs |
+//! | [`io`] | read `.npy`/`.npz`/`.wav`/`.csv`, write `.npy`/`.csv`/`.wav` |
+//! | [`plot`] | SVG figures (time panels, spectra with harmonic markers, curves) |
+//! | [`error`] | [`Error`], every error of the workspace in one enum |
+//!
+//! ## Simulate, then analyse, in a few lines
+//!
+//! ```
+//! use bearing_vibration::prelude::*;
+//! # fn main() -> Result<(), bearing_vibration::Error> {
+//! let result = Scenario::new(Bearing::Cwru6205)?      // preset (or Bearing::Custom)
+//!     .with_shaft_rpm(1797.0)?                        // rpm
+//!     .with_load_n(1000.0)?                           // N, towards 270° (down)
+//!     .with_defect(DefectSpec::paper(270.0))          // outer-race spall at 6:00
+//!     .with_duration_s(0.15)?                         // s (first 0.1 s discarded)
+//!     .with_sample_rate_hz(20_000.0)?                 // Hz, output rate
+//!     .with_solver(Solver::dormand_prince(1e-6, 1e-12)?)
+//!     .run()?;
+//! let (t, ax, ay) = (&result.signal.t, &result.signal.ax, &result.signal.ay);
+//! assert_eq!(t.len(), ax.len());
+//! assert_eq!(t.len(), ay.len());
+//! let bpfo = result.analysis.line("BPFO").unwrap();
+//! println!(
+//!     "band {:?} Hz, BPFO expected {:.2} Hz, detected {:.2} Hz, amplitude {:.3e} m/s²",
+//!     result.analysis.band_hz, bpfo.expected_hz, bpfo.detected_hz, bpfo.amplitude
+//! );
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! ## Diagnose a measured record
+//!
+//! ```no_run
+//! use bearing_vibration::prelude::*;
+//! use bearing_vibration::diagnostics;
+//! # fn main() -> Result<(), bearing_vibration::Error> {
+//! let x = io::read_npz("../shared/data/cwru/1797_OR_at6_7_DE12.npz", "DE")?;
+//! let config = diagnostics::diagnosis::DiagnosisConfig::default();
+//! let d = study::diagnose_signal(&x, 12_000.0, 1797.0, &BearingGeometry::cwru_6205(), &config)?;
+//! println!("{:?} ({:?}): {}", d.verdict, d.grade, d.summary);
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! Units are SI (m, kg, s, N, rad) except where a name says otherwise (`_deg`, `_rpm`,
+//! `_hz`). Angles of defects follow the paper: 0° = +x, 90° = top, 270° = bottom (load
+//! zone).
+
+pub use bearing_model;
+pub use diagnostics;
+pub use nalgebra;
+pub use num_complex;
+pub use ode;
+
+pub mod analysis;
+pub mod error;
+pub mod io;
+pub mod plot;
+pub mod scenario;
+pub mod study;
+pub mod sweep;
+
+pub use analysis::{Band, EnvelopeAnalysis, EnvelopeResult, LineAmplitude};
+pub use error::Error;
+pub use scenario::{Bearing, DefectShape, DefectSpec, Scenario, ScenarioResult, Signal, Solver};
+
+/// The names most programs need: `use bearing_vibration::prelude::*;`.
+pub mod prelude {
+    pub use crate::analysis::{Band, EnvelopeAnalysis, EnvelopeResult, LineAmplitude};
+    pub use crate::io;
+    pub use crate::plot;
+    pub use crate::scenario::{
+        Bearing, DefectShape, DefectSpec, Scenario, ScenarioResult, Signal, Solver,
+    };
+    pub use crate::study;
+    pub use crate::sweep::{par_map, sweep, Axis};
+    pub use crate::Error;
+    pub use diagnostics::frequencies::{BearingGeometry, FaultFrequencies, FaultKind};
+    pub use diagnostics::spectrum::Spectrum;
+}

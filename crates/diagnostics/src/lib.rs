@@ -1,1 +1,79 @@
+//! # diagnostics — envelope analysis and graded fault diagnosis of rolling-element bearings
+//!
+//! The analysis half of the workflow of the source paper (section VI: band-pass
+//! Butterworth filter, Hilbert envelope, envelope spectrum showing the ball-pass
+//! frequency of the outer race and its harmonics), made usable on measured signals.
+//! Numbers agree with SciPy (golden vectors in `tests/`), and no function panics on
+//! bad input: every fallible call returns a [`DiagnosticsError`] naming the parameter.
+//!
+//! ## Entry points
+//!
+//! | step | module | main items |
+//! |---|---|---|
+//! | Butterworth design, zero-phase filtering | [`filter`] | [`filter::butter`], [`filter::BandType`], [`filter::Sos`], [`filter::sosfilt`], [`filter::sosfilt_zi`], [`filter::sosfiltfilt`], [`filter::sosfreqz`] |
+//! | analytic signal, envelope | [`envelope`] | [`envelope::EnvelopePlanner`] (`analytic_signal_into`, `envelope_into`, `squared_envelope_into` and allocating wrappers) |
+//! | spectra | [`spectrum`] | [`spectrum::SpectrumPlanner`] (`amplitude_spectrum`, `envelope_spectrum`, `squared_envelope_spectrum`, `welch`), [`spectrum::Window`], [`spectrum::Spectrum`] |
+//! | bearing kinematics | [`frequencies`] | [`frequencies::BearingGeometry`], [`frequencies::FaultFrequencies`], [`frequencies::FaultKind`], [`frequencies::FaultBand`], [`frequencies::BandMetrics`] |
+//! | band selection | [`kurtogram`] | [`kurtogram::fast_kurtogram`], [`kurtogram::Kurtogram`] |
+//! | time-domain indicators | [`indicators`] | [`indicators::Indicators`] and one function per indicator |
+//! | diagnosis | [`diagnosis`] | [`diagnosis::diagnose`], [`diagnosis::DiagnosisConfig`], [`diagnosis::Diagnosis`], [`diagnosis::Verdict`], [`diagnosis::Grade`] |
+//!
+//! The conventions (scaling, padding, windows, the grading rule) are collected in
+//! `docs/diagnostics.md` of the repository and repeated in each module's docs.
+//!
+//! With the optional cargo feature `serde`, the configuration and result types
+//! derive `serde::Serialize` and `serde::Deserialize`.
+//!
+//! ## Example: band-pass → envelope → envelope spectrum → fault-line amplitudes
+//!
+//! ```
+//! use diagnostics::filter::{butter, sosfiltfilt, BandType};
+//! use diagnostics::frequencies::{BearingGeometry, FaultKind};
+//! use diagnostics::spectrum::{SpectrumPlanner, Window};
+//!
+//! # fn main() -> Result<(), diagnostics::DiagnosticsError> {
+//! let fs = 12_000.0;
+//! let shaft_hz = 29.95;
+//! let geometry = BearingGeometry::cwru_6205();
+//! let lines = geometry.fault_frequencies(shaft_hz)?; // Hz
+//!
+//! // A synthetic outer-race signal: a 3 kHz resonance rung at every BPFO period.
+//! let n = 24_000;
+//! let x: Vec<f64> = (0..n)
+//!     .map(|i| {
+//!         let t = i as f64 / fs;
+//!         let tau = t % (1.0 / lines.bpfo);
+//!         (-800.0 * tau).exp() * (2.0 * std::f64::consts::PI * 3000.0 * tau).sin()
+//!     })
+//!     .collect();
+//!
+//! let sos = butter(4, BandType::Bandpass(2000.0, 4000.0), fs)?;
+//! let filtered = sosfiltfilt(&sos, &x)?;
+//! let mut planner = SpectrumPlanner::new();
+//! let spectrum = planner.envelope_spectrum(&filtered, fs, Window::Rectangular)?;
+//!
+//! // Amplitude of the envelope spectrum near BPFO and its first harmonics.
+//! for band in FaultKind::Outer.bands(&lines, 3, 0, 0.02)? {
+//!     let m = band.metrics(&spectrum)?;
+//!     println!("{}x BPFO: {:.4} at {:.2} Hz", band.harmonic, m.peak_amplitude, m.peak_frequency_hz);
+//!     assert!((m.peak_frequency_hz - band.harmonic as f64 * lines.bpfo).abs() < 1.0);
+//! }
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! The whole chain with automatic band selection and a verdict is
+//! [`diagnosis::diagnose`].
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub mod diagnosis;
+pub mod envelope;
+mod error;
+pub mod filter;
+pub mod frequencies;
+pub mod indicators;
+pub mod kurtogram;
+pub mod spectrum;
+
+pub use error::{DiagnosticsError, Result};

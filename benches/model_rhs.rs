@@ -1,0 +1,74 @@
+//! Criterion benches of the bearing model: one right-hand-side evaluation (9 balls, and
+//! growth with 7..20 balls) and simulated seconds per wall-clock second for `cwru_6205`
+//! at 1797 rpm with Dormand-Prince 5(4), rtol 1e-6, output at 48 kHz.
+//!
+//! `cargo bench -p bearing-model --bench model_rhs`
+use bearing_model::{presets, simulate, BearingModel, ContactStiffness, Geometry, Material, SimulationSettings};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn cwru_with_defect() -> BearingModel {
+    presets::cwru_6205_builder()
+        .unwrap()
+        .defect(presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap())
+        .build()
+        .unwrap()
+}
+
+fn loaded_state(m: &BearingModel) -> Vec<f64> {
+    let mut y = m.static_equilibrium().unwrap().state;
+    // small velocities so every branch (damping, clamp) is exercised
+    let n = m.n_dof();
+    for (k, v) in y[n..2 * n].iter_mut().enumerate() {
+        *v = 1e-4 * ((k as f64) * 0.7).sin();
+    }
+    y[2 * n] = 0.3; // cage angle: one ball near the defect
+    y
+}
+
+fn bench_rhs(c: &mut Criterion) {
+    let m = cwru_with_defect();
+    let y = loaded_state(&m);
+    let mut dy = vec![0.0; y.len()];
+    c.bench_function("rhs_cwru_6205_9_balls", |b| {
+        b.iter(|| m.derivatives(0.0, black_box(&y), black_box(&mut dy)))
+    });
+    let mut g = c.benchmark_group("rhs_vs_balls");
+    for z in [7usize, 9, 12, 15, 20] {
+        // pitch diameter 60 mm so that up to 20 balls of 7.94 mm fit
+        let geo = Geometry::new(7.94e-3, 60e-3, z, 0.0, 10e-6, 0.52, 0.52).unwrap();
+        let m = presets::cwru_6205_builder()
+            .unwrap()
+            .geometry(geo)
+            .ball_mass(geo.ball_mass(7850.0))
+            .contact(ContactStiffness::Hertz(Material::STEEL))
+            .defect(presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap())
+            .build()
+            .unwrap();
+        let y = loaded_state(&m);
+        let mut dy = vec![0.0; y.len()];
+        g.throughput(Throughput::Elements(z as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(z), &z, |b, _| {
+            b.iter(|| m.derivatives(0.0, black_box(&y), black_box(&mut dy)))
+        });
+    }
+    g.finish();
+}
+
+fn bench_simulate(c: &mut Criterion) {
+    let m = cwru_with_defect();
+    let settings = SimulationSettings::new(0.1, 48_000.0).unwrap();
+    let mut g = c.benchmark_group("simulate_cwru_6205_1797rpm_dp54_rtol1e-6_48kHz");
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
+    g.bench_function("0.1_s_simulated", |b| b.iter(|| simulate(black_box(&m), &settings).unwrap()));
+    g.finish();
+}
+
+criterion_group! {
+    name = rhs;
+    config = Criterion::default().sample_size(20).measurement_time(Duration::from_secs(2)).warm_up_time(Duration::from_millis(500));
+    targets = bench_rhs
+}
+criterion_group!(sim, bench_simulate);
+criterion_main!(rhs, sim);

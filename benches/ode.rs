@@ -1,0 +1,260 @@
+//! Integrator benchmarks on a 22-state system shaped like the bearing model:
+//! an inner race (x, y) and 9 balls, each ball coupled to the inner race and
+//! to the outer race by one-sided Hertz springs `F = k max(δ, 0)^1.5`.
+//!
+//! Measures, for fixed-step RK4 and adaptive Dormand-Prince 5(4):
+//! accepted steps/s and rhs evaluations/s (criterion throughput), the
+//! integrator's overhead over the bare right-hand-side cost, and the time
+//! ratio against the `ode_solvers` crate (Rk4, Dopri5) on the same system and
+//! settings. Run: `cargo bench -p ode --bench ode -- --quick`.
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use criterion::{Criterion, Throughput};
+use ode::{Control, DenseStep, DormandPrince54, Integrator, IntegratorExt, Rk4};
+
+const N_BALLS: usize = 9;
+/// 4 race states (x, y, vx, vy) + 9 x (r, vr).
+const DIM: usize = 4 + 2 * N_BALLS;
+
+/// A bearing-shaped oscillator network (SI units).
+#[derive(Clone, Copy)]
+struct Bearing {
+    m_race: f64,
+    m_ball: f64,
+    k_hertz: f64,
+    c_race: f64,
+    c_ball: f64,
+    clearance: f64,
+    load: f64,
+    omega_cage: f64,
+}
+
+const BEARING: Bearing = Bearing {
+    m_race: 1.0,
+    m_ball: 0.005,
+    k_hertz: 8.0e9,
+    c_race: 200.0,
+    c_ball: 5.0,
+    clearance: 2.0e-6,
+    load: 500.0,
+    omega_cage: 60.0,
+};
+
+impl Bearing {
+    /// dy/dt for the state layout [x, y, vx, vy, r_0, vr_0, ..., r_8, vr_8]
+    /// (r_i: radial displacement of ball i).
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64], d: &mut [f64]) {
+        let (x, yy, vx, vy) = (y[0], y[1], y[2], y[3]);
+        let (mut fx, mut fy) = (0.0, 0.0);
+        for i in 0..N_BALLS {
+            let theta = self.omega_cage * t + i as f64 * (std::f64::consts::TAU / N_BALLS as f64);
+            let (s, c) = theta.sin_cos();
+            let (r, vr) = (y[4 + 2 * i], y[5 + 2 * i]);
+            let d_in = x * c + yy * s - r - self.clearance;
+            let f_in = if d_in > 0.0 { self.k_hertz * d_in * d_in.sqrt() } else { 0.0 };
+            let d_out = r - self.clearance;
+            let f_out = if d_out > 0.0 { self.k_hertz * d_out * d_out.sqrt() } else { 0.0 };
+            fx -= f_in * c;
+            fy -= f_in * s;
+            d[4 + 2 * i] = vr;
+            d[5 + 2 * i] = (f_in - f_out - self.c_ball * vr) / self.m_ball;
+        }
+        d[0] = vx;
+        d[1] = vy;
+        d[2] = (fx - self.c_race * vx) / self.m_race;
+        d[3] = (fy - self.load - self.c_race * vy) / self.m_race;
+    }
+}
+
+/// Our system: closure over `[f64; 22]`.
+fn ours(t: f64, y: &[f64; DIM], d: &mut [f64; DIM]) {
+    BEARING.rhs(t, y, d);
+}
+
+/// The same system for ode_solvers (its own nalgebra re-export).
+type OsState = ode_solvers::SVector<f64, DIM>;
+struct OsBearing;
+impl ode_solvers::System<f64, OsState> for OsBearing {
+    fn system(&self, t: f64, y: &OsState, d: &mut OsState) {
+        BEARING.rhs(t, y.as_slice(), d.as_mut_slice());
+    }
+}
+
+/// Balls resting on the outer race, race at the centre.
+fn y0() -> [f64; DIM] {
+    let mut y = [0.0; DIM];
+    for i in 0..N_BALLS {
+        y[4 + 2 * i] = BEARING.clearance;
+    }
+    y
+}
+
+const T_END: f64 = 0.02;
+const H_RK4: f64 = 1e-6;
+const RTOL: f64 = 1e-6;
+const ATOL: f64 = 1e-9;
+/// Output sample rate for the adaptive runs (both crates).
+const FS: f64 = 50_000.0;
+
+fn run_rk4() -> ode::Stats {
+    let mut last = 0.0;
+    let stats = Rk4::new(H_RK4)
+        .unwrap()
+        .integrate(&ours, 0.0, &y0(), T_END, &mut |s: &DenseStep<'_, [f64; DIM]>| {
+            last = s.y_new()[1];
+            Control::Continue
+        })
+        .unwrap();
+    black_box(last);
+    stats
+}
+
+fn run_rk4_os() -> usize {
+    let mut s = ode_solvers::Rk4::new(OsBearing, 0.0, OsState::from(y0()), T_END, H_RK4);
+    let st = s.integrate().unwrap();
+    black_box(s.y_out().last().map(|v| v[1]));
+    st.num_eval as usize
+}
+
+fn dopri() -> DormandPrince54 {
+    DormandPrince54::new().with_rtol(RTOL).unwrap().with_atol(ATOL).unwrap()
+}
+
+fn run_dp() -> ode::Stats {
+    let mut acc = 0.0;
+    let stats = dopri()
+        .sample_uniform(&ours, 0.0, &y0(), T_END, FS, |_t, y| acc += y[1])
+        .unwrap();
+    black_box(acc);
+    stats
+}
+
+fn run_dp_os() -> (usize, usize) {
+    let mut s = ode_solvers::Dopri5::from_param(
+        OsBearing,
+        0.0,
+        T_END,
+        1.0 / FS,
+        OsState::from(y0()),
+        RTOL,
+        ATOL,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        T_END,
+        0.0,
+        10_000_000,
+        1000,
+        ode_solvers::dop_shared::OutputType::Dense,
+    );
+    let st = s.integrate().unwrap();
+    black_box(s.y_out().last().map(|v| v[1]));
+    (st.accepted_steps as usize, st.num_eval as usize)
+}
+
+/// Min-of-N wall time of `f`.
+fn time_min(n: usize, mut f: impl FnMut()) -> Duration {
+    (0..n)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed()
+        })
+        .min()
+        .unwrap()
+}
+
+/// Bare rhs cost per call, on states along the actual trajectory.
+fn rhs_cost() -> Duration {
+    let sol = dopri().solve_uniform(&ours, 0.0, &y0(), T_END, FS).unwrap();
+    let mut d = [0.0; DIM];
+    let calls = 100_000;
+    let total = time_min(5, || {
+        for k in 0..calls {
+            let i = k % sol.t.len();
+            ours(black_box(sol.t[i]), black_box(&sol.y[i]), &mut d);
+            black_box(&d);
+        }
+    });
+    total / calls as u32
+}
+
+fn summary() {
+    let c = rhs_cost();
+    let rk4 = run_rk4();
+    let dp = run_dp();
+    let (os_dp_steps, os_dp_evals) = run_dp_os();
+    let t_rk4 = time_min(10, || {
+        run_rk4();
+    });
+    let t_rk4_os = time_min(10, || {
+        run_rk4_os();
+    });
+    let t_dp = time_min(10, || {
+        run_dp();
+    });
+    let t_dp_os = time_min(10, || {
+        run_dp_os();
+    });
+    let ns = |d: Duration| d.as_secs_f64() * 1e9;
+    let over = |t: Duration, evals: usize| ns(t) / (evals as f64 * ns(c)) - 1.0;
+    println!("--- ode bench summary (22-state bearing-shaped system, T = {T_END} s) ---");
+    println!("bare rhs: {:.1} ns/call", ns(c));
+    println!(
+        "RK4 h={H_RK4:e}: {} steps, {} evals, {:.2} ms -> {:.2} M steps/s, {:.2} M evals/s, overhead {:.1} % of rhs cost",
+        rk4.accepted,
+        rk4.rhs_evals,
+        ns(t_rk4) / 1e6,
+        rk4.accepted as f64 / ns(t_rk4) * 1e3,
+        rk4.rhs_evals as f64 / ns(t_rk4) * 1e3,
+        100.0 * over(t_rk4, rk4.rhs_evals)
+    );
+    println!(
+        "ode_solvers Rk4: {:.2} ms; time ratio ode/ode_solvers = {:.3}",
+        ns(t_rk4_os) / 1e6,
+        ns(t_rk4) / ns(t_rk4_os)
+    );
+    println!(
+        "DP5 rtol={RTOL:e} atol={ATOL:e}, {FS} Hz output: {} acc + {} rej steps, {} evals, {:.2} ms -> {:.2} M steps/s, {:.2} M evals/s, overhead {:.1} % of rhs cost",
+        dp.accepted,
+        dp.rejected,
+        dp.rhs_evals,
+        ns(t_dp) / 1e6,
+        dp.accepted as f64 / ns(t_dp) * 1e3,
+        dp.rhs_evals as f64 / ns(t_dp) * 1e3,
+        100.0 * over(t_dp, dp.rhs_evals)
+    );
+    println!(
+        "ode_solvers Dopri5: {os_dp_steps} steps, {os_dp_evals} evals, {:.2} ms; time ratio ode/ode_solvers = {:.3}",
+        ns(t_dp_os) / 1e6,
+        ns(t_dp) / ns(t_dp_os)
+    );
+}
+
+fn benches(c: &mut Criterion) {
+    let rk4 = run_rk4();
+    let dp = run_dp();
+    let mut g = c.benchmark_group("rk4_22state");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    g.throughput(Throughput::Elements(rk4.accepted as u64));
+    g.bench_function("ode", |b| b.iter(run_rk4));
+    g.bench_function("ode_solvers", |b| b.iter(run_rk4_os));
+    g.finish();
+    let mut g = c.benchmark_group("dopri5_22state");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    g.throughput(Throughput::Elements(dp.accepted as u64));
+    g.bench_function("ode", |b| b.iter(run_dp));
+    g.bench_function("ode_solvers", |b| b.iter(run_dp_os));
+    g.finish();
+}
+
+fn main() {
+    summary();
+    let mut c = Criterion::default().configure_from_args();
+    benches(&mut c);
+    c.final_summary();
+}

@@ -1,0 +1,137 @@
+//! Generalised forces against the energies they derive from.
+//!
+//! Reference: Lagrange's equations themselves — the conservative forces must equal
+//! `−∂U/∂q` and the damping forces `−∂F/∂q̇` (central finite differences of the model's
+//! own energy functions `U` and `F`, which are written from the energies independently of
+//! the force code), and the accelerations of the right-hand side must make the Lagrangian
+//! residual vanish.
+use bearing_model::{presets, BearingModel, ContactLaw, ContactStiffness, Defect, HalfSine};
+use proptest::prelude::*;
+
+fn models() -> Vec<BearingModel> {
+    let hertz = presets::cwru_6205_builder()
+        .unwrap()
+        .defect(Defect::outer(1.5 * std::f64::consts::PI, HalfSine::new(3e-3, 5e-6).unwrap()).unwrap())
+        .build()
+        .unwrap();
+    let linear = presets::paper_table_i_builder()
+        .unwrap()
+        .defect(presets::paper_defect(1.5 * std::f64::consts::PI, 7.83e-3 / 2.0).unwrap())
+        .build()
+        .unwrap();
+    let roller_law = presets::cwru_6205_builder()
+        .unwrap()
+        .contact(ContactStiffness::Explicit {
+            law: ContactLaw::Line,
+            inner: 5e8,
+            outer: 6e8,
+        })
+        .build()
+        .unwrap();
+    vec![hertz, linear, roller_law]
+}
+
+/// A loaded state: static equilibrium, perturbed in every position by up to `scale` and
+/// given small velocities.
+fn perturbed(m: &BearingModel, cage: f64, dq: &[f64], dv: &[f64]) -> Vec<f64> {
+    let mut y = m.static_equilibrium_at(cage).unwrap().state;
+    let n = m.n_dof();
+    let scale = (-y[1]).abs().max(1e-7) * 0.2;
+    for j in 0..n {
+        y[j] += scale * dq[j % dq.len()];
+        y[n + j] = 1e-6 * dv[j % dv.len()];
+    }
+    y
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    #[test]
+    fn forces_are_energy_gradients(
+        cage in 0.0f64..7.0,
+        dq in proptest::collection::vec(-1.0f64..1.0, 11),
+        dv in proptest::collection::vec(-1.0f64..1.0, 11),
+        which in 0usize..3,
+    ) {
+        let m = &models()[which];
+        let y = perturbed(m, cage, &dq, &dv);
+        let n = m.n_dof();
+        let (mut cons, mut diss) = (vec![0.0; n], vec![0.0; n]);
+        m.generalized_forces(&y, &mut cons, &mut diss).unwrap();
+        let force_scale = m.load().abs().max(1.0);
+        for j in 0..n {
+            // −∂U/∂q_j by central differences (step 1e-11 m, far below the µm deflections)
+            let h = 1e-11;
+            let (mut yp, mut ym) = (y.clone(), y.clone());
+            yp[j] += h;
+            ym[j] -= h;
+            let du = (m.energies(&yp).unwrap().potential - m.energies(&ym).unwrap().potential) / (2.0 * h);
+            prop_assert!((cons[j] + du).abs() < 1e-5 * force_scale, "dU/dq[{j}]: {} vs {}", cons[j], -du);
+            // −∂F/∂q̇_j (F is quadratic in q̇: central differences are exact up to rounding)
+            let hv = 1e-7;
+            let (mut yp, mut ym) = (y.clone(), y.clone());
+            yp[n + j] += hv;
+            ym[n + j] -= hv;
+            let df = (m.energies(&yp).unwrap().rayleigh - m.energies(&ym).unwrap().rayleigh) / (2.0 * hv);
+            prop_assert!((diss[j] + df).abs() < 1e-6 * force_scale.max(diss[j].abs()), "dF/dqd[{j}]: {} vs {}", diss[j], -df);
+        }
+    }
+
+    #[test]
+    fn residual_vanishes_at_the_equations_accelerations(
+        cage in 0.0f64..7.0,
+        dq in proptest::collection::vec(-1.0f64..1.0, 11),
+        dv in proptest::collection::vec(-1.0f64..1.0, 11),
+        which in 0usize..3,
+    ) {
+        let m = &models()[which];
+        let mut y = perturbed(m, cage, &dq, &dv);
+        let n = m.n_dof();
+        // larger velocities too: the clamp (no pulling) may be active here
+        for v in &mut y[n..2 * n] {
+            *v *= 1e3;
+        }
+        let mut dy = vec![0.0; y.len()];
+        m.derivatives(0.0, &y, &mut dy);
+        let mut r = vec![0.0; n];
+        m.residual(&y, &dy[n..2 * n], &mut r).unwrap();
+        let scale = m.load().abs().max(1.0);
+        for (j, rj) in r.iter().enumerate() {
+            prop_assert!(rj.abs() < 1e-9 * scale, "residual[{j}] = {rj}");
+        }
+        // the acceleration output is the same as the right-hand side's
+        let a = m.inner_race_acceleration(&y).unwrap();
+        prop_assert_eq!(a[0], dy[n]);
+        prop_assert_eq!(a[1], dy[n + 1]);
+    }
+
+    #[test]
+    fn dissipated_power_is_twice_rayleigh_without_clamp_and_rotation(
+        dq in proptest::collection::vec(-1.0f64..1.0, 11),
+        dv in proptest::collection::vec(-1.0f64..1.0, 11),
+    ) {
+        // Rayleigh's theorem: for F quadratic in q̇, Σ q̇ ∂F/∂q̇ = 2F
+        let m = presets::cwru_6205_builder().unwrap().shaft_speed(0.0).build().unwrap();
+        let mut y = perturbed(&m, 0.0, &dq, &dv);
+        for v in &mut y[11..22] {
+            *v *= 100.0; // |q̇| < 1e-4 m/s
+        }
+        // smooth case only: every contact clearly open or clearly closed (|δ| > 10 nm, so
+        // the elastic force K δ^1.5 > 0.026 N exceeds any damper force c|δ̇| < 0.01 N here)
+        let (mut di, mut d_o) = (vec![0.0; 9], vec![0.0; 9]);
+        m.contact_deflections(&y, &mut di, &mut d_o).unwrap();
+        prop_assume!(di.iter().chain(&d_o).all(|d| d.abs() > 1e-8));
+        let e = m.energies(&y).unwrap();
+        // P is formed as (N − E)·δ̇ with N ≈ E ≈ 500 N: rounding 1e-16·500 N against c δ̇
+        prop_assert!((e.dissipated_power - 2.0 * e.rayleigh).abs() <= 1e-8 * e.rayleigh.abs().max(1e-30));
+    }
+}
+
+#[test]
+fn wrong_lengths_are_errors() {
+    let m = presets::cwru_6205().unwrap();
+    assert!(m.energies(&[0.0; 3]).is_err());
+    let y = m.static_equilibrium().unwrap().state;
+    let mut r = vec![0.0; 3];
+    assert!(m.residual(&y, &[0.0; 11], &mut r).is_err());
+}

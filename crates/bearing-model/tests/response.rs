@@ -1,0 +1,118 @@
+//! Dynamic response of the CWRU bearing with an outer-race spall.
+//!
+//! References: CWRU Bearing Data Center's published fault multiple BPFO = 3.5848 × shaft
+//! frequency for the 6205-2RS JEM; the paper's and CWRU's observation that a defect in
+//! the load zone (270°, 6:00) gives the strongest response. The envelope spectrum is a
+//! plain FFT computed here (Hilbert envelope via rustfft), not the diagnostics crate.
+use bearing_model::{presets, simulate, BearingModel, SimulationSettings};
+use rustfft::{num_complex::Complex, FftPlanner};
+
+const FS: f64 = 48_000.0;
+const SKIP: f64 = 0.04; // start-up from the static state
+
+fn with_defect(angle_deg: f64) -> BearingModel {
+    presets::cwru_6205_builder()
+        .unwrap()
+        .defect(presets::paper_defect(angle_deg.to_radians(), 7.94e-3 / 2.0).unwrap())
+        .build()
+        .unwrap()
+}
+
+fn vertical_acceleration(m: &BearingModel, duration: f64) -> Vec<f64> {
+    let out = simulate(m, &SimulationSettings::new(duration, FS).unwrap()).unwrap();
+    out.ay[(SKIP * FS) as usize..].to_vec()
+}
+
+/// Amplitude of the Hilbert-envelope spectrum at `f` (largest of the 3 nearest bins).
+fn envelope_line(x: &[f64], f: f64) -> f64 {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let mut buf: Vec<Complex<f64>> = x.iter().map(|v| Complex::new(v - mean, 0.0)).collect();
+    let mut planner = FftPlanner::new();
+    planner.plan_fft_forward(n).process(&mut buf);
+    for (k, c) in buf.iter_mut().enumerate() {
+        if k == 0 || (n % 2 == 0 && k == n / 2) {
+        } else if k < n.div_ceil(2) {
+            *c *= 2.0;
+        } else {
+            *c = Complex::new(0.0, 0.0);
+        }
+    }
+    planner.plan_fft_inverse(n).process(&mut buf);
+    let env: Vec<f64> = buf.iter().map(|c| c.norm() / n as f64).collect();
+    let em = env.iter().sum::<f64>() / n as f64;
+    let mut spec: Vec<Complex<f64>> = env.iter().map(|v| Complex::new(v - em, 0.0)).collect();
+    planner.plan_fft_forward(n).process(&mut spec);
+    let bin = (f * n as f64 / FS).round() as usize;
+    (bin - 1..=bin + 1).map(|k| 2.0 * spec[k].norm() / n as f64).fold(0.0, f64::max)
+}
+
+#[test]
+fn impacts_repeat_at_the_ball_pass_frequency() {
+    let m = with_defect(270.0);
+    let fs_shaft = 1797.0 / 60.0;
+    assert!((m.bpfo() / fs_shaft - 3.5848).abs() < 1e-4, "BPFO multiple {}", m.bpfo() / fs_shaft);
+    let ay = vertical_acceleration(&m, 0.3);
+    let peak = ay.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    // impact times: first sample above half the peak after a quiet gap of half a period
+    let period = 1.0 / m.bpfo();
+    let gap = (0.5 * period * FS) as usize;
+    let mut times = Vec::new();
+    let mut last: Option<usize> = None;
+    for (k, a) in ay.iter().enumerate() {
+        if a.abs() > 0.5 * peak && last.is_none_or(|l| k - l > gap) {
+            times.push(k as f64 / FS);
+        }
+        if a.abs() > 0.5 * peak {
+            last = Some(k);
+        }
+    }
+    assert!(times.len() >= 20, "found {} impacts", times.len());
+    // typical interval = median (robust to an occasional extra detection at defect entry)
+    let mut iv: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    iv.sort_by(|a, b| a.total_cmp(b));
+    let median = iv[iv.len() / 2];
+    let regular = iv.iter().filter(|d| ((*d / median) - 1.0).abs() < 0.02).count();
+    assert!(regular * 10 >= iv.len() * 8, "irregular impacts: {iv:?}");
+    // least-squares slope of impact time against impact number (numbered by the median
+    // interval), far more precise than one interval (one sample = 0.2 % of a period)
+    // keep the chain of detections that sit on whole multiples of the median interval
+    let start = times.windows(2).position(|w| ((w[1] - w[0]) / median - 1.0).abs() < 0.02).unwrap();
+    let (mut idx, mut chain) = (vec![0.0], vec![times[start]]);
+    for &t in &times[start + 1..] {
+        let k = (t - chain[chain.len() - 1]) / median;
+        if k.round() >= 1.0 && (k - k.round()).abs() < 0.05 {
+            idx.push(idx[idx.len() - 1] + k.round());
+            chain.push(t);
+        }
+    }
+    let times = chain;
+    let n = times.len() as f64;
+    let mi = idx.iter().sum::<f64>() / n;
+    let mt = times.iter().sum::<f64>() / n;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (i, t) in idx.iter().zip(&times) {
+        sxy += (i - mi) * (t - mt);
+        sxx += (i - mi).powi(2);
+    }
+    let t_fit = sxy / sxx;
+    assert!((t_fit / period - 1.0).abs() < 1e-3, "impact period {t_fit} s vs 1/BPFO {period} s");
+}
+
+#[test]
+fn load_zone_defect_gives_the_strongest_response() {
+    let res: Vec<(f64, f64, f64)> = [270.0, 0.0, 90.0, 180.0]
+        .iter()
+        .map(|&a| {
+            let m = with_defect(a);
+            let ay = vertical_acceleration(&m, 0.24);
+            let peak = ay.iter().fold(0.0f64, |p, v| p.max(v.abs()));
+            (a, peak, envelope_line(&ay, m.bpfo()))
+        })
+        .collect();
+    let (_, p270, l270) = res[0];
+    for &(a, p, l) in &res[1..] {
+        assert!(p270 > 2.0 * p, "peak at 270°: {p270}, at {a}°: {p}");
+        assert!(l270 > 3.0 * l, "BPFO line at 270°: {l270}, at {a}°: {l}");
+    }
+}

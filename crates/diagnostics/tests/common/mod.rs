@@ -1,0 +1,67 @@
+//! Shared helpers of the integration tests: golden vectors and the CWRU records.
+#![allow(dead_code)]
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+/// Golden vectors written by `tests/data/make_golden.py` (SciPy).
+pub fn golden() -> HashMap<String, Vec<f64>> {
+    let text = include_str!("../data/golden.txt");
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let mut it = l.split_whitespace();
+            let key = it.next().expect("key").to_string();
+            let v = it.map(|s| s.parse::<f64>().expect("float")).collect();
+            (key, v)
+        })
+        .collect()
+}
+
+/// `|got − want| <= rtol · scale` element-wise, with a message naming the case.
+pub fn assert_close(case: &str, got: &[f64], want: &[f64], rtol: f64, scale: f64) {
+    assert_eq!(got.len(), want.len(), "{case}: length");
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        assert!(
+            (g - w).abs() <= rtol * scale,
+            "{case}[{i}]: got {g:e}, want {w:e} (rtol {rtol:e}, scale {scale:e})"
+        );
+    }
+}
+
+pub fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
+}
+
+/// The CWRU folder, or `None` (with the reason printed) when it is absent.
+/// Panics when absent and `CI=true`.
+pub fn cwru_dir() -> Option<PathBuf> {
+    let dir = std::env::var_os("CWRU_DATA_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/cwru"))
+        });
+    if dir.join("1797_OR_at6_7_DE12.npz").is_file() {
+        return Some(dir);
+    }
+    let msg = format!(
+        "CWRU data not found in {} (set CWRU_DATA_DIR); skipping",
+        dir.display()
+    );
+    if std::env::var("CI").as_deref() == Ok("true") {
+        panic!("{msg}, but CI=true requires it");
+    }
+    eprintln!("{msg}");
+    None
+}
+
+/// Reads array `key` (shape (n, 1), float64) of a CWRU `.npz` file.
+pub fn read_npz(path: &std::path::Path, key: &str) -> Vec<f64> {
+    let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut npz = npyz::npz::NpzArchive::new(std::io::BufReader::new(file)).expect("npz");
+    let npy = npz
+        .by_name(key)
+        .expect("npz member")
+        .unwrap_or_else(|| panic!("{}: no key {key}", path.display()));
+    npy.into_vec::<f64>().expect("float64 array")
+}

@@ -1,0 +1,586 @@
+//! The single explicit Runge-Kutta engine: stage evaluation from tableau
+//! data, the error norm, the step-size controllers and the two drivers
+//! (fixed step and adaptive). Work vectors are cloned from `y0` once per run.
+
+use crate::dense::{Control, DenseStep, Observer};
+use crate::error::{check_span, OdeError};
+use crate::methods::Stats;
+use crate::settings::{AdaptiveSettings, Controller};
+use crate::tableau::{ButcherTableau, Interpolant, RK4};
+use crate::{State, System};
+
+/// What an adaptive step is made of.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Scheme {
+    /// An embedded pair given by its tableau.
+    Embedded(&'static ButcherTableau),
+    /// RK4 with step doubling and Richardson extrapolation.
+    StepDoubling,
+}
+
+impl Scheme {
+    /// Number of stage buffers, excluding the `f_new` slot.
+    fn stages(&self) -> usize {
+        match self {
+            Scheme::Embedded(t) => t.stages(),
+            Scheme::StepDoubling => 8,
+        }
+    }
+    fn fsal(&self) -> bool {
+        matches!(self, Scheme::Embedded(t) if t.fsal)
+    }
+    /// Index of the buffer holding `f(t_new, y_new)` after an accepted step.
+    fn f_new_index(&self) -> usize {
+        if self.fsal() {
+            self.stages() - 1
+        } else {
+            self.stages()
+        }
+    }
+    fn error_order(&self) -> u32 {
+        match self {
+            Scheme::Embedded(t) => t.error_order,
+            Scheme::StepDoubling => RK4.order,
+        }
+    }
+    fn interpolant(&self) -> Interpolant {
+        match self {
+            Scheme::Embedded(t) => t.interpolant,
+            Scheme::StepDoubling => Interpolant::Hermite,
+        }
+    }
+}
+
+/// Largest number of stages of a tableau in this crate.
+const MAX_STAGES: usize = 8;
+
+/// `out = base + h Σ_j w_j k_j` (`base = 0` if `None`), zero weights skipped,
+/// in a single pass over the components (each element's sum is formed in
+/// registers; see `combine_n`).
+#[inline]
+fn combine<S: State>(out: &mut [f64], base: Option<&[f64]>, h: f64, w: &[f64], k: &[S]) {
+    let n = out.len();
+    let mut c = [0.0; MAX_STAGES];
+    let mut ks: [&[f64]; MAX_STAGES] = [&[]; MAX_STAGES];
+    let mut m = 0;
+    for (&wj, kj) in w.iter().zip(k) {
+        if wj != 0.0 && m < MAX_STAGES {
+            c[m] = h * wj;
+            ks[m] = &kj.as_slice()[..n];
+            m += 1;
+        }
+    }
+    match m {
+        0 => match base {
+            Some(y) => out.copy_from_slice(y),
+            None => out.fill(0.0),
+        },
+        1 => combine_n::<1>(out, base, &c, &ks),
+        2 => combine_n::<2>(out, base, &c, &ks),
+        3 => combine_n::<3>(out, base, &c, &ks),
+        4 => combine_n::<4>(out, base, &c, &ks),
+        5 => combine_n::<5>(out, base, &c, &ks),
+        6 => combine_n::<6>(out, base, &c, &ks),
+        7 => combine_n::<7>(out, base, &c, &ks),
+        _ => combine_n::<MAX_STAGES>(out, base, &c, &ks),
+    }
+}
+
+/// `out_i = base_i + Σ_{l<M} c_l k_l[i]` with `M` known at compile time.
+#[inline]
+fn combine_n<const M: usize>(
+    out: &mut [f64],
+    base: Option<&[f64]>,
+    c: &[f64; MAX_STAGES],
+    ks: &[&[f64]; MAX_STAGES],
+) {
+    let n = out.len();
+    // re-slicing to exactly `n` lets the compiler drop the bounds checks
+    // and vectorise over `i`
+    let ks: [&[f64]; M] = std::array::from_fn(|l| &ks[l][..n]);
+    let c: [f64; M] = std::array::from_fn(|l| c[l]);
+    match base {
+        Some(b) => {
+            let b = &b[..n];
+            for i in 0..n {
+                let mut acc = b[i];
+                for l in 0..M {
+                    acc += c[l] * ks[l][i];
+                }
+                out[i] = acc;
+            }
+        }
+        None => {
+            for i in 0..n {
+                let mut acc = 0.0;
+                for l in 0..M {
+                    acc += c[l] * ks[l][i];
+                }
+                out[i] = acc;
+            }
+        }
+    }
+}
+
+/// Stages `1..s` of one step of `tab` from `(t, y)` with `k[0] = f(t, y)`
+/// given; writes the propagated solution into `y_out`. For FSAL tableaux the
+/// last stage is `f(t + h, y_out)`. Returns the number of evaluations.
+#[allow(clippy::too_many_arguments)]
+fn rk_stages<S: State, Sys: System<S>>(
+    tab: &ButcherTableau,
+    sys: &Sys,
+    t: f64,
+    y: &S,
+    h: f64,
+    k: &mut [S],
+    y_out: &mut S,
+    y_stage: &mut S,
+) -> usize {
+    let s = tab.stages();
+    for i in 1..s {
+        let (done, rest) = k.split_at_mut(i);
+        let arg: &mut S = if tab.fsal && i == s - 1 {
+            &mut *y_out
+        } else {
+            &mut *y_stage
+        };
+        combine(arg.as_mut_slice(), Some(y.as_slice()), h, tab.a[i], done);
+        sys.rhs(t + tab.c[i] * h, arg, &mut rest[0]);
+    }
+    if !tab.fsal {
+        combine(y_out.as_mut_slice(), Some(y.as_slice()), h, tab.b, k);
+    }
+    s - 1
+}
+
+/// All components finite, branch-free: `x * 0` is 0 for finite `x` and NaN
+/// for NaN and ±inf; four independent sums keep the dependency chain short.
+fn all_finite(v: &[f64]) -> bool {
+    let mut acc = [0.0f64; 4];
+    let mut chunks = v.chunks_exact(4);
+    for c in &mut chunks {
+        for j in 0..4 {
+            acc[j] += c[j] * 0.0;
+        }
+    }
+    for x in chunks.remainder() {
+        acc[0] += x * 0.0;
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) == 0.0
+}
+
+fn check_finite<S: State>(v: &S, t: f64) -> Result<(), OdeError> {
+    if all_finite(v.as_slice()) {
+        Ok(())
+    } else {
+        Err(OdeError::NonFiniteState { t })
+    }
+}
+
+/// Distance from `|t|` to the next larger double (SciPy's `nextafter` spacing).
+fn ulp(t: f64) -> f64 {
+    let a = t.abs();
+    f64::from_bits(a.to_bits() + 1) - a
+}
+
+/// Per-run tolerance data and the Hairer error norm.
+struct Tol {
+    rtol: Vec<f64>,
+    atol: Vec<f64>,
+}
+
+impl Tol {
+    /// RMS of `e_i / (atol_i + rtol_i max(|y_i|, |y_new_i|))` (Hairer's
+    /// norm); `None` if it or `y_new` is not finite.
+    fn norm(&self, e: &[f64], y: &[f64], yn: &[f64]) -> Option<f64> {
+        let n = y.len();
+        if n == 0 {
+            return Some(0.0);
+        }
+        let sum: f64 = e
+            .iter()
+            .zip(y)
+            .zip(yn)
+            .zip(self.atol.iter().zip(&self.rtol))
+            .map(|(((&ei, &yi), &yni), (&a, &r))| {
+                let q = ei / (a + r * yi.abs().max(yni.abs()));
+                q * q
+            })
+            .sum();
+        let err = (sum / n as f64).sqrt();
+        (err.is_finite() && all_finite(yn)).then_some(err)
+    }
+
+    /// RMS of `v_i / (atol_i + rtol_i |y_i|)` (initial-step norm).
+    fn start_norm(&self, v: impl Iterator<Item = f64>, y: &[f64]) -> f64 {
+        let n = y.len();
+        let s: f64 = v
+            .zip(y)
+            .enumerate()
+            .map(|(i, (vi, yi))| {
+                let r = vi / (self.atol[i] + self.rtol[i] * yi.abs());
+                r * r
+            })
+            .sum();
+        (s / n as f64).sqrt()
+    }
+}
+
+/// Automatic first step (HNW I Sec. II.4 = SciPy `select_initial_step`).
+/// Costs one evaluation, written into `f1`.
+#[allow(clippy::too_many_arguments)]
+fn initial_step<S: State, Sys: System<S>>(
+    sys: &Sys,
+    t0: f64,
+    y0: &S,
+    f0: &S,
+    span: f64,
+    h_max: f64,
+    q: u32,
+    tol: &Tol,
+    y1: &mut S,
+    f1: &mut S,
+) -> f64 {
+    let (y, f) = (y0.as_slice(), f0.as_slice());
+    if y.is_empty() {
+        return span.min(h_max);
+    }
+    let d0 = tol.start_norm(y.iter().copied(), y);
+    let d1 = tol.start_norm(f.iter().copied(), y);
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+    .min(span);
+    for ((o, &yi), &fi) in y1.as_mut_slice().iter_mut().zip(y).zip(f) {
+        *o = yi + h0 * fi;
+    }
+    sys.rhs(t0 + h0, y1, f1);
+    let d2 = tol.start_norm(f1.as_slice().iter().zip(f).map(|(a, b)| a - b), y) / h0;
+    let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+        (1e-6f64).max(h0 * 1e-3)
+    } else {
+        (0.01 / d1.max(d2)).powf(1.0 / (q as f64 + 1.0))
+    };
+    // f64::min ignores a NaN h1 (non-finite f1): fall back to the other bounds
+    (100.0 * h0).min(h1).min(span).min(h_max)
+}
+
+/// Step-size controller state for one run.
+struct StepControl {
+    kind: Controller,
+    /// `1/(q+1)`.
+    expo: f64,
+    err_prev: f64,
+    rejected_prev: bool,
+}
+
+impl StepControl {
+    fn new(kind: Controller, q: u32) -> Self {
+        StepControl {
+            kind,
+            expo: 1.0 / (q as f64 + 1.0),
+            err_prev: 1e-4,
+            rejected_prev: false,
+        }
+    }
+
+    fn accepts(&self, err: f64) -> bool {
+        match self.kind {
+            Controller::HairerPi { .. } => err <= 1.0,
+            Controller::ScipyRk45 => err < 1.0,
+        }
+    }
+
+    /// The step actually taken from `t` with proposed `h`, and its end time
+    /// (exactly `t_end` for the last step).
+    fn clip(&self, t: f64, h: f64, t_end: f64) -> (f64, f64) {
+        let stretch = match self.kind {
+            // Hairer's codes stretch the step by up to 1 % to reach t_end
+            Controller::HairerPi { .. } => 1.01,
+            Controller::ScipyRk45 => 1.0,
+        };
+        if t + stretch * h >= t_end {
+            (t_end - t, t_end)
+        } else {
+            (h, t + h)
+        }
+    }
+
+    fn min_factor(&self) -> f64 {
+        match self.kind {
+            Controller::HairerPi { facmin, .. } => facmin,
+            Controller::ScipyRk45 => 0.2,
+        }
+    }
+
+    /// Next step after accepting a step `h` with error `err`.
+    fn accept(&mut self, err: f64, h: f64) -> f64 {
+        let h_new = match self.kind {
+            Controller::HairerPi {
+                safety,
+                facmin,
+                facmax,
+                beta,
+            } => {
+                let fac11 = err.powf(self.expo - 0.75 * beta);
+                let fac =
+                    (fac11 / self.err_prev.powf(beta) / safety).clamp(1.0 / facmax, 1.0 / facmin);
+                self.err_prev = err.max(1e-4);
+                let h_new = h / fac;
+                if self.rejected_prev {
+                    h_new.min(h)
+                } else {
+                    h_new
+                }
+            }
+            Controller::ScipyRk45 => {
+                let mut factor = if err == 0.0 {
+                    10.0
+                } else {
+                    (0.9 * err.powf(-self.expo)).min(10.0)
+                };
+                if self.rejected_prev {
+                    factor = factor.min(1.0);
+                }
+                h * factor
+            }
+        };
+        self.rejected_prev = false;
+        h_new
+    }
+
+    /// Retry step after rejecting a step `h` with error `err`.
+    fn reject(&mut self, err: f64, h: f64) -> f64 {
+        self.rejected_prev = true;
+        match self.kind {
+            Controller::HairerPi { safety, facmin, .. } => {
+                let fac11 = err.powf(self.expo);
+                h / (1.0 / facmin).min(fac11 / safety)
+            }
+            Controller::ScipyRk45 => h * (0.9 * err.powf(-self.expo)).max(0.2),
+        }
+    }
+}
+
+/// One attempted adaptive step: writes `y_new`, returns the error norm
+/// (`None` if non-finite) and counts evaluations.
+#[allow(clippy::too_many_arguments)]
+fn attempt<S: State, Sys: System<S>>(
+    scheme: Scheme,
+    sys: &Sys,
+    t: f64,
+    y: &S,
+    h: f64,
+    k: &mut [S],
+    y_new: &mut S,
+    aux: &mut [S; 3],
+    tol: &Tol,
+    evals: &mut usize,
+) -> Option<f64> {
+    match scheme {
+        Scheme::Embedded(tab) => {
+            let [y_stage, err, _] = aux;
+            *evals += rk_stages(tab, sys, t, y, h, k, y_new, y_stage);
+            combine(err.as_mut_slice(), None, h, tab.e.unwrap_or(&[]), k);
+            tol.norm(err.as_slice(), y.as_slice(), y_new.as_slice())
+        }
+        Scheme::StepDoubling => {
+            let [y_stage, y_big, y_mid] = aux;
+            let (first, second) = k.split_at_mut(4);
+            // one step of h, then two of h/2 (k[0] = f(t, y) is shared)
+            *evals += rk_stages(&RK4, sys, t, y, h, first, y_big, y_stage);
+            *evals += rk_stages(&RK4, sys, t, y, 0.5 * h, first, y_mid, y_stage);
+            sys.rhs(t + 0.5 * h, y_mid, &mut second[0]);
+            *evals += 1 + rk_stages(
+                &RK4,
+                sys,
+                t + 0.5 * h,
+                y_mid,
+                0.5 * h,
+                &mut second[..4],
+                y_new,
+                y_stage,
+            );
+            // Richardson: error of the half-step result e = (y2 - y1)/15,
+            // stored in y_big; extrapolate y2 + e
+            for (b, n) in y_big.as_mut_slice().iter_mut().zip(y_new.as_mut_slice()) {
+                *b = (*n - *b) / 15.0;
+                *n += *b;
+            }
+            tol.norm(y_big.as_slice(), y.as_slice(), y_new.as_slice())
+        }
+    }
+}
+
+/// The adaptive driver shared by every embedded pair and step doubling.
+pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
+    scheme: &Scheme,
+    set: &AdaptiveSettings,
+    sys: &Sys,
+    t0: f64,
+    y0: &S,
+    t_end: f64,
+    observer: &mut O,
+) -> Result<Stats, OdeError> {
+    let scheme = *scheme;
+    check_span(t0, t_end)?;
+    let (rtol, atol) = set.resolve(y0.dim())?;
+    let tol = Tol { rtol, atol };
+    let mut stats = Stats::new(t0);
+    if t_end == t0 {
+        return Ok(stats);
+    }
+    check_finite(y0, t0)?;
+
+    let f_idx = scheme.f_new_index();
+    let mut k: Vec<S> = vec![y0.clone(); scheme.stages() + 1];
+    let mut y = y0.clone();
+    let mut y_new = y0.clone();
+    let mut aux = [y0.clone(), y0.clone(), y0.clone()];
+    sys.rhs(t0, &y, &mut k[0]);
+    stats.rhs_evals += 1;
+    check_finite(&k[0], t0)?;
+
+    let q = scheme.error_order();
+    let mut h = match set.h_init {
+        Some(h) => h,
+        None => {
+            stats.rhs_evals += 1;
+            let [y1, f1, _] = &mut aux;
+            initial_step(sys, t0, &y, &k[0], t_end - t0, set.h_max, q, &tol, y1, f1)
+        }
+    };
+    h = h.min(set.h_max);
+    let mut ctl = StepControl::new(set.controller, q);
+    let mut t = t0;
+    let mut attempts = 0usize;
+    let mut last_non_finite = false;
+    loop {
+        let h_floor = set.h_min.max(10.0 * ulp(t));
+        if h.is_nan() || h < h_floor {
+            return Err(if last_non_finite {
+                OdeError::NonFiniteState { t }
+            } else {
+                OdeError::StepSizeUnderflow { t, h }
+            });
+        }
+        if attempts >= set.max_steps {
+            return Err(OdeError::MaxStepsReached { t, steps: attempts });
+        }
+        attempts += 1;
+        let (h_step, t_new) = ctl.clip(t, h, t_end);
+        let err = attempt(
+            scheme,
+            sys,
+            t,
+            &y,
+            h_step,
+            &mut k,
+            &mut y_new,
+            &mut aux,
+            &tol,
+            &mut stats.rhs_evals,
+        );
+        match err {
+            Some(err) if ctl.accepts(err) => {
+                h = ctl.accept(err, h_step).min(set.h_max);
+                if !scheme.fsal() {
+                    sys.rhs(t_new, &y_new, &mut k[f_idx]);
+                    stats.rhs_evals += 1;
+                    check_finite(&k[f_idx], t_new)?;
+                }
+                stats.record_step(h_step, t_new);
+                let control = observer.observe(&DenseStep {
+                    t_prev: t,
+                    t_new,
+                    y_prev: &y,
+                    y_new: &y_new,
+                    k: &k[..scheme.stages()],
+                    f_new: &k[f_idx],
+                    interpolant: scheme.interpolant(),
+                });
+                std::mem::swap(&mut y, &mut y_new);
+                k.swap(0, f_idx);
+                t = t_new;
+                last_non_finite = false;
+                if t >= t_end || control == Control::Stop {
+                    return Ok(stats);
+                }
+            }
+            Some(err) => {
+                stats.rejected += 1;
+                h = ctl.reject(err, h_step).min(set.h_max);
+                last_non_finite = false;
+            }
+            None => {
+                stats.rejected += 1;
+                ctl.rejected_prev = true;
+                h = h_step * ctl.min_factor();
+                last_non_finite = true;
+            }
+        }
+    }
+}
+
+/// Fixed-step RK4 driver: `n = ceil((t_end - t0)/h)` steps at `t0 + i h`,
+/// the last one ending exactly at `t_end`.
+pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
+    h: f64,
+    sys: &Sys,
+    t0: f64,
+    y0: &S,
+    t_end: f64,
+    observer: &mut O,
+) -> Result<Stats, OdeError> {
+    check_span(t0, t_end)?;
+    let mut stats = Stats::new(t0);
+    if t_end == t0 {
+        return Ok(stats);
+    }
+    check_finite(y0, t0)?;
+    // a span within 1e-12 relative of a multiple of h takes that many steps
+    let n = ((t_end - t0) / h * (1.0 - 1e-12)).ceil().max(1.0);
+    let tab = &RK4;
+    let f_idx = tab.stages();
+    let mut k: Vec<S> = vec![y0.clone(); f_idx + 1];
+    let mut y = y0.clone();
+    let mut y_new = y0.clone();
+    let mut y_stage = y0.clone();
+    sys.rhs(t0, &y, &mut k[0]);
+    stats.rhs_evals += 1;
+    check_finite(&k[0], t0)?;
+    let mut t = t0;
+    let mut i = 1.0;
+    while i <= n {
+        let t_new = if i == n { t_end } else { t0 + i * h };
+        let h_step = t_new - t;
+        if h_step <= 0.0 {
+            return Err(OdeError::StepSizeUnderflow { t, h });
+        }
+        stats.rhs_evals += rk_stages(tab, sys, t, &y, h_step, &mut k, &mut y_new, &mut y_stage);
+        check_finite(&y_new, t_new)?;
+        sys.rhs(t_new, &y_new, &mut k[f_idx]);
+        stats.rhs_evals += 1;
+        check_finite(&k[f_idx], t_new)?;
+        stats.record_step(h_step, t_new);
+        let control = observer.observe(&DenseStep {
+            t_prev: t,
+            t_new,
+            y_prev: &y,
+            y_new: &y_new,
+            k: &k[..f_idx],
+            f_new: &k[f_idx],
+            interpolant: tab.interpolant,
+        });
+        std::mem::swap(&mut y, &mut y_new);
+        k.swap(0, f_idx);
+        t = t_new;
+        if control == Control::Stop {
+            break;
+        }
+        i += 1.0;
+    }
+    Ok(stats)
+}

@@ -1,0 +1,331 @@
+//! Butcher tableaux of the explicit Runge-Kutta methods, as cited data.
+//!
+//! An explicit `s`-stage method advances `y' = f(t, y)` from `(t, y)` by `h`:
+//!
+//! ```text
+//! k_i   = f(t + c_i h,  y + h * sum_{j<i} a_ij k_j),   i = 1..s
+//! y_new = y + h * sum_i b_i k_i
+//! err   = h * sum_i e_i k_i          (e = b - b_hat, embedded pairs only)
+//! ```
+//!
+//! A tableau is *FSAL* (first same as last) when its last row of `a` equals
+//! `b` and `c_s = 1`: the last stage is then `f(t + h, y_new)`, the first stage
+//! of the next step, so an accepted step costs `s - 1` evaluations.
+//!
+//! Every method in this crate is one of these constants driven by the single
+//! engine in `engine.rs`; the step-doubling method applies [`RK4`] three times.
+//!
+//! ```
+//! use ode::tableau::{DOPRI5, RK4};
+//! // row sums of `a` equal `c` (consistency), `b` sums to 1
+//! for t in [&RK4, &DOPRI5] {
+//!     for (row, c) in t.a.iter().zip(t.c) {
+//!         assert!((row.iter().sum::<f64>() - c).abs() < 1e-14);
+//!     }
+//!     assert!((t.b.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+//! }
+//! ```
+
+/// How a step's continuous (dense) output is built.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Interpolant {
+    /// Cubic Hermite interpolation from the end values and slopes
+    /// (Hairer, Nørsett & Wanner, *Solving ODEs I*, 2nd ed., eq. II.6.7).
+    /// Its interpolation error is `O(h^4)`.
+    Hermite,
+    /// A continuous extension `y(t + θh) = y + h Σ_i k_i Σ_j P[i][j] θ^(j+1)`
+    /// with the given coefficient rows `P[i]` (one per stage).
+    Polynomial(&'static [&'static [f64]]),
+}
+
+/// An explicit Runge-Kutta method as Butcher-tableau data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ButcherTableau {
+    /// Name of the method.
+    pub name: &'static str,
+    /// Where the coefficients come from.
+    pub source: &'static str,
+    /// Nodes `c_i` (length `s`).
+    pub c: &'static [f64],
+    /// Strictly lower triangular coefficients: row `i` holds `a_i0..a_i(i-1)`
+    /// (row 0 is empty).
+    pub a: &'static [&'static [f64]],
+    /// Weights `b_i` of the propagated solution (length `s`).
+    pub b: &'static [f64],
+    /// Error weights `e_i = b_i - b̂_i` of an embedded pair (length `s`), or
+    /// `None` for a method without an embedded estimate.
+    pub e: Option<&'static [f64]>,
+    /// Order of the propagated solution.
+    pub order: u32,
+    /// Order `q` of the lower-order member of the pair; the controller uses
+    /// the exponent `1/(q+1)`. Equal to `order` for a method without pair.
+    pub error_order: u32,
+    /// First same as last: the last stage is `f(t + h, y_new)`.
+    pub fsal: bool,
+    /// Continuous output.
+    pub interpolant: Interpolant,
+}
+
+impl ButcherTableau {
+    /// Number of stages `s`.
+    pub fn stages(&self) -> usize {
+        self.c.len()
+    }
+}
+
+/// Classic fourth-order Runge-Kutta method ("the" RK4).
+///
+/// Source: W. Kutta, *Beitrag zur näherungsweisen Integration totaler
+/// Differentialgleichungen*, Z. Math. Phys. 46 (1901) 435-453; tableau as in
+/// J. C. Butcher, *Numerical Methods for ODEs*, 3rd ed. (2016), Sec. 23.
+/// Dense output: cubic Hermite (order 4 in the global sense, see crate docs).
+pub const RK4: ButcherTableau = ButcherTableau {
+    name: "classic RK4",
+    source: "Kutta 1901; Butcher 2016 Sec. 23",
+    c: &[0.0, 0.5, 0.5, 1.0],
+    a: &[&[], &[0.5], &[0.0, 0.5], &[0.0, 0.0, 1.0]],
+    b: &[1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
+    e: None,
+    order: 4,
+    error_order: 4,
+    fsal: false,
+    interpolant: Interpolant::Hermite,
+};
+
+/// Dormand-Prince 5(4), FSAL, propagating the 5th-order solution, with its
+/// 4th-order continuous extension.
+///
+/// Source: J. R. Dormand, P. J. Prince, *A family of embedded Runge-Kutta
+/// formulae*, J. Comput. Appl. Math. 6 (1980) 19-26 (`c`, `a`, `b`, `b̂`);
+/// dense-output coefficients from L. F. Shampine, *Some practical Runge-Kutta
+/// formulas*, Math. Comp. 46 (1986) 135-150, in the form used by SciPy's
+/// `RK45` (`scipy/integrate/_ivp/rk.py`, arrays `E` and `P`) and by MATLAB's
+/// `ode45`.
+pub const DOPRI5: ButcherTableau = ButcherTableau {
+    name: "Dormand-Prince 5(4)",
+    source: "Dormand & Prince 1980; dense output Shampine 1986 as in SciPy RK45",
+    c: &[0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0],
+    a: &[
+        &[],
+        &[1.0 / 5.0],
+        &[3.0 / 40.0, 9.0 / 40.0],
+        &[44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0],
+        &[
+            19372.0 / 6561.0,
+            -25360.0 / 2187.0,
+            64448.0 / 6561.0,
+            -212.0 / 729.0,
+        ],
+        &[
+            9017.0 / 3168.0,
+            -355.0 / 33.0,
+            46732.0 / 5247.0,
+            49.0 / 176.0,
+            -5103.0 / 18656.0,
+        ],
+        &[
+            35.0 / 384.0,
+            0.0,
+            500.0 / 1113.0,
+            125.0 / 192.0,
+            -2187.0 / 6784.0,
+            11.0 / 84.0,
+        ],
+    ],
+    b: &[
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+        0.0,
+    ],
+    // SciPy's E (= b̂ - b; the sign does not matter for the norm)
+    e: Some(&[
+        -71.0 / 57600.0,
+        0.0,
+        71.0 / 16695.0,
+        -71.0 / 1920.0,
+        17253.0 / 339200.0,
+        -22.0 / 525.0,
+        1.0 / 40.0,
+    ]),
+    order: 5,
+    error_order: 4,
+    fsal: true,
+    interpolant: Interpolant::Polynomial(&[
+        &[
+            1.0,
+            -8048581381.0 / 2820520608.0,
+            8663915743.0 / 2820520608.0,
+            -12715105075.0 / 11282082432.0,
+        ],
+        &[0.0, 0.0, 0.0, 0.0],
+        &[
+            0.0,
+            131558114200.0 / 32700410799.0,
+            -68118460800.0 / 10900136933.0,
+            87487479700.0 / 32700410799.0,
+        ],
+        &[
+            0.0,
+            -1754552775.0 / 470086768.0,
+            14199869525.0 / 1410260304.0,
+            -10690763975.0 / 1880347072.0,
+        ],
+        &[
+            0.0,
+            127303824393.0 / 49829197408.0,
+            -318862633887.0 / 49829197408.0,
+            701980252875.0 / 199316789632.0,
+        ],
+        &[
+            0.0,
+            -282668133.0 / 205662961.0,
+            2019193451.0 / 616988883.0,
+            -1453857185.0 / 822651844.0,
+        ],
+        &[
+            0.0,
+            40617522.0 / 29380423.0,
+            -110615467.0 / 29380423.0,
+            69997945.0 / 29380423.0,
+        ],
+    ]),
+};
+
+/// Bogacki-Shampine 3(2), FSAL, propagating the 3rd-order solution, with its
+/// cubic Hermite continuous extension written as stage weights.
+///
+/// Source: P. Bogacki, L. F. Shampine, *A 3(2) pair of Runge-Kutta formulas*,
+/// Appl. Math. Lett. 2 (1989) 321-325; `E` and `P` as in SciPy's `RK23`
+/// (`scipy/integrate/_ivp/rk.py`). Used by MATLAB's `ode23`.
+pub const BS32: ButcherTableau = ButcherTableau {
+    name: "Bogacki-Shampine 3(2)",
+    source: "Bogacki & Shampine 1989; E and P as in SciPy RK23",
+    c: &[0.0, 0.5, 0.75, 1.0],
+    a: &[
+        &[],
+        &[0.5],
+        &[0.0, 0.75],
+        &[2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0],
+    ],
+    b: &[2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
+    e: Some(&[5.0 / 72.0, -1.0 / 12.0, -1.0 / 9.0, 1.0 / 8.0]),
+    order: 3,
+    error_order: 2,
+    fsal: true,
+    interpolant: Interpolant::Polynomial(&[
+        &[1.0, -4.0 / 3.0, 5.0 / 9.0],
+        &[0.0, 1.0, -2.0 / 3.0],
+        &[0.0, 4.0 / 3.0, -8.0 / 9.0],
+        &[0.0, -1.0, 1.0],
+    ]),
+};
+
+/// Cash-Karp 5(4), propagating the 5th-order solution (local extrapolation),
+/// with cubic Hermite dense output.
+///
+/// Source: J. R. Cash, A. H. Karp, *A variable order Runge-Kutta method for
+/// initial value problems with rapidly varying right-hand sides*, ACM Trans.
+/// Math. Softw. 16 (1990) 201-222, Table 1 (as reproduced in *Numerical
+/// Recipes*, 3rd ed., Sec. 17.2).
+pub const CASH_KARP: ButcherTableau = ButcherTableau {
+    name: "Cash-Karp 5(4)",
+    source: "Cash & Karp 1990, Table 1",
+    c: &[0.0, 1.0 / 5.0, 3.0 / 10.0, 3.0 / 5.0, 1.0, 7.0 / 8.0],
+    a: &[
+        &[],
+        &[1.0 / 5.0],
+        &[3.0 / 40.0, 9.0 / 40.0],
+        &[3.0 / 10.0, -9.0 / 10.0, 6.0 / 5.0],
+        &[-11.0 / 54.0, 5.0 / 2.0, -70.0 / 27.0, 35.0 / 27.0],
+        &[
+            1631.0 / 55296.0,
+            175.0 / 512.0,
+            575.0 / 13824.0,
+            44275.0 / 110592.0,
+            253.0 / 4096.0,
+        ],
+    ],
+    b: &[
+        37.0 / 378.0,
+        0.0,
+        250.0 / 621.0,
+        125.0 / 594.0,
+        0.0,
+        512.0 / 1771.0,
+    ],
+    // b (5th order) - b̂ (4th order: 2825/27648, 0, 18575/48384, 13525/55296, 277/14336, 1/4)
+    e: Some(&[
+        37.0 / 378.0 - 2825.0 / 27648.0,
+        0.0,
+        250.0 / 621.0 - 18575.0 / 48384.0,
+        125.0 / 594.0 - 13525.0 / 55296.0,
+        -277.0 / 14336.0,
+        512.0 / 1771.0 - 1.0 / 4.0,
+    ]),
+    order: 5,
+    error_order: 4,
+    fsal: false,
+    interpolant: Interpolant::Hermite,
+};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Order conditions up to order 4 (Butcher 2016, Table 312(I)); they are
+    /// independent of our engine, so a typo in a coefficient fails here.
+    #[test]
+    fn order_conditions() {
+        for t in [&RK4, &DOPRI5, &BS32, &CASH_KARP] {
+            let s = t.stages();
+            let a = |i: usize, j: usize| if j < i { t.a[i][j] } else { 0.0 };
+            let b = t.b;
+            let c = t.c;
+            assert_eq!(t.a.len(), s);
+            assert_eq!(b.len(), s);
+            for (i, (row, ci)) in t.a.iter().zip(c).enumerate() {
+                assert_eq!(row.len(), i, "{} row {i}", t.name);
+                assert!((row.iter().sum::<f64>() - ci).abs() < 1e-14, "{} c[{i}]", t.name);
+            }
+            let sum = |f: &dyn Fn(usize) -> f64| (0..s).map(f).sum::<f64>();
+            let conds: Vec<(f64, f64)> = vec![
+                (sum(&|i| b[i]), 1.0),
+                (sum(&|i| b[i] * c[i]), 0.5),
+                (sum(&|i| b[i] * c[i] * c[i]), 1.0 / 3.0),
+                (sum(&|i| b[i] * sum(&|j| a(i, j) * c[j])), 1.0 / 6.0),
+                (sum(&|i| b[i] * c[i].powi(3)), 0.25),
+                (sum(&|i| b[i] * c[i] * sum(&|j| a(i, j) * c[j])), 0.125),
+                (sum(&|i| b[i] * sum(&|j| a(i, j) * c[j] * c[j])), 1.0 / 12.0),
+                (
+                    sum(&|i| b[i] * sum(&|j| a(i, j) * sum(&|k| a(j, k) * c[k]))),
+                    1.0 / 24.0,
+                ),
+            ];
+            let n = match t.order {
+                3 => 4,
+                _ => 8,
+            };
+            for (k, (got, want)) in conds.iter().take(n).enumerate() {
+                assert!((got - want).abs() < 1e-13, "{} condition {k}", t.name);
+            }
+            if let Some(e) = t.e {
+                // b̂ = b - e must be consistent of order >= 1 (weights sum to 1)
+                assert!(e.iter().sum::<f64>().abs() < 1e-14, "{} e", t.name);
+            }
+            if let Interpolant::Polynomial(p) = t.interpolant {
+                // at θ = 1 the continuous extension reproduces b
+                for (i, row) in p.iter().enumerate() {
+                    assert!(
+                        (row.iter().sum::<f64>() - b[i]).abs() < 1e-12,
+                        "{} P",
+                        t.name
+                    );
+                }
+            }
+        }
+    }
+}

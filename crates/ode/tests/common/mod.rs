@@ -1,0 +1,136 @@
+//! Shared test harness: closed-form problems, a way to run any adaptive
+//! method at a fixed step, and observed-order estimation.
+#![allow(dead_code)]
+
+use ode::{Control, DenseStep, Integrator};
+
+/// A problem `y' = f(t, y)`, `y(t0) = y0`, with its closed-form solution.
+pub struct Problem {
+    /// Name for messages.
+    pub name: &'static str,
+    /// Right-hand side.
+    pub f: fn(f64, &Vec<f64>, &mut Vec<f64>),
+    /// Exact solution.
+    pub exact: fn(f64) -> Vec<f64>,
+    /// Initial time.
+    pub t0: f64,
+    /// End time.
+    pub t_end: f64,
+}
+
+fn decay(_t: f64, y: &Vec<f64>, d: &mut Vec<f64>) {
+    d[0] = -2.0 * y[0];
+}
+fn oscillator(_t: f64, y: &Vec<f64>, d: &mut Vec<f64>) {
+    d[0] = y[1];
+    d[1] = -y[0];
+}
+fn riccati(_t: f64, y: &Vec<f64>, d: &mut Vec<f64>) {
+    d[0] = y[0] * y[0];
+}
+
+fn logistic(_t: f64, y: &Vec<f64>, d: &mut Vec<f64>) {
+    d[0] = y[0] * (1.0 - y[0]);
+}
+
+/// The closed-form problems (references: elementary calculus).
+/// * linear decay `y' = -2y`, `y = e^{-2t}` on `[0, 2]`;
+/// * harmonic oscillator `x'' = -x`, `x = cos t`, `v = -sin t` on `[0, 6]`;
+/// * Riccati `y' = y^2`, `y(0) = 1`, `y = 1/(1-t)` on `[0, 0.8]` (singular at 1);
+/// * logistic `y' = y(1-y)`, `y(0) = 1/2`, `y = 1/(1+e^{-t})` on `[0, 10]`.
+pub fn problems() -> Vec<Problem> {
+    vec![
+        Problem {
+            name: "decay",
+            f: decay,
+            exact: |t| vec![(-2.0 * t).exp()],
+            t0: 0.0,
+            t_end: 2.0,
+        },
+        Problem {
+            name: "oscillator",
+            f: oscillator,
+            exact: |t| vec![t.cos(), -t.sin()],
+            t0: 0.0,
+            t_end: 6.0,
+        },
+        Problem {
+            name: "riccati",
+            f: riccati,
+            exact: |t| vec![1.0 / (1.0 - t)],
+            t0: 0.0,
+            t_end: 0.8,
+        },
+        Problem {
+            name: "logistic",
+            f: logistic,
+            exact: |t| vec![1.0 / (1.0 + (-t).exp())],
+            t0: 0.0,
+            t_end: 10.0,
+        },
+    ]
+}
+
+/// Max-norm distance.
+pub fn max_err(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+/// Runs `method` on `p` and returns (max error at the step ends, max error
+/// of the dense output at the midpoint of every step). Maxima over the run
+/// rather than the error at `t_end` alone, whose leading term can vanish at
+/// a particular `t` and fake the order.
+pub fn run_errors<I: Integrator>(method: &I, p: &Problem) -> (f64, f64) {
+    let y0 = (p.exact)(p.t0);
+    let mut dense_err = 0.0f64;
+    let mut step_err = 0.0f64;
+    let mut buf = y0.clone();
+    let mut obs = |s: &DenseStep<'_, Vec<f64>>| {
+        let tm = 0.5 * (s.t_prev() + s.t_new());
+        s.eval(tm, &mut buf).unwrap();
+        dense_err = dense_err.max(max_err(&buf, &(p.exact)(tm)));
+        step_err = step_err.max(max_err(s.y_new(), &(p.exact)(s.t_new())));
+        Control::Continue
+    };
+    method.integrate(&p.f, p.t0, &y0, p.t_end, &mut obs).unwrap();
+    (step_err, dense_err)
+}
+
+/// One step of size `h` from the exact value at `t0`: (local error at the
+/// step end, local error of the dense output at the midpoint).
+pub fn local_errors<I: Integrator>(method: &I, p: &Problem, h: f64) -> (f64, f64) {
+    let y0 = (p.exact)(p.t0);
+    let mut out = (f64::NAN, f64::NAN);
+    let mut buf = y0.clone();
+    let mut obs = |s: &DenseStep<'_, Vec<f64>>| {
+        let tm = s.t_prev() + 0.5 * s.h();
+        s.eval(tm, &mut buf).unwrap();
+        out = (max_err(s.y_new(), &(p.exact)(s.t_new())), max_err(&buf, &(p.exact)(tm)));
+        Control::Stop
+    };
+    method.integrate(&p.f, p.t0, &y0, p.t0 + h, &mut obs).unwrap();
+    out
+}
+
+/// Observed order from errors at step sizes `h` and `h/2`.
+pub fn order(e_h: f64, e_half: f64) -> f64 {
+    (e_h / e_half).log2()
+}
+
+/// An adaptive method forced to a constant step `h`: first step `h`,
+/// `h_max = h`, and tolerances so loose (rtol = atol = 1e3) that every step
+/// is accepted.
+#[macro_export]
+macro_rules! at_fixed_step {
+    ($method:expr, $h:expr) => {
+        $method
+            .with_h_init($h)
+            .unwrap()
+            .with_h_max($h)
+            .unwrap()
+            .with_rtol(1e3)
+            .unwrap()
+            .with_atol(1e3)
+            .unwrap()
+    };
+}

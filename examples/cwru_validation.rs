@@ -1,0 +1,114 @@
+//! Runs the diagnosis over every CWRU record of a folder and prints the confusion table
+//! and the grades. Labels, sample rates and speeds come from the file names
+//! (`1797_OR_at6_7_DE12.npz`: outer race, 12 kHz, 1797 rpm; `1797_Normal.npz`: healthy,
+//! 48 kHz). The drive-end channel `DE` and the SKF 6205 geometry are used.
+//!
+//! ```text
+//! cargo run --release --example cwru_validation              # ../shared/data/cwru
+//! cargo run --release --example cwru_validation -- /data/cwru --json
+//! ```
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use bearing_vibration::study::{self, grade_name, verdict_name};
+use clap::Parser;
+
+/// Diagnose every CWRU record in a folder and compare with the labels in the file names.
+#[derive(Parser, Debug)]
+#[command(version, about, long_about = None)]
+struct Args {
+    /// Folder holding the CWRU .npz records
+    #[arg(default_value = "../shared/data/cwru")]
+    dir: PathBuf,
+    /// Print the rows (file, expected, verdict, grade, band) and the confusion table as JSON
+    #[arg(long)]
+    json: bool,
+    /// Also print the outer-race records at 6:00, 3:00 and 12:00 analysed like the paper
+    /// study (fixed band 4·BPFO .. 0.45·fs)
+    #[arg(long)]
+    positions: bool,
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    if !args.dir.is_dir() {
+        eprintln!(
+            "error: CWRU data folder {} not found. Give the folder holding the .npz records \
+             (see ../shared/data/cwru/README.md), e.g. `cargo run --release --example \
+             cwru_validation -- /path/to/cwru`.",
+            args.dir.display()
+        );
+        return ExitCode::FAILURE;
+    }
+    let progress = |m: &str| eprintln!("{m}");
+    let v = match study::cwru_validation(&args.dir, &progress) {
+        Ok(v) => v,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let positions = if args.positions {
+        match study::cwru_positions(&args.dir) {
+            Ok(p) => Some(p),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    } else {
+        None
+    };
+    if args.json {
+        let rows: Vec<serde_json::Value> = v
+            .rows
+            .iter()
+            .map(|r| {
+                serde_json::json!({
+                    "file": r.record.name,
+                    "expected": verdict_name(r.record.expected),
+                    "verdict": verdict_name(r.diagnosis.verdict),
+                    "grade": grade_name(r.diagnosis.grade),
+                    "correct": r.correct,
+                    "band_hz": [r.diagnosis.band.low_hz, r.diagnosis.band.high_hz],
+                    "summary": r.diagnosis.summary,
+                })
+            })
+            .collect();
+        let out = serde_json::json!({
+            "rows": rows,
+            "confusion_order": ["outer", "inner", "ball", "none"],
+            "confusion": v.confusion,
+            "correct": v.correct(),
+            "total": v.rows.len(),
+            "positions": positions,
+        });
+        match serde_json::to_string_pretty(&out) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    } else {
+        print!("{}", v.format());
+        if let Some(p) = positions {
+            println!("\nouter-race 0.007 in records by position (fixed band 4·BPFO..0.45·fs)");
+            println!("position  paper°   peak g    rms g   kurt   A(BPFO) g  SNR");
+            for r in p {
+                println!(
+                    "{:<8} {:>6.0} {:>8.3} {:>8.4} {:>6.2} {:>10.4e} {:>5.1}",
+                    r.position,
+                    r.angle_deg,
+                    r.peak_g,
+                    r.rms_g,
+                    r.kurtosis,
+                    r.bpfo_amplitude_g,
+                    r.bpfo_snr
+                );
+            }
+        }
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,225 @@
+//! Diagnose a measured vibration record: fault frequencies, the demodulation band
+//! (kurtogram unless `--band` is given), the evidence per fault family and the graded
+//! verdict.
+//!
+//! ```text
+//! cargo run --release --example diagnose -- ../shared/data/cwru/1797_OR_at6_7_DE12.npz --fs 12000 --rpm 1797
+//! cargo run --release --example diagnose -- rec.csv --key accel --fs 20000 --rpm 1500 --ball-diameter 7.94e-3 --pitch-diameter 39.04e-3 --balls 9 --json
+//! ```
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use bearing_vibration::diagnostics::diagnosis::{BandSelection, DiagnosisConfig};
+use bearing_vibration::diagnostics::frequencies::BearingGeometry;
+use bearing_vibration::io::{self, CsvColumn};
+use bearing_vibration::study::{self, grade_name, verdict_name};
+use bearing_vibration::Error;
+use clap::{Parser, ValueEnum};
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Preset {
+    /// SKF 6205-2RS JEM (CWRU drive end): 9 balls, d = 7.94 mm, D = 39.04 mm
+    Cwru6205,
+    /// SKF 6203-2RS JEM (CWRU fan end): 8 balls, d = 6.75 mm, D = 28.5 mm
+    Cwru6203,
+}
+
+/// Diagnose a bearing vibration record (.npz, .npy, .wav or .csv).
+#[derive(Parser, Debug)]
+#[command(version, about, long_about = None)]
+struct Args {
+    /// The record: .npz (array chosen by --key), .npy (1-D or one column), .wav (channel
+    /// --key as a number, default 0) or .csv (column --key by name or index)
+    file: PathBuf,
+    /// Array name in a .npz (e.g. DE, FE, BA), column name/index in a .csv, channel index
+    /// in a .wav; default DE for .npz, 0 otherwise
+    #[arg(long)]
+    key: Option<String>,
+    /// Sample rate in Hz (for .wav the file's rate is used if this is omitted)
+    #[arg(long)]
+    fs: Option<f64>,
+    /// Shaft speed in rpm
+    #[arg(long)]
+    rpm: f64,
+    /// Bearing preset (ignored when the geometry flags are given)
+    #[arg(long, value_enum, default_value_t = Preset::Cwru6205,
+          conflicts_with_all = ["balls", "ball_diameter", "pitch_diameter"])]
+    bearing: Preset,
+    /// Custom geometry: number of balls
+    #[arg(long, requires_all = ["ball_diameter", "pitch_diameter"])]
+    balls: Option<usize>,
+    /// Custom geometry: ball diameter (any length unit, same as --pitch-diameter)
+    #[arg(long, requires_all = ["balls", "pitch_diameter"])]
+    ball_diameter: Option<f64>,
+    /// Custom geometry: pitch diameter (same unit as --ball-diameter)
+    #[arg(long, requires_all = ["balls", "ball_diameter"])]
+    pitch_diameter: Option<f64>,
+    /// Custom geometry: contact angle in degrees
+    #[arg(long, default_value_t = 0.0)]
+    contact_angle: f64,
+    /// Fixed demodulation band LO:HI in Hz instead of the kurtogram, e.g. 2000:5000
+    #[arg(long, value_parser = parse_band)]
+    band: Option<(f64, f64)>,
+    /// Write the (squared) envelope spectrum as CSV (frequency_hz,amplitude)
+    #[arg(long)]
+    spectrum_out: Option<PathBuf>,
+    /// Print the result as JSON (keys verdict, grade, band, fault_frequencies, evidence, ...)
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_band(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = s
+        .split_once(':')
+        .ok_or_else(|| format!("band `{s}` must be LO:HI in Hz, e.g. 2000:5000"))?;
+    let lo: f64 = a
+        .trim()
+        .parse()
+        .map_err(|_| format!("band low edge `{a}` is not a number"))?;
+    let hi: f64 = b
+        .trim()
+        .parse()
+        .map_err(|_| format!("band high edge `{b}` is not a number"))?;
+    if !(lo > 0.0 && hi > lo && hi.is_finite()) {
+        return Err(format!("band {lo}:{hi} must satisfy 0 < LO < HI"));
+    }
+    Ok((lo, hi))
+}
+
+fn read_signal(path: &Path, key: Option<&str>) -> Result<(Vec<f64>, Option<f64>), Error> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or_default()
+        .to_ascii_lowercase();
+    let bad_key = |k: &str| Error::InvalidParameter {
+        name: "key",
+        value: k.to_owned(),
+        reason: "must be a channel index (0, 1, ...) for .wav files".into(),
+    };
+    match ext.as_str() {
+        "npz" => Ok((io::read_npz(path, key.unwrap_or("DE"))?, None)),
+        "npy" => Ok((io::read_npy(path)?, None)),
+        "wav" => {
+            let ch = match key {
+                Some(k) => k.parse().map_err(|_| bad_key(k))?,
+                None => 0,
+            };
+            let w = io::read_wav(path, ch)?;
+            Ok((w.samples, Some(w.sample_rate_hz)))
+        }
+        "csv" => {
+            let col = match key {
+                None => CsvColumn::Index(0),
+                Some(k) => k
+                    .parse::<usize>()
+                    .map(CsvColumn::Index)
+                    .unwrap_or_else(|_| CsvColumn::Name(k.to_owned())),
+            };
+            Ok((io::read_csv(path, &col, None)?.samples, None))
+        }
+        other => Err(Error::InvalidParameter {
+            name: "file",
+            value: path.display().to_string(),
+            reason: format!("unknown extension `{other}` (expected npz, npy, wav or csv)"),
+        }),
+    }
+}
+
+fn run(args: Args) -> Result<(), Error> {
+    let geometry = match (args.balls, args.ball_diameter, args.pitch_diameter) {
+        (Some(z), Some(d), Some(dm)) => {
+            BearingGeometry::new(z, d, dm, args.contact_angle.to_radians())?
+        }
+        _ => match args.bearing {
+            Preset::Cwru6205 => BearingGeometry::cwru_6205(),
+            Preset::Cwru6203 => BearingGeometry::cwru_6203(),
+        },
+    };
+    let (x, file_fs) = read_signal(&args.file, args.key.as_deref())?;
+    let fs = args.fs.or(file_fs).ok_or_else(|| Error::InvalidParameter {
+        name: "fs",
+        value: "none".into(),
+        reason: "give the sample rate with --fs HZ".into(),
+    })?;
+    let mut config = DiagnosisConfig::default();
+    if let Some((lo, hi)) = args.band {
+        config.band = BandSelection::Fixed {
+            low_hz: lo,
+            high_hz: hi,
+        };
+    }
+    let d = study::diagnose_signal(&x, fs, args.rpm, &geometry, &config)?;
+    if let Some(p) = &args.spectrum_out {
+        let f = d.spectrum.frequencies();
+        io::write_csv(
+            p,
+            &[("frequency_hz", &f), ("amplitude", &d.spectrum.values)],
+        )?;
+        eprintln!("envelope spectrum written to {}", p.display());
+    }
+    if args.json {
+        let mut v = serde_json::to_value(&d)?;
+        v["verdict"] = verdict_name(d.verdict).into();
+        v["grade"] = grade_name(d.grade).into();
+        v["file"] = args.file.display().to_string().into();
+        v["sample_rate_hz"] = fs.into();
+        v["rpm"] = args.rpm.into();
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    let f = &d.fault_frequencies;
+    println!(
+        "file: {} ({} samples at {fs} Hz, {} rpm)",
+        args.file.display(),
+        x.len(),
+        args.rpm
+    );
+    println!(
+        "fault frequencies (Hz): shaft {:.2}, FTF {:.2}, BPFO {:.2}, BPFI {:.2}, BSF {:.2}",
+        f.shaft, f.ftf, f.bpfo, f.bpfi, f.bsf
+    );
+    println!(
+        "band: {:.0}-{:.0} Hz ({:?}); kurtosis raw {:.2}, band-passed {:.2}",
+        d.band.low_hz, d.band.high_hz, d.band.source, d.indicators.kurtosis, d.filtered_kurtosis
+    );
+    for e in &d.evidence {
+        print!(
+            "{:<6} nominal {:>7.2} Hz, estimated {:>7.2} Hz, harmonics detected {}, sidebands {}, score {:>5.1} dB, grade {}:",
+            format!("{:?}", e.kind).to_lowercase(),
+            e.nominal_hz,
+            e.estimated_hz,
+            e.detected_harmonics,
+            e.detected_sidebands,
+            e.score_db,
+            grade_name(e.grade)
+        );
+        for h in &e.harmonics {
+            print!(
+                " {}x {:.1} dB{}",
+                h.order,
+                h.level_db,
+                if h.detected { "*" } else { "" }
+            );
+        }
+        println!();
+    }
+    println!(
+        "verdict: {} ({})",
+        verdict_name(d.verdict),
+        grade_name(d.grade)
+    );
+    println!("{}", d.summary);
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(Args::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

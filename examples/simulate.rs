@@ -1,0 +1,214 @@
+//! One configurable simulation written to a file for Python, MATLAB or an audio tool.
+//!
+//! ```text
+//! cargo run --release --example simulate -- --preset cwru_6205 --defect-deg 270 --out sim.npy
+//! cargo run --release --example simulate -- --defect-deg 270 --defect-deg 90 --out sim.csv
+//! cargo run --release --example simulate -- --duration 2 --fs 44100 --out sim.wav
+//! ```
+//!
+//! `.npy`: 2-D float64 `(n, 3)` with columns time_s, accel_x, accel_y (m/s²);
+//! `.csv`: header `time_s,accel_x,accel_y`; `.wav`: 32-bit float, two channels (x, y),
+//! normalised so that the largest |sample| is 1 (the factor is printed, multiply by it to
+//! get m/s²) unless `--wav-raw`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use bearing_vibration::io::{self, WavNormalization};
+use bearing_vibration::{Bearing, DefectShape, DefectSpec, Error, Scenario, Solver};
+use clap::{Parser, ValueEnum};
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Method {
+    /// Dormand-Prince 5(4), adaptive (uses --rtol, --atol)
+    Dp54,
+    /// Cash-Karp 5(4), adaptive (uses --rtol, --atol)
+    Ck54,
+    /// Bogacki-Shampine 3(2), adaptive (uses --rtol, --atol)
+    Bs32,
+    /// Classic RK4, fixed step (uses --step)
+    Rk4,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Shape {
+    /// The paper's spall with rounded edge (length, depth, edge radius)
+    EdgeRadius,
+    /// Flat-bottomed pit (length, depth)
+    Rectangular,
+    /// Half-sine profile (length, depth)
+    HalfSine,
+}
+
+/// Simulate one bearing run and write time, x and y inner-race acceleration to a file.
+#[derive(Parser, Debug)]
+#[command(version, about, long_about = None)]
+struct Args {
+    /// Output file; the extension chooses the format: .npy, .csv or .wav
+    #[arg(long, default_value = "target/simulation.npy")]
+    out: PathBuf,
+    /// Bearing preset: paper_table_i or cwru_6205
+    #[arg(long, default_value = "cwru_6205")]
+    preset: String,
+    /// Shaft speed, rpm (default: the preset's, 1797)
+    #[arg(long)]
+    rpm: Option<f64>,
+    /// Radial load in N, towards 270° (default: the preset's)
+    #[arg(long)]
+    load: Option<f64>,
+    /// Outer-race defect position in degrees (0 = +x, 90 = top, 270 = bottom/load zone);
+    /// repeat for several defects; omit for a healthy bearing
+    #[arg(long = "defect-deg")]
+    defect_deg: Vec<f64>,
+    /// Defect shape
+    #[arg(long, value_enum, default_value_t = Shape::EdgeRadius)]
+    shape: Shape,
+    /// Defect length along the race, m (paper: 4e-3)
+    #[arg(long, default_value_t = 4e-3)]
+    defect_length: f64,
+    /// Defect depth, m (paper: 0.4e-3)
+    #[arg(long, default_value_t = 0.4e-3)]
+    defect_depth: f64,
+    /// Edge radius of the edge-radius shape, m (paper: 0.5e-3)
+    #[arg(long, default_value_t = 0.5e-3)]
+    edge_radius: f64,
+    /// Simulated duration, s
+    #[arg(long, default_value_t = 1.0)]
+    duration: f64,
+    /// Output sample rate, Hz (a positive integer for .wav)
+    #[arg(long, default_value_t = 20_000.0)]
+    fs: f64,
+    /// Integration method
+    #[arg(long, value_enum, default_value_t = Method::Dp54)]
+    method: Method,
+    /// Relative tolerance of the adaptive methods
+    #[arg(long, default_value_t = 1e-6)]
+    rtol: f64,
+    /// Absolute tolerance of the adaptive methods (state in m, m/s, rad)
+    #[arg(long, default_value_t = 1e-12)]
+    atol: f64,
+    /// Fixed step of rk4, s
+    #[arg(long, default_value_t = 1e-6)]
+    step: f64,
+    /// Write .wav samples in m/s² without normalisation
+    #[arg(long)]
+    wav_raw: bool,
+}
+
+fn solver(a: &Args) -> Result<Solver, Error> {
+    Ok(match a.method {
+        Method::Dp54 => Solver::dormand_prince(a.rtol, a.atol)?,
+        Method::Ck54 => Solver::CashKarp54(
+            bearing_vibration::ode::CashKarp54::new()
+                .with_rtol(a.rtol)?
+                .with_atol(a.atol)?,
+        ),
+        Method::Bs32 => Solver::BogackiShampine32(
+            bearing_vibration::ode::BogackiShampine32::new()
+                .with_rtol(a.rtol)?
+                .with_atol(a.atol)?,
+        ),
+        Method::Rk4 => Solver::rk4(a.step)?,
+    })
+}
+
+fn run(a: Args) -> Result<(), Error> {
+    let mut s = Scenario::new(Bearing::from_name(&a.preset)?)?
+        .with_duration_s(a.duration)?
+        .with_sample_rate_hz(a.fs)?
+        .with_solver(solver(&a)?);
+    if let Some(r) = a.rpm {
+        s = s.with_shaft_rpm(r)?;
+    }
+    if let Some(w) = a.load {
+        s = s.with_load_n(w)?;
+    }
+    let shape = match a.shape {
+        Shape::EdgeRadius => DefectShape::EdgeRadius {
+            length: a.defect_length,
+            depth: a.defect_depth,
+            edge_radius: a.edge_radius,
+        },
+        Shape::Rectangular => DefectShape::Rectangular {
+            length: a.defect_length,
+            depth: a.defect_depth,
+        },
+        Shape::HalfSine => DefectShape::HalfSine {
+            length: a.defect_length,
+            depth: a.defect_depth,
+        },
+    };
+    for d in &a.defect_deg {
+        s = s.with_defect(DefectSpec {
+            angle_deg: *d,
+            shape,
+        });
+    }
+    eprintln!(
+        "simulating {} at {} rpm, load {} N, defects {:?}°, {} s at {} Hz with {}",
+        s.bearing.name(),
+        s.shaft_rpm,
+        s.load_n,
+        a.defect_deg,
+        a.duration,
+        a.fs,
+        s.solver.name()
+    );
+    let t0 = std::time::Instant::now();
+    let sig = s.simulate()?;
+    eprintln!(
+        "{} samples in {:.2} s ({} steps accepted, {} rejected)",
+        sig.t.len(),
+        t0.elapsed().as_secs_f64(),
+        sig.stats.accepted,
+        sig.stats.rejected
+    );
+    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    let ext = a
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or_default()
+        .to_ascii_lowercase();
+    match ext.as_str() {
+        "npy" => io::write_npy_columns(&a.out, &[&sig.t, &sig.ax, &sig.ay])?,
+        "csv" => io::write_csv(
+            &a.out,
+            &[
+                ("time_s", &sig.t),
+                ("accel_x", &sig.ax),
+                ("accel_y", &sig.ay),
+            ],
+        )?,
+        "wav" => {
+            let norm = if a.wav_raw {
+                WavNormalization::None
+            } else {
+                WavNormalization::Peak
+            };
+            let factor = io::write_wav(&a.out, &[&sig.ax, &sig.ay], a.fs, norm)?;
+            eprintln!("wav channels: x, y; multiply samples by {factor:.6e} for m/s²");
+        }
+        other => {
+            return Err(Error::InvalidParameter {
+                name: "out",
+                value: a.out.display().to_string(),
+                reason: format!("unknown extension `{other}` (expected npy, csv or wav)"),
+            })
+        }
+    }
+    println!("{}", a.out.display());
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(Args::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
