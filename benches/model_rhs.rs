@@ -3,7 +3,9 @@
 //! at 1797 rpm with Dormand-Prince 5(4), rtol 1e-6, output at 48 kHz.
 //!
 //! `cargo bench -p bearing-model --bench model_rhs`
-use bearing_model::{presets, simulate, BearingModel, ContactStiffness, Geometry, Material, SimulationSettings};
+use bearing_model::{
+    presets, simulate, BearingModel, ContactStiffness, Geometry, Material, SimulationSettings,
+};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
 use std::time::Duration;
@@ -61,7 +63,9 @@ fn bench_simulate(c: &mut Criterion) {
     let settings = SimulationSettings::new(0.1, 48_000.0).unwrap();
     let mut g = c.benchmark_group("simulate_cwru_6205_1797rpm_dp54_rtol1e-6_48kHz");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
-    g.bench_function("0.1_s_simulated", |b| b.iter(|| simulate(black_box(&m), &settings).unwrap()));
+    g.bench_function("0.1_s_simulated", |b| {
+        b.iter(|| simulate(black_box(&m), &settings).unwrap())
+    });
     g.finish();
 }
 

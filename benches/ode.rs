@@ -54,9 +54,17 @@ impl Bearing {
             let (s, c) = theta.sin_cos();
             let (r, vr) = (y[4 + 2 * i], y[5 + 2 * i]);
             let d_in = x * c + yy * s - r - self.clearance;
-            let f_in = if d_in > 0.0 { self.k_hertz * d_in * d_in.sqrt() } else { 0.0 };
+            let f_in = if d_in > 0.0 {
+                self.k_hertz * d_in * d_in.sqrt()
+            } else {
+                0.0
+            };
             let d_out = r - self.clearance;
-            let f_out = if d_out > 0.0 { self.k_hertz * d_out * d_out.sqrt() } else { 0.0 };
+            let f_out = if d_out > 0.0 {
+                self.k_hertz * d_out * d_out.sqrt()
+            } else {
+                0.0
+            };
             fx -= f_in * c;
             fy -= f_in * s;
             d[4 + 2 * i] = vr;
@@ -103,13 +111,26 @@ fn run_rk4() -> ode::Stats {
     let mut last = 0.0;
     let stats = Rk4::new(H_RK4)
         .unwrap()
-        .integrate(&ours, 0.0, &y0(), T_END, &mut |s: &DenseStep<'_, [f64; DIM]>| {
+        .integrate(&ours, 0.0, &y0(), T_END, &mut |s: &DenseStep<
+            '_,
+            [f64; DIM],
+        >| {
             last = s.y_new()[1];
             Control::Continue
         })
         .unwrap();
     black_box(last);
     stats
+}
+
+/// RK4 collecting every step, as ode_solvers' Rk4 does.
+fn run_rk4_stored() -> usize {
+    let sol = Rk4::new(H_RK4)
+        .unwrap()
+        .solve_steps(&ours, 0.0, &y0(), T_END)
+        .unwrap();
+    black_box(sol.y.last().map(|v| v[1]));
+    sol.t.len()
 }
 
 fn run_rk4_os() -> usize {
@@ -120,7 +141,11 @@ fn run_rk4_os() -> usize {
 }
 
 fn dopri() -> DormandPrince54 {
-    DormandPrince54::new().with_rtol(RTOL).unwrap().with_atol(ATOL).unwrap()
+    DormandPrince54::new()
+        .with_rtol(RTOL)
+        .unwrap()
+        .with_atol(ATOL)
+        .unwrap()
 }
 
 fn run_dp() -> ode::Stats {
@@ -156,83 +181,142 @@ fn run_dp_os() -> (usize, usize) {
     (st.accepted_steps as usize, st.num_eval as usize)
 }
 
-/// Min-of-N wall time of `f`.
+/// On-CPU time of this thread (Linux `schedstat`, ns), so that the summary
+/// figures are not inflated by other processes sharing the cores; `None`
+/// elsewhere (then wall time is used).
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+/// Min-of-N time of `f` (thread CPU time where available, else wall time).
 fn time_min(n: usize, mut f: impl FnMut()) -> Duration {
     (0..n)
         .map(|_| {
-            let t = Instant::now();
+            let (c, t) = (thread_cpu_ns(), Instant::now());
             f();
-            t.elapsed()
+            match (c, thread_cpu_ns()) {
+                (Some(a), Some(b)) => Duration::from_nanos(b - a),
+                _ => t.elapsed(),
+            }
         })
         .min()
         .unwrap()
 }
 
-/// Bare rhs cost per call, on states along the actual trajectory.
-fn rhs_cost() -> Duration {
-    let sol = dopri().solve_uniform(&ours, 0.0, &y0(), T_END, FS).unwrap();
+/// States along the actual trajectory, for timing the bare rhs.
+fn trajectory() -> ode::Solution<[f64; DIM]> {
+    dopri().solve_uniform(&ours, 0.0, &y0(), T_END, FS).unwrap()
+}
+
+/// Time of `calls` bare rhs calls cycling through the trajectory states.
+///
+/// `chained = false`: independent calls (the CPU may overlap consecutive
+/// calls: an optimistic throughput figure). `chained = true`: each call's
+/// input depends on the previous output (`y_i + 0 * dydt`, one extra pass),
+/// as inside any integrator, where stage `i + 1` needs stage `i`.
+fn rhs_batch(sol: &ode::Solution<[f64; DIM]>, calls: usize, chained: bool) -> Duration {
     let mut d = [0.0; DIM];
-    let calls = 100_000;
-    let total = time_min(5, || {
+    let mut arg = [0.0; DIM];
+    time_min(1, || {
         for k in 0..calls {
             let i = k % sol.t.len();
-            ours(black_box(sol.t[i]), black_box(&sol.y[i]), &mut d);
-            black_box(&d);
+            if chained {
+                for ((a, &y), &dj) in arg.iter_mut().zip(&sol.y[i]).zip(&d) {
+                    *a = y + 0.0 * dj;
+                }
+                ours(sol.t[i], &arg, &mut d);
+            } else {
+                ours(black_box(sol.t[i]), black_box(&sol.y[i]), &mut d);
+                black_box(&d);
+            }
         }
-    });
-    total / calls as u32
+        black_box(&d);
+    })
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
 }
 
 fn summary() {
-    let c = rhs_cost();
+    let traj = trajectory();
     let rk4 = run_rk4();
     let dp = run_dp();
     let (os_dp_steps, os_dp_evals) = run_dp_os();
-    let t_rk4 = time_min(10, || {
-        run_rk4();
-    });
-    let t_rk4_os = time_min(10, || {
-        run_rk4_os();
-    });
-    let t_dp = time_min(10, || {
-        run_dp();
-    });
-    let t_dp_os = time_min(10, || {
-        run_dp_os();
-    });
     let ns = |d: Duration| d.as_secs_f64() * 1e9;
-    let over = |t: Duration, evals: usize| ns(t) / (evals as f64 * ns(c)) - 1.0;
-    println!("--- ode bench summary (22-state bearing-shaped system, T = {T_END} s) ---");
-    println!("bare rhs: {:.1} ns/call", ns(c));
+    // Rounds of back-to-back runs; ratios are formed within a round (same
+    // machine state) and their median reported, absolute times are minima.
+    const ROUNDS: usize = 21;
+    let mut t = vec![[0.0f64; 9]; ROUNDS];
+    for row in t.iter_mut() {
+        *row = [
+            ns(rhs_batch(&traj, rk4.rhs_evals, false)),
+            ns(rhs_batch(&traj, rk4.rhs_evals, true)),
+            ns(time_min(1, || {
+                run_rk4();
+            })),
+            ns(time_min(1, || {
+                run_rk4_os();
+            })),
+            ns(rhs_batch(&traj, dp.rhs_evals, false)),
+            ns(rhs_batch(&traj, dp.rhs_evals, true)),
+            ns(time_min(1, || {
+                run_dp();
+            })),
+            ns(time_min(1, || {
+                run_dp_os();
+            })),
+            ns(time_min(1, || {
+                run_rk4_stored();
+            })),
+        ];
+    }
+    let min = |j: usize| t.iter().map(|r| r[j]).fold(f64::INFINITY, f64::min);
+    let ratio = |a: usize, b: usize| median(t.iter().map(|r| r[a] / r[b]).collect());
     println!(
-        "RK4 h={H_RK4:e}: {} steps, {} evals, {:.2} ms -> {:.2} M steps/s, {:.2} M evals/s, overhead {:.1} % of rhs cost",
-        rk4.accepted,
-        rk4.rhs_evals,
-        ns(t_rk4) / 1e6,
-        rk4.accepted as f64 / ns(t_rk4) * 1e3,
-        rk4.rhs_evals as f64 / ns(t_rk4) * 1e3,
-        100.0 * over(t_rk4, rk4.rhs_evals)
+        "--- ode bench summary (22-state bearing-shaped system, T = {T_END} s; {ROUNDS} rounds, {} time) ---",
+        if thread_cpu_ns().is_some() { "thread CPU" } else { "wall" }
     );
     println!(
-        "ode_solvers Rk4: {:.2} ms; time ratio ode/ode_solvers = {:.3}",
-        ns(t_rk4_os) / 1e6,
-        ns(t_rk4) / ns(t_rk4_os)
+        "bare rhs: {:.1} ns/call independent calls, {:.1} ns/call chained (input depends on the previous output)",
+        min(0) / rk4.rhs_evals as f64,
+        min(1) / rk4.rhs_evals as f64
     );
+    for (name, st, j, os) in [
+        (format!("RK4 h={H_RK4:e}"), rk4, 2, "Rk4"),
+        (
+            format!("DP5 rtol={RTOL:e} atol={ATOL:e}, {FS} Hz uniform output"),
+            dp,
+            6,
+            "Dopri5",
+        ),
+    ] {
+        println!(
+            "{name}: {} acc + {} rej steps, {} evals, {:.2} ms -> {:.2} M steps/s, {:.2} M evals/s; \
+             overhead (median) {:+.1} % vs chained / {:+.1} % vs independent bare rhs calls",
+            st.accepted,
+            st.rejected,
+            st.rhs_evals,
+            min(j) / 1e6,
+            st.accepted as f64 / min(j) * 1e3,
+            st.rhs_evals as f64 / min(j) * 1e3,
+            100.0 * (ratio(j, j - 1) - 1.0),
+            100.0 * (ratio(j, j - 2) - 1.0),
+        );
+        println!(
+            "  ode_solvers {os}: {:.2} ms; time ratio ode/ode_solvers (median) = {:.3}",
+            min(j + 1) / 1e6,
+            ratio(j, j + 1)
+        );
+    }
     println!(
-        "DP5 rtol={RTOL:e} atol={ATOL:e}, {FS} Hz output: {} acc + {} rej steps, {} evals, {:.2} ms -> {:.2} M steps/s, {:.2} M evals/s, overhead {:.1} % of rhs cost",
-        dp.accepted,
-        dp.rejected,
-        dp.rhs_evals,
-        ns(t_dp) / 1e6,
-        dp.accepted as f64 / ns(t_dp) * 1e3,
-        dp.rhs_evals as f64 / ns(t_dp) * 1e3,
-        100.0 * over(t_dp, dp.rhs_evals)
+        "  RK4 storing every step (solve_steps, like ode_solvers' Rk4): {:.2} ms; ratio to ode_solvers Rk4 (median) = {:.3}",
+        min(8) / 1e6,
+        ratio(8, 3)
     );
-    println!(
-        "ode_solvers Dopri5: {os_dp_steps} steps, {os_dp_evals} evals, {:.2} ms; time ratio ode/ode_solvers = {:.3}",
-        ns(t_dp_os) / 1e6,
-        ns(t_dp) / ns(t_dp_os)
-    );
+    println!("  (ode_solvers Dopri5 took {os_dp_steps} steps and {os_dp_evals} evals)");
 }
 
 fn benches(c: &mut Criterion) {
@@ -242,6 +326,7 @@ fn benches(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(3));
     g.throughput(Throughput::Elements(rk4.accepted as u64));
     g.bench_function("ode", |b| b.iter(run_rk4));
+    g.bench_function("ode_storing_steps", |b| b.iter(run_rk4_stored));
     g.bench_function("ode_solvers", |b| b.iter(run_rk4_os));
     g.finish();
     let mut g = c.benchmark_group("dopri5_22state");

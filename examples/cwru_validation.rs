@@ -28,6 +28,36 @@ struct Args {
     /// study (fixed band 4·BPFO .. 0.45·fs)
     #[arg(long)]
     positions: bool,
+    /// With --positions: also simulate the cwru_6205 model at the same positions and write
+    /// the comparison figure positions.svg (and positions.json) into this folder
+    #[arg(long, requires = "positions")]
+    out: Option<PathBuf>,
+    /// With --out: simulated time per model run, s
+    #[arg(long, default_value_t = 1.1)]
+    duration: f64,
+}
+
+fn compare(
+    measured: &[study::PositionRow],
+    out: &std::path::Path,
+    duration: f64,
+) -> Result<Vec<study::AngleRow>, bearing_vibration::Error> {
+    let cfg = study::PaperStudyConfig {
+        duration_s: duration,
+        ..Default::default()
+    };
+    let angles: Vec<f64> = measured.iter().map(|m| m.angle_deg).collect();
+    eprintln!("simulating cwru_6205 at {angles:?} deg ...");
+    let model = study::model_positions(&cfg, &angles)?;
+    std::fs::create_dir_all(out)?;
+    let svg = study::positions_figure(measured, &model)?;
+    bearing_vibration::plot::save_svg(out.join("positions.svg"), &svg)?;
+    std::fs::write(
+        out.join("positions.json"),
+        serde_json::to_string_pretty(&serde_json::json!({"measured": measured, "model": model}))?,
+    )?;
+    eprintln!("wrote {}", out.join("positions.svg").display());
+    Ok(model)
 }
 
 fn main() -> ExitCode {
@@ -60,6 +90,16 @@ fn main() -> ExitCode {
     } else {
         None
     };
+    let model = match (&positions, &args.out) {
+        (Some(p), Some(out)) => match compare(p, out, args.duration) {
+            Ok(m) => Some(m),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
+        },
+        _ => None,
+    };
     if args.json {
         let rows: Vec<serde_json::Value> = v
             .rows
@@ -83,6 +123,7 @@ fn main() -> ExitCode {
             "correct": v.correct(),
             "total": v.rows.len(),
             "positions": positions,
+            "model_positions": model,
         });
         match serde_json::to_string_pretty(&out) {
             Ok(s) => println!("{s}"),

@@ -1,10 +1,13 @@
-//! Defect-angle curve: peak inner-race acceleration and envelope BPFO line for an outer-race
-//! defect (Table I spall) at 0°, 10°, …, 350°, for the `cwru_6205` preset (or the paper's
-//! Table I bearing with argument `paper`).
+//! Defect-angle curve: peak vertical acceleration of the inner race and the envelope
+//! spectrum's BPFO line for the paper's Table I spall on the outer race at 0°, 10°, …,
+//! 350°, for the `cwru_6205` preset (default) or the paper's Table I bearing (`paper`).
+//! The first 0.04 s (start-up from the static state) are discarded.
 //!
 //! `cargo run --release -p bearing-model --example defect_angle_sweep [-- paper] [duration_s]`
+#[path = "common/envelope.rs"]
+mod envelope;
+
 use bearing_model::{presets, simulate, SimulationSettings};
-use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -16,7 +19,12 @@ fn main() {
         (presets::cwru_6205_builder().unwrap(), 7.94e-3 / 2.0)
     };
     let fs = 48_000.0;
-    println!("angle_deg  peak_|a|_m/s2  peak_|ay|  rms_ay  bpfo_line_env  wall_s  steps");
+    let skip = (0.04 * fs) as usize;
+    let healthy = simulate(&builder.clone().build().unwrap(), &SimulationSettings::new(duration, fs).unwrap()).unwrap();
+    let h_ay = &healthy.ay[skip..];
+    println!("# {} preset, {duration} s at {fs} Hz", if paper { "paper_table_i" } else { "cwru_6205" });
+    println!("# healthy: peak |ay| {:.4e} m/s2, peak |ax| {:.4e}", envelope::peak(h_ay), envelope::peak(&healthy.ax[skip..]));
+    println!("angle_deg  peak_|ay|_m/s2  peak_|ax|_m/s2  rms_ay  env_BPFO_line_m/s2");
     for k in 0..36 {
         let angle = 10.0 * k as f64;
         let model = builder
@@ -24,45 +32,14 @@ fn main() {
             .defect(presets::paper_defect(angle.to_radians(), ball_radius).unwrap())
             .build()
             .unwrap();
-        let t0 = Instant::now();
         let out = simulate(&model, &SimulationSettings::new(duration, fs).unwrap()).unwrap();
-        let wall = t0.elapsed().as_secs_f64();
-        // skip the first 0.05 s (start-up from the static state)
-        let skip = (0.05 * fs) as usize;
-        let ax = &out.ax[skip..];
         let ay = &out.ay[skip..];
-        let peak = ax.iter().zip(ay).map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max);
-        let peak_y = ay.iter().fold(0.0f64, |m, a| m.max(a.abs()));
-        let rms = (ay.iter().map(|a| a * a).sum::<f64>() / ay.len() as f64).sqrt();
-        let line = bearing_model_examples::envelope_line(ay, fs, model.bpfo());
         println!(
-            "{angle:6.0}  {peak:12.4e}  {peak_y:12.4e}  {rms:10.4e}  {line:12.4e}  {wall:6.3}  {}",
-            out.stats.accepted
+            "{angle:6.0}  {:12.4e}  {:12.4e}  {:10.4e}  {:12.4e}",
+            envelope::peak(ay),
+            envelope::peak(&out.ax[skip..]),
+            envelope::rms(ay),
+            envelope::envelope_line(ay, fs, model.bpfo())
         );
-    }
-}
-
-mod bearing_model_examples {
-    /// Amplitude of the envelope spectrum of `x` at `f` (largest bin within ±1 bin), by
-    /// a naive analytic signal (DFT with Goertzel-free direct sums would be slow; this uses
-    /// a squared-envelope approximation: mean-removed x², single DFT bin).
-    pub fn envelope_line(x: &[f64], fs: f64, f: f64) -> f64 {
-        let n = x.len();
-        let mean = x.iter().sum::<f64>() / n as f64;
-        let sq: Vec<f64> = x.iter().map(|v| (v - mean) * (v - mean)).collect();
-        let m2 = sq.iter().sum::<f64>() / n as f64;
-        let df = fs / n as f64;
-        let mut best = 0.0f64;
-        for k in -2..=2 {
-            let fk = f + k as f64 * df / 2.0;
-            let (mut re, mut im) = (0.0, 0.0);
-            for (j, v) in sq.iter().enumerate() {
-                let ph = 2.0 * std::f64::consts::PI * fk * j as f64 / fs;
-                re += (v - m2) * ph.cos();
-                im += (v - m2) * ph.sin();
-            }
-            best = best.max(2.0 * (re * re + im * im).sqrt() / n as f64);
-        }
-        best
     }
 }

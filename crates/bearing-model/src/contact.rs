@@ -147,7 +147,10 @@ impl Material {
     fn validate(&self) -> Result<(), ModelError> {
         check_positive("youngs_modulus", self.youngs_modulus)?;
         check_positive("density", self.density)?;
-        if !(self.poisson_ratio.is_finite() && self.poisson_ratio > -1.0 && self.poisson_ratio < 0.5) {
+        if !(self.poisson_ratio.is_finite()
+            && self.poisson_ratio > -1.0
+            && self.poisson_ratio < 0.5)
+        {
             return Err(ModelError::InvalidParameter {
                 field: "poisson_ratio",
                 value: self.poisson_ratio,
@@ -223,7 +226,10 @@ pub fn ellipticity(curvature_difference: f64) -> Result<f64, ModelError> {
 pub fn dimensionless_deflection(curvature_difference: f64) -> Result<f64, ModelError> {
     let kappa = ellipticity(curvature_difference)?;
     let (ke, ee) = elliptic_k_e(1.0 - 1.0 / (kappa * kappa));
-    Ok(2.0 * ke / std::f64::consts::PI * (std::f64::consts::PI / (2.0 * kappa * kappa * ee)).cbrt())
+    Ok(
+        2.0 * ke / std::f64::consts::PI
+            * (std::f64::consts::PI / (2.0 * kappa * kappa * ee)).cbrt(),
+    )
 }
 
 /// Curvature sum `Σρ` (1/m) and difference `F(ρ)` of a ball of diameter `d` on an inner
@@ -246,11 +252,16 @@ pub fn outer_curvature(d: f64, r_race: f64, f: f64) -> (f64, f64) {
 /// # Errors
 /// [`ModelError::InvalidParameter`] for a non-positive curvature sum, `F(ρ)` outside
 /// `[0, 1)` or an invalid material.
-pub fn hertz_point_contact(sum_rho: f64, f_rho: f64, material: Material) -> Result<f64, ModelError> {
+pub fn hertz_point_contact(
+    sum_rho: f64,
+    f_rho: f64,
+    material: Material,
+) -> Result<f64, ModelError> {
     check_positive("curvature_sum", sum_rho)?;
     material.validate()?;
     let dstar = dimensionless_deflection(f_rho)?;
-    let c = dstar * (3.0 / (material.effective_modulus() * sum_rho)).powf(2.0 / 3.0) * sum_rho / 2.0;
+    let c =
+        dstar * (3.0 / (material.effective_modulus() * sum_rho)).powf(2.0 / 3.0) * sum_rho / 2.0;
     Ok(c.powf(-1.5))
 }
 

@@ -65,7 +65,12 @@ impl EdgeRadius {
     /// # Errors
     /// [`ModelError::InvalidParameter`] for non-positive length, depth or ball radius, a
     /// negative edge radius, or an opening wider than the ball (`a_d/2 >= R_b + r_d`).
-    pub fn new(length: f64, depth: f64, edge_radius: f64, ball_radius: f64) -> Result<Self, ModelError> {
+    pub fn new(
+        length: f64,
+        depth: f64,
+        edge_radius: f64,
+        ball_radius: f64,
+    ) -> Result<Self, ModelError> {
         check_positive("defect_length", length)?;
         check_positive("defect_depth", depth)?;
         check_non_negative("defect_edge_radius", edge_radius)?;
@@ -209,7 +214,10 @@ impl Defect {
     ///
     /// # Errors
     /// [`ModelError::InvalidParameter`] (`defect_position`) for a non-finite angle.
-    pub fn outer<P: DefectProfile + 'static>(position: f64, profile: P) -> Result<Self, ModelError> {
+    pub fn outer<P: DefectProfile + 'static>(
+        position: f64,
+        profile: P,
+    ) -> Result<Self, ModelError> {
         crate::error::check_finite("defect_position", position)?;
         Ok(Self {
             race: Race::Outer,

@@ -108,7 +108,10 @@ impl BearingModel {
         }
         let residual = res.norm();
         if residual > tol || !residual.is_finite() {
-            return Err(ModelError::EquilibriumNotConverged { iterations, residual });
+            return Err(ModelError::EquilibriumNotConverged {
+                iterations,
+                residual,
+            });
         }
         self.ring_residual(r, &thetas, &mut qs);
         let mut q = vec![r[0], r[1]];
@@ -123,7 +126,12 @@ impl BearingModel {
 
     /// Solves every ball for inner-race position `r` (into `qs`) and returns the net force
     /// on the inner race.
-    fn ring_residual(&self, r: Vector2<f64>, thetas: &[(f64, f64, f64)], qs: &mut [f64]) -> Vector2<f64> {
+    fn ring_residual(
+        &self,
+        r: Vector2<f64>,
+        thetas: &[(f64, f64, f64)],
+        qs: &mut [f64],
+    ) -> Vector2<f64> {
         let mut f = Vector2::new(
             -self.support_stiffness() * r[0],
             -self.support_stiffness() * r[1] - self.load(),
@@ -171,7 +179,7 @@ impl BearingModel {
         }
         let mut span_lo = centre - lo;
         for _ in 0..60 {
-            if self.ball_balance(r, c, s, h, lo) <= 0.0 || lo <= span_lo * 0.0 + 1e-9 {
+            if self.ball_balance(r, c, s, h, lo) <= 0.0 || lo <= 1e-9 {
                 break;
             }
             span_lo *= 2.0;

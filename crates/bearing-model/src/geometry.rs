@@ -73,7 +73,8 @@ impl Geometry {
             return Err(ModelError::InvalidParameter {
                 field: "n_balls",
                 value: n_balls as f64,
-                reason: "need at least 2 balls that fit round the pitch circle (d_m sin(pi/z) >= D)",
+                reason:
+                    "need at least 2 balls that fit round the pitch circle (d_m sin(pi/z) >= D)",
             });
         }
         let alpha = check_finite("contact_angle", contact_angle)?;
@@ -195,15 +196,41 @@ mod tests {
     #[test]
     fn impossible_geometry_is_named() {
         let e = Geometry::new(7.94e-3, 7.0e-3, 9, 0.0, 0.0, 0.52, 0.52).unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "pitch_diameter", .. }));
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter {
+                field: "pitch_diameter",
+                ..
+            }
+        ));
         let e = Geometry::new(7.94e-3, 39.04e-3, 16, 0.0, 0.0, 0.52, 0.52).unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "n_balls", value, .. } if value == 16.0));
+        assert!(
+            matches!(e, ModelError::InvalidParameter { field: "n_balls", value, .. } if value == 16.0)
+        );
         let e = Geometry::new(7.94e-3, 39.04e-3, 9, 0.0, -1e-5, 0.52, 0.52).unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "diametral_clearance", .. }));
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter {
+                field: "diametral_clearance",
+                ..
+            }
+        ));
         let e = Geometry::new(f64::NAN, 39.04e-3, 9, 0.0, 0.0, 0.52, 0.52).unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "ball_diameter", .. }));
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter {
+                field: "ball_diameter",
+                ..
+            }
+        ));
         let e = Geometry::new(7.94e-3, 39.04e-3, 9, 0.0, 0.0, 0.5, 0.52).unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "inner_groove_factor", .. }));
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter {
+                field: "inner_groove_factor",
+                ..
+            }
+        ));
         // a small preload is accepted
         assert!(Geometry::new(7.94e-3, 39.04e-3, 9, 0.0, -5e-6, 0.52, 0.52).is_ok());
     }

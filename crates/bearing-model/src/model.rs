@@ -365,7 +365,11 @@ impl BearingModel {
 
     /// A builder holding this model's parameters, to derive a variant.
     pub fn to_builder(&self) -> ModelBuilder {
-        let proj = self.geometry.contact_angle().cos().powf(self.law.exponent() + 1.0);
+        let proj = self
+            .geometry
+            .contact_angle()
+            .cos()
+            .powf(self.law.exponent() + 1.0);
         ModelBuilder {
             geometry: Some(self.geometry),
             inner_mass: self.inner_mass,
@@ -513,7 +517,17 @@ impl BearingModel {
     /// inner contact costs no square root or division there.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn ball<const GAP: bool>(&self, c: f64, s: f64, x: f64, y: f64, xd: f64, yd: f64, xi: f64, qd: f64) -> BallContact {
+    fn ball<const GAP: bool>(
+        &self,
+        c: f64,
+        s: f64,
+        x: f64,
+        y: f64,
+        xd: f64,
+        yd: f64,
+        xi: f64,
+        qd: f64,
+    ) -> BallContact {
         let mut b = BallContact::default();
         let q = self.q_ref + xi;
         let dx = q * c - x;
@@ -544,13 +558,18 @@ impl BearingModel {
         b.delta_out = xi - h;
         b.dh_dtheta = dh;
         b.rate_out_rel = qd;
-        (b.force_out, b.elastic_out) = self.normal_force(self.k_out, b.delta_out, qd - dh * self.cage_speed);
+        (b.force_out, b.elastic_out) =
+            self.normal_force(self.k_out, b.delta_out, qd - dh * self.cage_speed);
         b
     }
 
     /// Calls `f(i, q_i, contact)` for every ball of state `y` (unchecked length).
     #[inline(always)]
-    fn for_each_ball<const GAP: bool>(&self, y: &[f64], mut f: impl FnMut(usize, f64, &BallContact)) {
+    fn for_each_ball<const GAP: bool>(
+        &self,
+        y: &[f64],
+        mut f: impl FnMut(usize, f64, &BallContact),
+    ) {
         let n = self.n_dof();
         let (x, yy, xd, yd) = (y[0], y[1], y[n], y[n + 1]);
         let (sc, cc) = y[2 * n].sin_cos();
@@ -619,7 +638,12 @@ impl BearingModel {
     ///
     /// # Errors
     /// [`ModelError::StateLength`] if `y` or an output slice has the wrong length.
-    pub fn contact_forces(&self, y: &[f64], inner: &mut [f64], outer: &mut [f64]) -> Result<(), ModelError> {
+    pub fn contact_forces(
+        &self,
+        y: &[f64],
+        inner: &mut [f64],
+        outer: &mut [f64],
+    ) -> Result<(), ModelError> {
         self.check_state(y)?;
         for out in [&*inner, &*outer] {
             if out.len() != self.n_balls() {
@@ -640,7 +664,12 @@ impl BearingModel {
     ///
     /// # Errors
     /// [`ModelError::StateLength`] if `y` or an output slice has the wrong length.
-    pub fn contact_deflections(&self, y: &[f64], inner: &mut [f64], outer: &mut [f64]) -> Result<(), ModelError> {
+    pub fn contact_deflections(
+        &self,
+        y: &[f64],
+        inner: &mut [f64],
+        outer: &mut [f64],
+    ) -> Result<(), ModelError> {
         self.check_state(y)?;
         for out in [&*inner, &*outer] {
             if out.len() != self.n_balls() {
@@ -681,7 +710,8 @@ impl BearingModel {
             let qd = y[n + 2 + i];
             e.kinetic_quadratic += 0.5 * self.ball_mass * qd * qd;
             e.kinetic_orbital += 0.5 * self.ball_mass * q * q * w * w;
-            e.potential += self.law.energy(self.k_in, b.delta_in) + self.law.energy(self.k_out, b.delta_out);
+            e.potential +=
+                self.law.energy(self.k_in, b.delta_in) + self.law.energy(self.k_out, b.delta_out);
             let rate_in = b.rate_in_rel - b.dx_dtheta * w;
             let rate_out = b.rate_out_rel - b.dh_dtheta * w;
             if b.delta_in > 0.0 {
@@ -690,10 +720,11 @@ impl BearingModel {
             if b.delta_out > 0.0 {
                 e.rayleigh += 0.5 * c * rate_out * rate_out;
             }
-            e.dissipated_power +=
-                (b.force_in - b.elastic_in) * b.rate_in_rel + (b.force_out - b.elastic_out) * b.rate_out_rel;
+            e.dissipated_power += (b.force_in - b.elastic_in) * b.rate_in_rel
+                + (b.force_out - b.elastic_out) * b.rate_out_rel;
             // ∂δ_i/∂θ = −∂X/∂θ, ∂δ_o/∂θ = −dh/dθ
-            e.potential_explicit_rate -= w * (b.elastic_in * b.dx_dtheta + b.elastic_out * b.dh_dtheta);
+            e.potential_explicit_rate -=
+                w * (b.elastic_in * b.dx_dtheta + b.elastic_out * b.dh_dtheta);
         });
         Ok(e)
     }
@@ -772,7 +803,12 @@ impl BearingModel {
     ///
     /// # Errors
     /// [`ModelError::StateLength`] if `q` has the wrong length.
-    pub fn state_at_rest(&self, q: &[f64], cage_angle: f64, shaft_angle: f64) -> Result<Vec<f64>, ModelError> {
+    pub fn state_at_rest(
+        &self,
+        q: &[f64],
+        cage_angle: f64,
+        shaft_angle: f64,
+    ) -> Result<Vec<f64>, ModelError> {
         let n = self.n_dof();
         if q.len() != n {
             return Err(ModelError::StateLength {

@@ -60,7 +60,10 @@ pub fn paper_table_i() -> Result<BearingModel, ModelError> {
 /// # Errors
 /// [`ModelError::InvalidParameter`] for a non-finite position or an invalid ball radius.
 pub fn paper_defect(position: f64, ball_radius: f64) -> Result<Defect, ModelError> {
-    Defect::outer(position, EdgeRadius::new(4e-3, 0.4e-3, 0.5e-3, ball_radius)?)
+    Defect::outer(
+        position,
+        EdgeRadius::new(4e-3, 0.4e-3, 0.5e-3, ball_radius)?,
+    )
 }
 
 /// Builder for the CWRU drive-end bearing (SKF 6205-2RS JEM) at 1797 rpm, healthy.

@@ -99,7 +99,10 @@ pub struct Response {
 /// [`ModelError::EquilibriumNotConverged`] if the start state cannot be found,
 /// [`ModelError::Integration`] if the integrator fails, [`ModelError::InvalidParameter`]
 /// for invalid tolerances.
-pub fn simulate(model: &BearingModel, settings: &SimulationSettings) -> Result<Response, ModelError> {
+pub fn simulate(
+    model: &BearingModel,
+    settings: &SimulationSettings,
+) -> Result<Response, ModelError> {
     let dp = DormandPrince54::new()
         .with_rtol(settings.rtol)
         .and_then(|d| d.with_atol(settings.atol))

@@ -31,7 +31,11 @@ fn worst_mismatch<const K: usize>(
     ya.push(0.0);
     let v0 = value(y0);
     let mut worst = [0.0f64; K];
-    let dp = DormandPrince54::new().with_rtol(rtol).unwrap().with_atol(1e-16).unwrap();
+    let dp = DormandPrince54::new()
+        .with_rtol(rtol)
+        .unwrap()
+        .with_atol(1e-16)
+        .unwrap();
     dp.sample_uniform(&sys, 0.0, &ya, t_end, 20_000.0, |_t, y| {
         let v = value(&y[..m]);
         let scale = y[m + K] + v.iter().chain(&v0).fold(0.0f64, |a, b| a.max(b.abs()));
@@ -60,7 +64,14 @@ fn conservative_energy_is_constant() {
     let y0 = model.state_at_rest(&q, 0.1, 0.0).unwrap();
     let e = |y: &[f64]| model.energies(y).unwrap();
     assert!(e(&y0).potential > 1e-4, "the run must store energy");
-    let w = worst_mismatch(&model, &y0, 0.01, 1e-12, |y| [e(y).total()], |_| ([0.0], 0.0));
+    let w = worst_mismatch(
+        &model,
+        &y0,
+        0.01,
+        1e-12,
+        |y| [e(y).total()],
+        |_| ([0.0], 0.0),
+    );
     // the drift is the integrator's: it converges with the tolerance (1.7e-3 at rtol 1e-6,
     // 1.2e-6 at 1e-10, 1.7e-8 at 1e-12: rattling balls without damping make many contact
     // onsets, where the δ^1.5 law is not smooth)
@@ -71,7 +82,11 @@ fn conservative_energy_is_constant() {
 fn power_balance_with_damping_and_load() {
     // damping and load, no rotation: dE/dt = −2F + Q·q̇ (smooth case: all contacts stay
     // engaged, no force clamped, so the model's dissipated power P equals 2F)
-    let model = presets::cwru_6205_builder().unwrap().shaft_speed(0.0).build().unwrap();
+    let model = presets::cwru_6205_builder()
+        .unwrap()
+        .shaft_speed(0.0)
+        .build()
+        .unwrap();
     let mut y0 = model.static_equilibrium().unwrap().state;
     y0[0] += 5e-8;
     y0[model.n_dof() + 1] = 1e-4;
@@ -85,7 +100,10 @@ fn power_balance_with_damping_and_load() {
         |y| {
             let en = e(y);
             (
-                [-2.0 * en.rayleigh + en.load_power, -en.dissipated_power + en.load_power],
+                [
+                    -2.0 * en.rayleigh + en.load_power,
+                    -en.dissipated_power + en.load_power,
+                ],
                 2.0 * en.rayleigh + en.load_power.abs(),
             )
         },
@@ -121,9 +139,24 @@ fn jacobi_integral_balance_with_rotation_and_defect() {
     );
     assert!(w[0] < 1e-6, "Jacobi balance violated: {}", w[0]);
     // and T + U alone is NOT conserved here (the constraint does work): the test can fail
-    let wrong = worst_mismatch(&model, &y0, 0.025, 1e-10, |y| [e(y).total()], |y| {
-        let en = e(y);
-        ([-en.dissipated_power + en.load_power], en.dissipated_power + en.load_power.abs())
-    });
-    assert!(wrong[0] > 100.0 * w[0], "T + U balance should fail with rotation: {} vs {}", wrong[0], w[0]);
+    let wrong = worst_mismatch(
+        &model,
+        &y0,
+        0.025,
+        1e-10,
+        |y| [e(y).total()],
+        |y| {
+            let en = e(y);
+            (
+                [-en.dissipated_power + en.load_power],
+                en.dissipated_power + en.load_power.abs(),
+            )
+        },
+    );
+    assert!(
+        wrong[0] > 100.0 * w[0],
+        "T + U balance should fail with rotation: {} vs {}",
+        wrong[0],
+        w[0]
+    );
 }

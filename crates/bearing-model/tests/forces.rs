@@ -11,7 +11,13 @@ use proptest::prelude::*;
 fn models() -> Vec<BearingModel> {
     let hertz = presets::cwru_6205_builder()
         .unwrap()
-        .defect(Defect::outer(1.5 * std::f64::consts::PI, HalfSine::new(3e-3, 5e-6).unwrap()).unwrap())
+        .defect(
+            Defect::outer(
+                1.5 * std::f64::consts::PI,
+                HalfSine::new(3e-3, 5e-6).unwrap(),
+            )
+            .unwrap(),
+        )
         .build()
         .unwrap();
     let linear = presets::paper_table_i_builder()

@@ -44,14 +44,20 @@ fn envelope_line(x: &[f64], f: f64) -> f64 {
     let mut spec: Vec<Complex<f64>> = env.iter().map(|v| Complex::new(v - em, 0.0)).collect();
     planner.plan_fft_forward(n).process(&mut spec);
     let bin = (f * n as f64 / FS).round() as usize;
-    (bin - 1..=bin + 1).map(|k| 2.0 * spec[k].norm() / n as f64).fold(0.0, f64::max)
+    (bin - 1..=bin + 1)
+        .map(|k| 2.0 * spec[k].norm() / n as f64)
+        .fold(0.0, f64::max)
 }
 
 #[test]
 fn impacts_repeat_at_the_ball_pass_frequency() {
     let m = with_defect(270.0);
     let fs_shaft = 1797.0 / 60.0;
-    assert!((m.bpfo() / fs_shaft - 3.5848).abs() < 1e-4, "BPFO multiple {}", m.bpfo() / fs_shaft);
+    assert!(
+        (m.bpfo() / fs_shaft - 3.5848).abs() < 1e-4,
+        "BPFO multiple {}",
+        m.bpfo() / fs_shaft
+    );
     let ay = vertical_acceleration(&m, 0.3);
     let peak = ay.iter().fold(0.0f64, |a, b| a.max(b.abs()));
     // impact times: first sample above half the peak after a quiet gap of half a period
@@ -72,12 +78,18 @@ fn impacts_repeat_at_the_ball_pass_frequency() {
     let mut iv: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
     iv.sort_by(|a, b| a.total_cmp(b));
     let median = iv[iv.len() / 2];
-    let regular = iv.iter().filter(|d| ((*d / median) - 1.0).abs() < 0.02).count();
+    let regular = iv
+        .iter()
+        .filter(|d| ((*d / median) - 1.0).abs() < 0.02)
+        .count();
     assert!(regular * 10 >= iv.len() * 8, "irregular impacts: {iv:?}");
     // least-squares slope of impact time against impact number (numbered by the median
     // interval), far more precise than one interval (one sample = 0.2 % of a period)
     // keep the chain of detections that sit on whole multiples of the median interval
-    let start = times.windows(2).position(|w| ((w[1] - w[0]) / median - 1.0).abs() < 0.02).unwrap();
+    let start = times
+        .windows(2)
+        .position(|w| ((w[1] - w[0]) / median - 1.0).abs() < 0.02)
+        .unwrap();
     let (mut idx, mut chain) = (vec![0.0], vec![times[start]]);
     for &t in &times[start + 1..] {
         let k = (t - chain[chain.len() - 1]) / median;
@@ -96,7 +108,10 @@ fn impacts_repeat_at_the_ball_pass_frequency() {
         sxx += (i - mi).powi(2);
     }
     let t_fit = sxy / sxx;
-    assert!((t_fit / period - 1.0).abs() < 1e-3, "impact period {t_fit} s vs 1/BPFO {period} s");
+    assert!(
+        (t_fit / period - 1.0).abs() < 1e-3,
+        "impact period {t_fit} s vs 1/BPFO {period} s"
+    );
 }
 
 #[test]

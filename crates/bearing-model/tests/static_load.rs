@@ -75,7 +75,8 @@ fn stribeck_zero_clearance() {
     // Q_max/(W/z) = z cos^1.5(ψ_max) / Σ cos^2.5 ψ (ψ_max = 0 with a ball on the line)
     let closed = |off: f64| {
         let c = |i: usize| (off + 2.0 * PI * i as f64 / 9.0).cos().max(0.0);
-        9.0 * (0..9).map(|i| c(i).powf(1.5)).fold(0.0, f64::max) / (0..9).map(|i| c(i).powf(2.5)).sum::<f64>()
+        9.0 * (0..9).map(|i| c(i).powf(1.5)).fold(0.0, f64::max)
+            / (0..9).map(|i| c(i).powf(2.5)).sum::<f64>()
     };
     assert!((closed(0.0) - 4.385).abs() < 1e-3);
     assert!((closed(PI / 9.0) - 3.969).abs() < 1e-3);
@@ -91,8 +92,14 @@ fn stribeck_with_clearance_grows() {
         let m = stribeck_model(pd);
         let (r, d) = model_ratio(&m, 1.5 * PI);
         let (rh, dh) = harris_ratio(series_k(&m), 1000.0, pd, 0.0);
-        assert!((r / rh - 1.0).abs() < 2e-3, "P_d {pd}: model {r}, Harris {rh}");
-        assert!((d / dh - 1.0).abs() < 2e-3, "P_d {pd}: model {d}, Harris {dh}");
+        assert!(
+            (r / rh - 1.0).abs() < 2e-3,
+            "P_d {pd}: model {r}, Harris {rh}"
+        );
+        assert!(
+            (d / dh - 1.0).abs() < 2e-3,
+            "P_d {pd}: model {d}, Harris {dh}"
+        );
         assert!((r - approx).abs() < 0.05, "P_d {pd}: {r} vs about {approx}");
     }
 }
@@ -106,7 +113,10 @@ fn static_deflection_6205_one_kilonewton() {
     // closed form: δ_r = (Q_max / K)^(2/3), Q_max = 4.385 W/z
     let closed = (4.3852 * 1000.0 / 9.0 / k).powf(2.0 / 3.0);
     assert!((d / closed - 1.0).abs() < 2e-3, "{d} vs {closed}");
-    assert!((d - 14e-6).abs() < 0.5e-6, "deflection {d} m, issue: about 14 µm");
+    assert!(
+        (d - 14e-6).abs() < 0.5e-6,
+        "deflection {d} m, issue: about 14 µm"
+    );
 }
 
 #[test]

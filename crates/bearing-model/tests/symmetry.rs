@@ -6,7 +6,10 @@ use std::f64::consts::PI;
 
 fn run(model: &BearingModel, cage0: f64) -> Vec<Vec<f64>> {
     let y0 = model.static_equilibrium_at(cage0).unwrap().state;
-    let sol = Rk4::new(2e-6).unwrap().solve_uniform(model, 0.0, &y0, 0.02, 10_000.0).unwrap();
+    let sol = Rk4::new(2e-6)
+        .unwrap()
+        .solve_uniform(model, 0.0, &y0, 0.02, 10_000.0)
+        .unwrap();
     sol.y
 }
 
@@ -32,8 +35,18 @@ fn mirror_about_the_load_axis() {
     assert!(x_scale > 1e-8, "the defect must make x move");
     let z = 9;
     for (ya, yb) in a.iter().zip(&b) {
-        assert!((ya[0] + yb[0]).abs() < 1e-6 * x_scale, "x: {} vs {}", ya[0], yb[0]);
-        assert!((ya[1] - yb[1]).abs() < 1e-6 * y_scale, "y: {} vs {}", ya[1], yb[1]);
+        assert!(
+            (ya[0] + yb[0]).abs() < 1e-6 * x_scale,
+            "x: {} vs {}",
+            ya[0],
+            yb[0]
+        );
+        assert!(
+            (ya[1] - yb[1]).abs() < 1e-6 * y_scale,
+            "y: {} vs {}",
+            ya[1],
+            yb[1]
+        );
         for i in 0..z {
             let j = (z - i) % z;
             assert!((ya[2 + i] - yb[2 + j]).abs() < 1e-6 * y_scale);
@@ -41,7 +54,11 @@ fn mirror_about_the_load_axis() {
     }
     // and the asymmetric defect really breaks x ↦ x (the test can fail)
     let c = run(&make(PI - phi, 1797.0), 0.0);
-    let diff = a.iter().zip(&c).map(|(p, q)| (p[0] + q[0]).abs()).fold(0.0, f64::max);
+    let diff = a
+        .iter()
+        .zip(&c)
+        .map(|(p, q)| (p[0] + q[0]).abs())
+        .fold(0.0, f64::max);
     assert!(diff > 1e-3 * x_scale);
 }
 

@@ -185,11 +185,7 @@ pub fn read_npz(path: impl AsRef<Path>, key: &str) -> Result<Vec<f64>, Error> {
 
 fn npy_to_f64<R: Read>(npy: npyz::NpyFile<R>) -> Result<Vec<f64>, Error> {
     let shape = npy.shape().to_vec();
-    let ok_shape = match shape.as_slice() {
-        [_] => true,
-        [_, 1] | [1, _] => true,
-        _ => false,
-    };
+    let ok_shape = matches!(shape.as_slice(), [_] | [_, 1] | [1, _]);
     if !ok_shape {
         return Err(FormatError::UnsupportedShape(shape).into());
     }
@@ -434,7 +430,7 @@ pub fn write_wav(
     if channels.len() > usize::from(u16::MAX) {
         return Err(FormatError::Unwritable(format!("{} channels", channels.len())).into());
     }
-    if !(sample_rate_hz >= 1.0 && sample_rate_hz < 4.294_967e9 && sample_rate_hz.fract() == 0.0) {
+    if !((1.0..4.294_967e9).contains(&sample_rate_hz) && sample_rate_hz.fract() == 0.0) {
         return Err(FormatError::Unwritable(format!(
             "sample_rate_hz = {sample_rate_hz} (WAVE needs a positive integer rate)"
         ))

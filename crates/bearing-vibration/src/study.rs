@@ -824,6 +824,90 @@ pub fn cwru_positions(dir: &Path) -> Result<Vec<PositionRow>, Error> {
     Ok(rows)
 }
 
+/// The model's prediction for the measured positions: the paper-study row of the
+/// `cwru_6205` preset (Table I defect, settings of `cfg`) at each of `angles_deg`.
+///
+/// # Errors
+/// As [`paper_study`].
+pub fn model_positions(cfg: &PaperStudyConfig, angles_deg: &[f64]) -> Result<Vec<AngleRow>, Error> {
+    par_map(angles_deg, |&d| {
+        paper_scenario(&Bearing::Cwru6205, cfg, d)?
+            .run()
+            .map(|r| AngleRow::from_result(&r))
+    })
+    .into_iter()
+    .collect()
+}
+
+/// SVG comparing measured positions with the model: BPFO envelope amplitude and RMS, each
+/// divided by its value at 6:00 (270°), versus the position in the paper's convention.
+///
+/// # Errors
+/// [`Error::Plot`] if drawing fails; [`Error::InvalidParameter`] if `measured` has no
+/// 6:00 record or the two lists differ in length.
+pub fn positions_figure(measured: &[PositionRow], model: &[AngleRow]) -> Result<String, Error> {
+    let mut pairs: Vec<(&PositionRow, &AngleRow)> = measured
+        .iter()
+        .filter_map(|m| {
+            model
+                .iter()
+                .find(|r| r.defect_deg == m.angle_deg)
+                .map(|r| (m, r))
+        })
+        .collect();
+    let reference = pairs
+        .iter()
+        .find(|(m, _)| m.angle_deg == 270.0)
+        .copied()
+        .ok_or_else(|| Error::InvalidParameter {
+            name: "measured",
+            value: format!("{} records", measured.len()),
+            reason: "needs the 6:00 record and a model row at 270°".into(),
+        })?;
+    pairs.sort_by(|a, b| a.0.angle_deg.total_cmp(&b.0.angle_deg));
+    let x: Vec<f64> = pairs.iter().map(|(m, _)| m.angle_deg).collect();
+    let mb: Vec<f64> = pairs
+        .iter()
+        .map(|(m, _)| m.bpfo_amplitude_g / reference.0.bpfo_amplitude_g)
+        .collect();
+    let mr: Vec<f64> = pairs
+        .iter()
+        .map(|(m, _)| m.rms_g / reference.0.rms_g)
+        .collect();
+    let pb: Vec<f64> = pairs
+        .iter()
+        .map(|(_, r)| r.bpfo_amplitude / reference.1.bpfo_amplitude)
+        .collect();
+    let pr: Vec<f64> = pairs.iter().map(|(_, r)| r.rms / reference.1.rms).collect();
+    plot::curves(
+        "CWRU outer-race 0.007 in records vs model (relative to 6:00 = 270°)",
+        "defect position (deg, paper convention: 0 = 3:00, 90 = 12:00, 270 = 6:00)",
+        "value / value at 6:00",
+        &[
+            plot::Curve {
+                label: "measured BPFO amplitude".into(),
+                x: &x,
+                y: &mb,
+            },
+            plot::Curve {
+                label: "model BPFO amplitude".into(),
+                x: &x,
+                y: &pb,
+            },
+            plot::Curve {
+                label: "measured RMS".into(),
+                x: &x,
+                y: &mr,
+            },
+            plot::Curve {
+                label: "model RMS".into(),
+                x: &x,
+                y: &pr,
+            },
+        ],
+    )
+}
+
 /// The CWRU data folder: `$CWRU_DATA_DIR` if set, else `<workspace>/../shared/data/cwru`.
 pub fn default_cwru_dir() -> PathBuf {
     std::env::var_os("CWRU_DATA_DIR")

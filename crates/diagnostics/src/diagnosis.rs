@@ -31,21 +31,31 @@
 //!    For noise the SES amplitude is Rayleigh distributed and a bin exceeds `r`
 //!    times the median with probability `2^{−r²}`: 10 dB (`r² = 10`) is a false
 //!    alarm rate of 0.1 % per bin.
-//! 4. **Grade of each family** (in the spirit of Smith & Randall's categories
-//!    "clearly diagnosable", "probably/partially diagnosable", "not diagnosable"):
-//!    * [`Grade::Clear`]: the fundamental is detected at least `clear_db` (default
-//!      16 dB, false-alarm rate `2^{−40}`) above the background **and** at least two
+//! 4. **Shared lines.** Some harmonics of different families nearly coincide
+//!    (on a 6205: 2×BPFO = 7.17 f_r and 3×BSF = 7.07 f_r; 3×BPFO = 10.75 f_r and
+//!    2×BPFI = 10.83 f_r). A harmonic whose search band overlaps that of a harmonic
+//!    of another family whose fundamental is at a higher level is attributed to
+//!    that family and not counted (it stays in the evidence, marked `shared_with`).
+//! 5. **Grade of each family** (in the spirit of Smith & Randall's categories
+//!    "clearly diagnosable", "probably/partially diagnosable", "not diagnosable"),
+//!    counting detected, non-shared harmonics:
+//!    * [`Grade::Clear`]: the fundamental is at least `clear_db` (default 16 dB,
+//!      noise false-alarm rate `2^{−40}`) above the background **and** at least two
 //!      harmonics are detected;
 //!    * [`Grade::Probable`]: at least two harmonics detected, or the fundamental at
 //!      least `clear_db`, or one harmonic with two sidebands detected;
 //!    * [`Grade::NotDiagnosable`] otherwise.
-//! 5. **Verdict.** The family with the best grade, ties broken by the score (sum of
-//!    the levels of its detected harmonics). If another family reaches the same
-//!    grade, a `Clear` winner is downgraded to `Probable` (the spectrum is
-//!    ambiguous). No family at `Probable` or better gives [`Verdict::None`] with
-//!    [`Grade::NotDiagnosable`]: no bearing-fault signature was found — which
-//!    cannot, from an envelope spectrum alone, tell a healthy bearing from an
-//!    undetectable fault.
+//! 6. **Verdict.** The family with the best grade, ties broken by the score (sum of
+//!    the levels in dB of its counted harmonics). A `Clear` winner is downgraded to
+//!    `Probable` unless it **dominates**: its score is at least twice that of every
+//!    other family at `Probable` or better. No family at `Probable` or better gives
+//!    [`Verdict::None`] with [`Grade::NotDiagnosable`]: no bearing-fault signature
+//!    was found — which cannot, from an envelope spectrum alone, tell a healthy
+//!    bearing from an undetectable fault.
+//!
+//! The rule is deliberately simple: every threshold is a named setting, the
+//! detection threshold is set by the noise statistics (not tuned on data), and the
+//! evidence behind the verdict is returned in full for a human to check.
 //!
 //! ```
 //! use diagnostics::diagnosis::{diagnose, DiagnosisConfig, Verdict};
@@ -259,6 +269,9 @@ pub struct HarmonicEvidence {
     pub level_db: f64,
     /// `level_db >= detection_db`.
     pub detected: bool,
+    /// Another family with a harmonic in an overlapping search band and a stronger
+    /// fundamental: the line is attributed to it and not counted here.
+    pub shared_with: Option<FaultKind>,
 }
 
 /// One sideband around a harmonic.
@@ -293,11 +306,11 @@ pub struct FaultEvidence {
     pub harmonics: Vec<HarmonicEvidence>,
     /// Sidebands (inner: shaft; ball: FTF; none for outer).
     pub sidebands: Vec<SidebandEvidence>,
-    /// Number of detected harmonics.
+    /// Number of detected harmonics not attributed to another family.
     pub detected_harmonics: usize,
     /// Number of detected sidebands.
     pub detected_sidebands: usize,
-    /// Sum of the levels (dB) of the detected harmonics.
+    /// Sum of the levels (dB) of the counted detected harmonics.
     pub score_db: f64,
     /// Grade of this family alone.
     pub grade: Grade,
@@ -410,10 +423,11 @@ pub fn diagnose(
         EnvelopeKind::Squared => planner.squared_envelope_spectrum(&y, fs, Window::Rectangular)?,
     };
 
-    let evidence: Vec<FaultEvidence> = FaultKind::ALL
+    let mut evidence: Vec<FaultEvidence> = FaultKind::ALL
         .iter()
         .map(|&k| family_evidence(&spectrum, k, &freqs, config))
         .collect();
+    attribute_shared_lines(&mut evidence, config);
     let (verdict, grade, summary) = decide(&evidence);
     Ok(Diagnosis {
         fault_frequencies: freqs,
@@ -554,7 +568,9 @@ fn family_evidence(
     let k_hi = ((f0 * (1.0 + cfg.slip) / df).floor() as usize).max(k_lo);
     let mut estimated_hz = f0;
     let mut best_score = f64::NEG_INFINITY;
-    for k in k_lo..=k_hi {
+    // The range is bounded: a searched harmonic lies below the top of the spectrum.
+    let candidates = if orders.is_empty() { 1..=0 } else { k_lo..=k_hi };
+    for k in candidates {
         let f = k as f64 * df;
         let score: f64 = orders
             .iter()
@@ -581,6 +597,7 @@ fn family_evidence(
             background: b,
             level_db: l,
             detected: l >= cfg.detection_db,
+            shared_with: None,
         });
         if let Some(sb) = spacing {
             for o in 1..=cfg.sidebands as i32 {
@@ -603,38 +620,73 @@ fn family_evidence(
             }
         }
     }
-    let detected_harmonics = harmonics.iter().filter(|h| h.detected).count();
-    let detected_sidebands = sidebands.iter().filter(|s| s.detected).count();
-    let score_db = harmonics
-        .iter()
-        .filter(|h| h.detected)
-        .map(|h| h.level_db)
-        .sum();
-    let fundamental_db = harmonics
-        .first()
-        .filter(|h| h.order == 1)
-        .map_or(f64::NEG_INFINITY, |h| h.level_db);
-    let grade = if fundamental_db >= cfg.clear_db && detected_harmonics >= 2 {
-        Grade::Clear
-    } else if detected_harmonics >= 2
-        || fundamental_db >= cfg.clear_db
-        || (detected_harmonics >= 1 && detected_sidebands >= 2)
-    {
-        Grade::Probable
-    } else {
-        Grade::NotDiagnosable
-    };
-    FaultEvidence {
+    let mut e = FaultEvidence {
         kind,
         nominal_hz: f0,
         estimated_hz,
         harmonics,
         sidebands,
-        detected_harmonics,
-        detected_sidebands,
-        score_db,
-        grade,
+        detected_harmonics: 0,
+        detected_sidebands: 0,
+        score_db: 0.0,
+        grade: Grade::NotDiagnosable,
+    };
+    grade_family(&mut e, cfg);
+    e
+}
+
+/// Marks harmonics whose search band overlaps that of a harmonic of another family
+/// with a stronger fundamental (e.g. 2×BPFO ≈ 3×BSF and 3×BPFO ≈ 2×BPFI on a 6205),
+/// then grades every family.
+fn attribute_shared_lines(evidence: &mut [FaultEvidence], cfg: &DiagnosisConfig) {
+    let fundamental = |e: &FaultEvidence| {
+        e.harmonics
+            .first()
+            .filter(|h| h.order == 1)
+            .map_or(f64::NEG_INFINITY, |h| h.level_db)
+    };
+    let others: Vec<(FaultKind, f64, f64)> = evidence
+        .iter()
+        .map(|e| (e.kind, e.nominal_hz, fundamental(e)))
+        .collect();
+    for e in evidence.iter_mut() {
+        let own = fundamental(e);
+        for h in &mut e.harmonics {
+            let f = h.order as f64 * e.nominal_hz;
+            h.shared_with = others
+                .iter()
+                .filter(|(k, _, level)| *k != e.kind && *level > own)
+                .find(|(_, g, _)| {
+                    (1..=cfg.harmonics).any(|m| {
+                        let fg = m as f64 * g;
+                        (f - fg).abs() <= cfg.slip * (f + fg)
+                    })
+                })
+                .map(|(k, _, _)| *k);
+        }
+        grade_family(e, cfg);
     }
+}
+
+/// Counts, scores and grades one family (rule 4 of the module docs).
+fn grade_family(e: &mut FaultEvidence, cfg: &DiagnosisConfig) {
+    let counted = |h: &&HarmonicEvidence| h.detected && h.shared_with.is_none();
+    e.detected_harmonics = e.harmonics.iter().filter(counted).count();
+    e.detected_sidebands = e.sidebands.iter().filter(|s| s.detected).count();
+    e.score_db = e.harmonics.iter().filter(counted).map(|h| h.level_db).sum();
+    let fundamental_db = e
+        .harmonics
+        .first()
+        .filter(|h| h.order == 1)
+        .map_or(f64::NEG_INFINITY, |h| h.level_db);
+    let n = e.detected_harmonics;
+    e.grade = if fundamental_db >= cfg.clear_db && n >= 2 {
+        Grade::Clear
+    } else if n >= 2 || fundamental_db >= cfg.clear_db || (n >= 1 && e.detected_sidebands >= 2) {
+        Grade::Probable
+    } else {
+        Grade::NotDiagnosable
+    };
 }
 
 fn decide(evidence: &[FaultEvidence]) -> (Verdict, Grade, String) {
@@ -659,7 +711,12 @@ fn decide(evidence: &[FaultEvidence]) -> (Verdict, Grade, String) {
         FaultKind::Inner => Verdict::Inner,
         FaultKind::Ball => Verdict::Ball,
     };
-    let rival = ranked.get(1).filter(|r| r.grade == best.grade);
+    // Dominance: a clear verdict needs at least twice the score of every rival.
+    let rival = evidence
+        .iter()
+        .filter(|e| e.kind != best.kind && e.grade > Grade::NotDiagnosable)
+        .max_by(|a, b| a.score_db.total_cmp(&b.score_db))
+        .filter(|r| best.score_db < 2.0 * r.score_db);
     let grade = match rival {
         Some(_) if best.grade == Grade::Clear => Grade::Probable,
         _ => best.grade,
@@ -674,7 +731,10 @@ fn decide(evidence: &[FaultEvidence]) -> (Verdict, Grade, String) {
         best.score_db
     );
     if let Some(r) = rival {
-        summary.push_str(&format!("; {:?} family also at the same grade", r.kind));
+        summary.push_str(&format!(
+            "; {:?} family not dominated (score {:.1} dB)",
+            r.kind, r.score_db
+        ));
     }
     (verdict, grade, summary)
 }

@@ -191,7 +191,10 @@ fn butter_zpk(order: usize, band: BandType, fs: f64) -> Result<(Vec<Complex64>, 
     let proto: Vec<Complex64> = (0..order)
         .map(|i| {
             let m = -n + 1.0 + 2.0 * i as f64;
-            -Complex64::new(0.0, PI * m / (2.0 * n)).exp()
+            // NumPy evaluates `1j*pi*m/(2N)` as a complex division, i.e. a
+            // multiplication by the reciprocal `1/(2N)`; rounding alike keeps the
+            // tie-breaks of the pole pairing identical to SciPy's.
+            -Complex64::new(0.0, (PI * m) * (1.0 / (2.0 * n))).exp()
         })
         .collect();
     let one = Complex64::new(1.0, 0.0);
@@ -280,6 +283,20 @@ fn cdiv(n: Complex64, d: Complex64) -> Complex64 {
     }
 }
 
+/// `|z|` as NumPy's SIMD `absolute` for `complex128` computes it:
+/// `max · √(fma(r, r, 1))`, `r = min/max` of `|re|, |im|`. The pairing compares
+/// such magnitudes, and exact ties (poles mirrored about `fs/4`, e.g. the band
+/// 2–4 kHz at 12 kHz) are broken by their rounding.
+fn np_abs(z: Complex64) -> f64 {
+    let (a, b) = (z.re.abs(), z.im.abs());
+    let (large, small) = if a >= b { (a, b) } else { (b, a) };
+    if large == 0.0 || small.is_infinite() {
+        return large.max(small);
+    }
+    let r = small / large;
+    r.mul_add(r, 1.0).sqrt() * large
+}
+
 /// SciPy's `_cplxreal`: complex values (one per conjugate pair, positive imaginary
 /// part, sorted by real part then |imag|), followed by the real values, sorted.
 fn cplxreal(mut z: Vec<Complex64>) -> Result<Vec<Complex64>> {
@@ -288,7 +305,7 @@ fn cplxreal(mut z: Vec<Complex64>) -> Result<Vec<Complex64>> {
         a.re.total_cmp(&b.re)
             .then_with(|| a.im.abs().total_cmp(&b.im.abs()))
     });
-    let is_real = |c: &Complex64| c.im.abs() <= tol * c.norm();
+    let is_real = |c: &Complex64| c.im.abs() <= tol * np_abs(*c);
     let zr: Vec<Complex64> = z
         .iter()
         .filter(|c| is_real(c))
@@ -314,7 +331,7 @@ fn cplxreal(mut z: Vec<Complex64>) -> Result<Vec<Complex64>> {
     let mut start = 0;
     while start < zp.len() {
         let mut stop = start + 1;
-        while stop < zp.len() && zp[stop].re - zp[stop - 1].re <= tol * zp[stop - 1].norm() {
+        while stop < zp.len() && zp[stop].re - zp[stop - 1].re <= tol * np_abs(zp[stop - 1]) {
             stop += 1;
         }
         if stop - start > 1 {
@@ -326,7 +343,7 @@ fn cplxreal(mut z: Vec<Complex64>) -> Result<Vec<Complex64>> {
     }
     let mut out = Vec::with_capacity(zp.len() + zr.len());
     for (a, b) in zp.iter().zip(&zn) {
-        if (a - b.conj()).norm() > tol * b.norm() {
+        if np_abs(a - b.conj()) > tol * np_abs(*b) {
             return Err(unmatched);
         }
         out.push((a + b.conj()) / 2.0);
@@ -345,7 +362,7 @@ enum Which {
 /// SciPy's `_nearest_real_complex_idx`.
 fn nearest(from: &[Complex64], to: Complex64, which: Which) -> Result<usize> {
     let mut order: Vec<usize> = (0..from.len()).collect();
-    order.sort_by(|&a, &b| (from[a] - to).norm().total_cmp(&(from[b] - to).norm()));
+    order.sort_by(|&a, &b| np_abs(from[a] - to).total_cmp(&np_abs(from[b] - to)));
     order
         .into_iter()
         .find(|&i| match which {
@@ -362,7 +379,7 @@ fn nearest(from: &[Complex64], to: Complex64, which: Which) -> Result<usize> {
 fn idx_worst(p: &[Complex64], candidates: impl Iterator<Item = usize>) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for i in candidates {
-        let d = (1.0 - p[i].norm()).abs();
+        let d = (1.0 - np_abs(p[i])).abs();
         if best.map_or(true, |(_, bd)| d < bd) {
             best = Some((i, d));
         }
@@ -608,14 +625,6 @@ mod tests {
         assert_eq!(s[5], 0.0);
         // Only one of the padding zeros is at the origin in both b and a.
         assert_eq!(sos.default_padlen(), 3 * (2 + 1 - 1));
-    }
-
-    #[test]
-    fn debug_zpk() {
-        let (_, p, _) = butter_zpk(4, BandType::Bandpass(2000.0, 4000.0), 12000.0).unwrap();
-        for v in p {
-            println!("{:?} {:?} {:?}", v.re, v.im, (1.0 - v.norm()).abs());
-        }
     }
 
     #[test]

@@ -52,7 +52,7 @@ impl Indicators {
     /// # Errors
     /// [`DiagnosticsError::EmptyInput`], [`DiagnosticsError::NonFinite`], and
     /// [`DiagnosticsError::Degenerate`] for a constant signal (zero variance: the
-    /// moment ratios are undefined).
+    /// moment ratios are undefined) or values so large that `x⁴` overflows.
     pub fn compute(x: &[f64]) -> Result<Self> {
         check_signal("x", x)?;
         let n = x.len() as f64;
@@ -74,6 +74,12 @@ impl Indicators {
             return Err(DiagnosticsError::Degenerate {
                 name: "x",
                 reason: "constant signal (zero variance)",
+            });
+        }
+        if !(s2.is_finite() && m4.is_finite()) {
+            return Err(DiagnosticsError::Degenerate {
+                name: "x",
+                reason: "moments overflow (values too large)",
             });
         }
         let rms = (s2 / n).sqrt();

@@ -197,17 +197,23 @@ impl Tol {
         if n == 0 {
             return Some(0.0);
         }
-        let sum: f64 = e
-            .iter()
-            .zip(y)
-            .zip(yn)
-            .zip(self.atol.iter().zip(&self.rtol))
-            .map(|(((&ei, &yi), &yni), (&a, &r))| {
-                let q = ei / (a + r * yi.abs().max(yni.abs()));
-                q * q
-            })
-            .sum();
-        let err = (sum / n as f64).sqrt();
+        let (e, yn, atol, rtol) = (&e[..n], &yn[..n], &self.atol[..n], &self.rtol[..n]);
+        let term = |i: usize| {
+            let q = e[i] / (atol[i] + rtol[i] * y[i].abs().max(yn[i].abs()));
+            q * q
+        };
+        // four partial sums: independent chains the compiler can vectorise
+        let mut acc = [0.0f64; 4];
+        let body = n - n % 4;
+        for i in (0..body).step_by(4) {
+            for (j, a) in acc.iter_mut().enumerate() {
+                *a += term(i + j);
+            }
+        }
+        for i in body..n {
+            acc[0] += term(i);
+        }
+        let err = (((acc[0] + acc[1]) + (acc[2] + acc[3])) / n as f64).sqrt();
         (err.is_finite() && all_finite(yn)).then_some(err)
     }
 
@@ -272,7 +278,8 @@ struct StepControl {
     kind: Controller,
     /// `1/(q+1)`.
     expo: f64,
-    err_prev: f64,
+    /// `ln(max(err_prev, 1e-4))` of the last accepted step.
+    ln_err_prev: f64,
     rejected_prev: bool,
 }
 
@@ -281,7 +288,7 @@ impl StepControl {
         StepControl {
             kind,
             expo: 1.0 / (q as f64 + 1.0),
-            err_prev: 1e-4,
+            ln_err_prev: (1e-4f64).ln(),
             rejected_prev: false,
         }
     }
@@ -293,13 +300,14 @@ impl StepControl {
         }
     }
 
-    /// The step actually taken from `t` with proposed `h`, and its end time
-    /// (exactly `t_end` for the last step).
-    fn clip(&self, t: f64, h: f64, t_end: f64) -> (f64, f64) {
+    /// The step actually taken from `t` with proposed `h <= h_max`, and its
+    /// end time (exactly `t_end` for the last step).
+    fn clip(&self, t: f64, h: f64, t_end: f64, h_max: f64) -> (f64, f64) {
         let stretch = match self.kind {
-            // Hairer's codes stretch the step by up to 1 % to reach t_end
-            Controller::HairerPi { .. } => 1.01,
-            Controller::ScipyRk45 => 1.0,
+            // Hairer's codes stretch the step by up to 1 % to reach t_end;
+            // here never beyond h_max (up to rounding of t, 1e-9 relative)
+            Controller::HairerPi { .. } if t_end - t <= h_max * (1.0 + 1e-9) => 1.01,
+            _ => 1.0,
         };
         if t + stretch * h >= t_end {
             (t_end - t, t_end)
@@ -324,10 +332,12 @@ impl StepControl {
                 facmax,
                 beta,
             } => {
-                let fac11 = err.powf(self.expo - 0.75 * beta);
-                let fac =
-                    (fac11 / self.err_prev.powf(beta) / safety).clamp(1.0 / facmax, 1.0 / facmin);
-                self.err_prev = err.max(1e-4);
+                // fac = err^(expo - 0.75 beta) / err_prev^beta, in logs
+                // (one ln and one exp per step instead of two powers)
+                let ln_err = err.ln();
+                let fac = ((self.expo - 0.75 * beta) * ln_err - beta * self.ln_err_prev).exp();
+                let fac = (fac / safety).clamp(1.0 / facmax, 1.0 / facmin);
+                self.ln_err_prev = ln_err.max((1e-4f64).ln());
                 let h_new = h / fac;
                 if self.rejected_prev {
                     h_new.min(h)
@@ -414,6 +424,18 @@ fn attempt<S: State, Sys: System<S>>(
     }
 }
 
+/// After an accepted step: `y <- y_new`, `k[0] <- f(t_new, y_new)`. Copies
+/// (one pass each) rather than swaps, which cost three passes for array
+/// states; `y_new` and `k[f_idx]` are overwritten by the next step anyway.
+#[inline]
+fn advance<S: State>(y: &mut S, y_new: &S, k: &mut [S], f_idx: usize) {
+    y.as_mut_slice().copy_from_slice(y_new.as_slice());
+    let (first, rest) = k.split_at_mut(1);
+    first[0]
+        .as_mut_slice()
+        .copy_from_slice(rest[f_idx - 1].as_slice());
+}
+
 /// The adaptive driver shared by every embedded pair and step doubling.
 pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
     scheme: &Scheme,
@@ -470,7 +492,7 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
             return Err(OdeError::MaxStepsReached { t, steps: attempts });
         }
         attempts += 1;
-        let (h_step, t_new) = ctl.clip(t, h, t_end);
+        let (h_step, t_new) = ctl.clip(t, h, t_end, set.h_max);
         let err = attempt(
             scheme,
             sys,
@@ -501,8 +523,7 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
                     f_new: &k[f_idx],
                     interpolant: scheme.interpolant(),
                 });
-                std::mem::swap(&mut y, &mut y_new);
-                k.swap(0, f_idx);
+                advance(&mut y, &y_new, &mut k, f_idx);
                 t = t_new;
                 last_non_finite = false;
                 if t >= t_end || control == Control::Stop {
@@ -574,8 +595,7 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
             f_new: &k[f_idx],
             interpolant: tab.interpolant,
         });
-        std::mem::swap(&mut y, &mut y_new);
-        k.swap(0, f_idx);
+        advance(&mut y, &y_new, &mut k, f_idx);
         t = t_new;
         if control == Control::Stop {
             break;

@@ -29,7 +29,8 @@
 //!   `integrate(&system, t0, &y0, t_end, &mut observer) -> Result<Stats, OdeError>`;
 //!   the [`Observer`] (or closure `|step: &DenseStep<S>| -> Control`) sees
 //!   every accepted step as a [`DenseStep`] (`t_prev()`, `t_new()`,
-//!   `y_prev()`, `y_new()`, `eval(t, &mut [f64])`) and may return
+//!   `y_prev()`, `y_new()`, `eval(t, &mut [f64]) -> Result<(), OdeError>`,
+//!   an error only for a buffer of the wrong length) and may return
 //!   [`Control::Stop`].
 //! * Conveniences, extension trait [`IntegratorExt`] (in scope with
 //!   `use ode::IntegratorExt`): `sample_uniform(&sys, t0, &y0, t_end, fs,

@@ -4,9 +4,9 @@
 //! |---|---|---|---|---|
 //! | [`Rk4`] | [`RK4`](crate::tableau::RK4) | 4 (4, Hermite) | fixed `h` | 4 |
 //! | [`Rk4StepDoubling`] | RK4 ×3 | 5 (4, Hermite) | Richardson | 11 |
-//! | [`DormandPrince54`] | [`DOPRI5`](crate::tableau::DOPRI5) | 5 (4) | embedded 4 | 6 (FSAL) |
-//! | [`BogackiShampine32`] | [`BS32`](crate::tableau::BS32) | 3 (3) | embedded 2 | 3 (FSAL) |
-//! | [`CashKarp54`] | [`CASH_KARP`](crate::tableau::CASH_KARP) | 5 (4, Hermite) | embedded 4 | 6 |
+//! | [`DormandPrince54`] | [`DOPRI5`] | 5 (4) | embedded 4 | 6 (FSAL) |
+//! | [`BogackiShampine32`] | [`BS32`] | 3 (3) | embedded 2 | 3 (FSAL) |
+//! | [`CashKarp54`] | [`CASH_KARP`] | 5 (4, Hermite) | embedded 4 | 6 |
 //!
 //! All runs go forward in time (`t_end >= t0`; `t_end < t0` is
 //! [`OdeError::InvalidSpan`]); `t_end == t0` returns `Ok` with no step.
@@ -148,20 +148,20 @@ macro_rules! adaptive_method {
 }
 
 adaptive_method!(
-    /// Dormand-Prince 5(4) ([`DOPRI5`](crate::tableau::DOPRI5)): the method of
+    /// Dormand-Prince 5(4) ([`DOPRI5`]): the method of
     /// MATLAB's `ode45` and SciPy's `RK45`. FSAL, 5th-order solution,
     /// 4th-order dense output.
     DormandPrince54,
     engine::Scheme::Embedded(&DOPRI5)
 );
 adaptive_method!(
-    /// Bogacki-Shampine 3(2) ([`BS32`](crate::tableau::BS32)): MATLAB's
+    /// Bogacki-Shampine 3(2) ([`BS32`]): MATLAB's
     /// `ode23`, SciPy's `RK23`. Cheap for loose tolerances.
     BogackiShampine32,
     engine::Scheme::Embedded(&BS32)
 );
 adaptive_method!(
-    /// Cash-Karp 5(4) ([`CASH_KARP`](crate::tableau::CASH_KARP)), 5th-order
+    /// Cash-Karp 5(4) ([`CASH_KARP`]), 5th-order
     /// solution, Hermite dense output.
     CashKarp54,
     engine::Scheme::Embedded(&CASH_KARP)

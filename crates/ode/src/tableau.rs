@@ -289,7 +289,11 @@ mod tests {
             assert_eq!(b.len(), s);
             for (i, (row, ci)) in t.a.iter().zip(c).enumerate() {
                 assert_eq!(row.len(), i, "{} row {i}", t.name);
-                assert!((row.iter().sum::<f64>() - ci).abs() < 1e-14, "{} c[{i}]", t.name);
+                assert!(
+                    (row.iter().sum::<f64>() - ci).abs() < 1e-14,
+                    "{} c[{i}]",
+                    t.name
+                );
             }
             let sum = |f: &dyn Fn(usize) -> f64| (0..s).map(f).sum::<f64>();
             let conds: Vec<(f64, f64)> = vec![

@@ -87,13 +87,21 @@ fn local_orders_of_solution_and_dense_output() {
         } else {
             assert_order(&format!("DP5 local {}", p.name), dp_local, 5.0);
         }
-        assert_order(&format!("DP5 dense local {}", p.name), order(d1, d2) - 1.0, 4.0);
+        assert_order(
+            &format!("DP5 dense local {}", p.name),
+            order(d1, d2) - 1.0,
+            4.0,
+        );
         let (e1, d1) = local_errors(&Rk4::new(hs[0]).unwrap(), p, hs[0]);
         let (e2, d2) = local_errors(&Rk4::new(hs[1]).unwrap(), p, hs[1]);
         assert_order(&format!("RK4 local {}", p.name), order(e1, e2) - 1.0, 4.0);
         if p.name != "decay" {
             // for y' = -2y the Hermite error's leading term is tiny at h = 0.1
-            assert_order(&format!("Hermite local {}", p.name), order(d1, d2) - 1.0, 3.0);
+            assert_order(
+                &format!("Hermite local {}", p.name),
+                order(d1, d2) - 1.0,
+                3.0,
+            );
         }
     }
 }
@@ -105,12 +113,20 @@ fn local_orders_of_solution_and_dense_output() {
 fn dormand_prince_error_follows_tolerance() {
     for p in problems() {
         let run = |tol: f64| {
-            let m = DormandPrince54::new().with_rtol(tol).unwrap().with_atol(tol).unwrap();
+            let m = DormandPrince54::new()
+                .with_rtol(tol)
+                .unwrap()
+                .with_atol(tol)
+                .unwrap();
             run_errors(&m, &p).0
         };
         let (e_loose, e_tight) = (run(1e-4), run(1e-9));
         let ratio = (e_loose / e_tight).log10();
-        assert!(ratio > 3.5 && ratio < 6.5, "{}: error ratio 10^{ratio:.2}", p.name);
+        assert!(
+            ratio > 3.5 && ratio < 6.5,
+            "{}: error ratio 10^{ratio:.2}",
+            p.name
+        );
         assert!(e_tight < 1e-7, "{}: error {e_tight:e} at tol 1e-9", p.name);
     }
 }

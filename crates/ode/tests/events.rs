@@ -25,7 +25,11 @@ fn falling_ball_contact_time_to_1e_10() {
             .unwrap();
         assert_eq!(sol.events.len(), 1);
         let hit = &sol.events[0];
-        assert!((hit.t - t_hit).abs() < 1e-10, "h = {h}: {} vs {t_hit}", hit.t);
+        assert!(
+            (hit.t - t_hit).abs() < 1e-10,
+            "h = {h}: {} vs {t_hit}",
+            hit.t
+        );
         assert!(hit.y[0].abs() < 1e-9);
         assert!((hit.y[1] + G * t_hit).abs() < 1e-9);
         assert_eq!(hit.direction, Direction::Falling);
@@ -50,12 +54,18 @@ fn osc(_t: f64, y: &[f64; 2], d: &mut [f64; 2]) {
 /// times are as accurate as the dense output (tolerance 1e-10 at rtol 1e-12).
 #[test]
 fn oscillator_zero_crossings_with_direction_filter() {
-    let solver = DormandPrince54::new().with_rtol(1e-12).unwrap().with_atol(1e-12).unwrap();
+    let solver = DormandPrince54::new()
+        .with_rtol(1e-12)
+        .unwrap()
+        .with_atol(1e-12)
+        .unwrap();
     let mut evs = [
         Event::new(|_t, y: &[f64]| y[0]),
         Event::new(|_t, y: &[f64]| y[0]).direction(Direction::Rising),
     ];
-    let sol = solver.solve_events(&osc, 0.0, &[1.0, 0.0], 20.0, &mut evs).unwrap();
+    let sol = solver
+        .solve_events(&osc, 0.0, &[1.0, 0.0], 20.0, &mut evs)
+        .unwrap();
     let both: Vec<_> = sol.events.iter().filter(|e| e.event == 0).collect();
     let rising: Vec<_> = sol.events.iter().filter(|e| e.event == 1).collect();
     assert_eq!(both.len(), 6); // pi/2 + k pi < 20 for k = 0..5
@@ -63,7 +73,11 @@ fn oscillator_zero_crossings_with_direction_filter() {
     for (k, e) in both.iter().enumerate() {
         let exact = std::f64::consts::FRAC_PI_2 + k as f64 * std::f64::consts::PI;
         assert!((e.t - exact).abs() < 1e-10, "k = {k}: {} vs {exact}", e.t);
-        let want = if k % 2 == 0 { Direction::Falling } else { Direction::Rising };
+        let want = if k % 2 == 0 {
+            Direction::Falling
+        } else {
+            Direction::Rising
+        };
         assert_eq!(e.direction, want);
     }
     for e in &rising {
@@ -82,16 +96,19 @@ fn terminal_event_stops_and_drops_later_crossings() {
     for (name, sol) in [
         (
             "bs32",
-            BogackiShampine32::new().with_h_max(10.0).unwrap().solve_events(
-                &osc,
-                0.0,
-                &[1.0, 0.0],
-                20.0,
-                &mut [
-                    Event::new(|t, _y: &[f64]| t - 1.0).terminal(true),
-                    Event::new(|t, _y: &[f64]| t - 1.5),
-                ],
-            ),
+            BogackiShampine32::new()
+                .with_h_max(10.0)
+                .unwrap()
+                .solve_events(
+                    &osc,
+                    0.0,
+                    &[1.0, 0.0],
+                    20.0,
+                    &mut [
+                        Event::new(|t, _y: &[f64]| t - 1.0).terminal(true),
+                        Event::new(|t, _y: &[f64]| t - 1.5),
+                    ],
+                ),
         ),
         (
             "doubling",

@@ -1,5 +1,7 @@
 //! Shared test harness: closed-form problems, a way to run any adaptive
 //! method at a fixed step, and observed-order estimation.
+// `System<Vec<f64>>` fixes the argument types to `&Vec<f64>`/`&mut Vec<f64>`
+#![allow(clippy::ptr_arg)]
 #![allow(dead_code)]
 
 use ode::{Control, DenseStep, Integrator};
@@ -73,7 +75,10 @@ pub fn problems() -> Vec<Problem> {
 
 /// Max-norm distance.
 pub fn max_err(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 /// Runs `method` on `p` and returns (max error at the step ends, max error
@@ -92,7 +97,9 @@ pub fn run_errors<I: Integrator>(method: &I, p: &Problem) -> (f64, f64) {
         step_err = step_err.max(max_err(s.y_new(), &(p.exact)(s.t_new())));
         Control::Continue
     };
-    method.integrate(&p.f, p.t0, &y0, p.t_end, &mut obs).unwrap();
+    method
+        .integrate(&p.f, p.t0, &y0, p.t_end, &mut obs)
+        .unwrap();
     (step_err, dense_err)
 }
 
@@ -105,10 +112,15 @@ pub fn local_errors<I: Integrator>(method: &I, p: &Problem, h: f64) -> (f64, f64
     let mut obs = |s: &DenseStep<'_, Vec<f64>>| {
         let tm = s.t_prev() + 0.5 * s.h();
         s.eval(tm, &mut buf).unwrap();
-        out = (max_err(s.y_new(), &(p.exact)(s.t_new())), max_err(&buf, &(p.exact)(tm)));
+        out = (
+            max_err(s.y_new(), &(p.exact)(s.t_new())),
+            max_err(&buf, &(p.exact)(tm)),
+        );
         Control::Stop
     };
-    method.integrate(&p.f, p.t0, &y0, p.t0 + h, &mut obs).unwrap();
+    method
+        .integrate(&p.f, p.t0, &y0, p.t0 + h, &mut obs)
+        .unwrap();
     out
 }
 
