@@ -181,24 +181,14 @@ fn run_dp_os() -> (usize, usize) {
     (st.accepted_steps as usize, st.num_eval as usize)
 }
 
-/// On-CPU time of this thread (Linux `schedstat`, ns), so that the summary
-/// figures are not inflated by other processes sharing the cores; `None`
-/// elsewhere (then wall time is used).
-fn thread_cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
-}
-
-/// Min-of-N time of `f` (thread CPU time where available, else wall time).
+/// Min-of-N wall time of `f`. (The minimum is the robust estimator on a
+/// shared machine: it picks the runs that were not interrupted.)
 fn time_min(n: usize, mut f: impl FnMut()) -> Duration {
     (0..n)
         .map(|_| {
-            let (c, t) = (thread_cpu_ns(), Instant::now());
+            let t = Instant::now();
             f();
-            match (c, thread_cpu_ns()) {
-                (Some(a), Some(b)) => Duration::from_nanos(b - a),
-                _ => t.elapsed(),
-            }
+            t.elapsed()
         })
         .min()
         .unwrap()
@@ -235,20 +225,15 @@ fn rhs_batch(sol: &ode::Solution<[f64; DIM]>, calls: usize, chained: bool) -> Du
     })
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
 fn summary() {
     let traj = trajectory();
     let rk4 = run_rk4();
     let dp = run_dp();
     let (os_dp_steps, os_dp_evals) = run_dp_os();
     let ns = |d: Duration| d.as_secs_f64() * 1e9;
-    // Rounds of back-to-back runs; ratios are formed within a round (same
-    // machine state) and their median reported, absolute times are minima.
-    const ROUNDS: usize = 21;
+    // Interleaved rounds of all runs; each figure is the minimum over the
+    // rounds, and ratios are ratios of minima.
+    const ROUNDS: usize = 31;
     let mut t = vec![[0.0f64; 9]; ROUNDS];
     for row in t.iter_mut() {
         *row = [
@@ -274,10 +259,9 @@ fn summary() {
         ];
     }
     let min = |j: usize| t.iter().map(|r| r[j]).fold(f64::INFINITY, f64::min);
-    let ratio = |a: usize, b: usize| median(t.iter().map(|r| r[a] / r[b]).collect());
+    let ratio = |a: usize, b: usize| min(a) / min(b);
     println!(
-        "--- ode bench summary (22-state bearing-shaped system, T = {T_END} s; {ROUNDS} rounds, {} time) ---",
-        if thread_cpu_ns().is_some() { "thread CPU" } else { "wall" }
+        "--- ode bench summary (22-state bearing-shaped system, T = {T_END} s; min wall time of {ROUNDS} interleaved rounds) ---"
     );
     println!(
         "bare rhs: {:.1} ns/call independent calls, {:.1} ns/call chained (input depends on the previous output)",
@@ -295,7 +279,7 @@ fn summary() {
     ] {
         println!(
             "{name}: {} acc + {} rej steps, {} evals, {:.2} ms -> {:.2} M steps/s, {:.2} M evals/s; \
-             overhead (median) {:+.1} % vs chained / {:+.1} % vs independent bare rhs calls",
+             overhead {:+.1} % vs chained / {:+.1} % vs independent bare rhs calls",
             st.accepted,
             st.rejected,
             st.rhs_evals,
@@ -306,13 +290,13 @@ fn summary() {
             100.0 * (ratio(j, j - 2) - 1.0),
         );
         println!(
-            "  ode_solvers {os}: {:.2} ms; time ratio ode/ode_solvers (median) = {:.3}",
+            "  ode_solvers {os}: {:.2} ms; time ratio ode/ode_solvers = {:.3}",
             min(j + 1) / 1e6,
             ratio(j, j + 1)
         );
     }
     println!(
-        "  RK4 storing every step (solve_steps, like ode_solvers' Rk4): {:.2} ms; ratio to ode_solvers Rk4 (median) = {:.3}",
+        "  RK4 storing every step (solve_steps, like ode_solvers' Rk4): {:.2} ms; ratio to ode_solvers Rk4 = {:.3}",
         min(8) / 1e6,
         ratio(8, 3)
     );

@@ -35,15 +35,20 @@ struct Args {
     /// With --out: simulated time per model run, s
     #[arg(long, default_value_t = 1.1)]
     duration: f64,
+    /// With --out: radial load of the model in N (default: the cwru_6205 preset's 1000 N)
+    #[arg(long)]
+    load: Option<f64>,
 }
 
 fn compare(
     measured: &[study::PositionRow],
     out: &std::path::Path,
     duration: f64,
+    load_n: Option<f64>,
 ) -> Result<Vec<study::AngleRow>, bearing_vibration::Error> {
     let cfg = study::PaperStudyConfig {
         duration_s: duration,
+        load_n,
         ..Default::default()
     };
     let angles: Vec<f64> = measured.iter().map(|m| m.angle_deg).collect();
@@ -91,7 +96,7 @@ fn main() -> ExitCode {
         None
     };
     let model = match (&positions, &args.out) {
-        (Some(p), Some(out)) => match compare(p, out, args.duration) {
+        (Some(p), Some(out)) => match compare(p, out, args.duration, args.load) {
             Ok(m) => Some(m),
             Err(e) => {
                 eprintln!("error: {e}");
@@ -147,6 +152,16 @@ fn main() -> ExitCode {
                     r.kurtosis,
                     r.bpfo_amplitude_g,
                     r.bpfo_snr
+                );
+            }
+        }
+        if let Some(m) = model {
+            println!("\nmodel cwru_6205, Table I defect, same band rule");
+            println!("paper°  peak m/s²   rms m/s²   kurt   A(BPFO) m/s²  SNR");
+            for r in m {
+                println!(
+                    "{:>6.0} {:>10.3e} {:>10.3e} {:>6.2} {:>12.4e} {:>5.1}",
+                    r.defect_deg, r.peak_accel, r.rms, r.kurtosis, r.bpfo_amplitude, r.bpfo_snr
                 );
             }
         }

@@ -46,6 +46,10 @@ struct Args {
     /// Shaft speed, rpm
     #[arg(long, default_value_t = 1797.0)]
     rpm: f64,
+    /// Radial load in N applied to every preset (default: each preset's own, 60 N for
+    /// paper_table_i and 1000 N for cwru_6205)
+    #[arg(long)]
+    load: Option<f64>,
     /// Presets to study (comma separated): paper_table_i, cwru_6205
     #[arg(long, value_delimiter = ',', default_value = "paper_table_i,cwru_6205")]
     presets: Vec<String>,
@@ -85,6 +89,7 @@ fn run(args: Args) -> Result<(), bearing_vibration::Error> {
     let cfg = PaperStudyConfig {
         presets,
         shaft_rpm: args.rpm,
+        load_n: args.load,
         duration_s: args.duration,
         settle_s: args.settle,
         sample_rate_hz: args.fs,

@@ -12,7 +12,11 @@ use bearing_model::{presets, simulate, SimulationSettings};
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let paper = args.iter().any(|a| a == "paper");
-    let duration: f64 = args.iter().filter_map(|a| a.parse().ok()).next().unwrap_or(0.5);
+    let duration: f64 = args
+        .iter()
+        .filter_map(|a| a.parse().ok())
+        .next()
+        .unwrap_or(0.5);
     let (builder, ball_radius) = if paper {
         (presets::paper_table_i_builder().unwrap(), 7.83e-3 / 2.0)
     } else {
@@ -20,10 +24,21 @@ fn main() {
     };
     let fs = 48_000.0;
     let skip = (0.04 * fs) as usize;
-    let healthy = simulate(&builder.clone().build().unwrap(), &SimulationSettings::new(duration, fs).unwrap()).unwrap();
+    let healthy = simulate(
+        &builder.clone().build().unwrap(),
+        &SimulationSettings::new(duration, fs).unwrap(),
+    )
+    .unwrap();
     let h_ay = &healthy.ay[skip..];
-    println!("# {} preset, {duration} s at {fs} Hz", if paper { "paper_table_i" } else { "cwru_6205" });
-    println!("# healthy: peak |ay| {:.4e} m/s2, peak |ax| {:.4e}", envelope::peak(h_ay), envelope::peak(&healthy.ax[skip..]));
+    println!(
+        "# {} preset, {duration} s at {fs} Hz",
+        if paper { "paper_table_i" } else { "cwru_6205" }
+    );
+    println!(
+        "# healthy: peak |ay| {:.4e} m/s2, peak |ax| {:.4e}",
+        envelope::peak(h_ay),
+        envelope::peak(&healthy.ax[skip..])
+    );
     println!("angle_deg  peak_|ay|_m/s2  peak_|ax|_m/s2  rms_ay  env_BPFO_line_m/s2");
     for k in 0..36 {
         let angle = 10.0 * k as f64;

@@ -13,7 +13,14 @@ use std::time::Instant;
 
 const FS: f64 = 48_000.0;
 
-fn row(name: &str, model: &BearingModel, out: &Response, wall: f64, reference: Option<&[f64]>, duration: f64) {
+fn row(
+    name: &str,
+    model: &BearingModel,
+    out: &Response,
+    wall: f64,
+    reference: Option<&[f64]>,
+    duration: f64,
+) {
     let skip = (0.04 * FS) as usize;
     let ay = &out.ay[skip..];
     let diff = reference.map_or(0.0, |r| {
@@ -33,25 +40,48 @@ fn row(name: &str, model: &BearingModel, out: &Response, wall: f64, reference: O
 }
 
 fn main() {
-    let duration: f64 = std::env::args().filter_map(|a| a.parse().ok()).next().unwrap_or(0.3);
+    let duration: f64 = std::env::args()
+        .filter_map(|a| a.parse().ok())
+        .next()
+        .unwrap_or(0.3);
     let model = presets::cwru_6205_builder()
         .unwrap()
         .defect(presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap())
         .build()
         .unwrap();
-    let dp = |rtol: f64| DormandPrince54::new().with_rtol(rtol).unwrap().with_atol(1e-12).unwrap();
+    let dp = |rtol: f64| {
+        DormandPrince54::new()
+            .with_rtol(rtol)
+            .unwrap()
+            .with_atol(1e-12)
+            .unwrap()
+    };
     let t0 = Instant::now();
     let reference = simulate_with(&model, &dp(1e-11), duration, FS, false).unwrap();
     let wall_ref = t0.elapsed().as_secs_f64();
     println!("# cwru_6205 at 1797 rpm, spall at 270 deg, {duration} s, output {FS} Hz (first 0.04 s skipped)");
     println!("# method                 peak|ay|     BPFO_line    rel_rms_diff  accepted rejected  wall_s  sim_s/s");
-    row("DP54 rtol 1e-11 (ref)", &model, &reference, wall_ref, None, duration);
+    row(
+        "DP54 rtol 1e-11 (ref)",
+        &model,
+        &reference,
+        wall_ref,
+        None,
+        duration,
+    );
     for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9] {
         let t0 = Instant::now();
         match simulate_with(&model, &dp(rtol), duration, FS, false) {
             Ok(out) => {
                 let wall = t0.elapsed().as_secs_f64();
-                row(&format!("DP54 rtol {rtol:.0e}"), &model, &out, wall, Some(&reference.ay), duration);
+                row(
+                    &format!("DP54 rtol {rtol:.0e}"),
+                    &model,
+                    &out,
+                    wall,
+                    Some(&reference.ay),
+                    duration,
+                );
             }
             Err(e) => println!("DP54 rtol {rtol:.0e}         failed: {e}"),
         }
@@ -61,7 +91,14 @@ fn main() {
         match simulate_with(&model, &Rk4::new(h).unwrap(), duration, FS, false) {
             Ok(out) => {
                 let wall = t0.elapsed().as_secs_f64();
-                row(&format!("RK4 h {h:.3e} s"), &model, &out, wall, Some(&reference.ay), duration);
+                row(
+                    &format!("RK4 h {h:.3e} s"),
+                    &model,
+                    &out,
+                    wall,
+                    Some(&reference.ay),
+                    duration,
+                );
             }
             Err(e) => println!("RK4 h {h:.3e} s      failed: {e}"),
         }

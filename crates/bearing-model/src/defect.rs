@@ -319,6 +319,12 @@ mod tests {
         assert_eq!(d.depth_at(1.5 * PI + 2.0 * PI, 0.023).0, 0.4e-3);
         assert_eq!(d.depth_at(0.5 * PI, 0.023).0, 0.0);
         assert!(EdgeRadius::new(10e-3, 1e-4, 0.0, 3e-3).is_err());
+        let r = Rectangular::new(2e-3, 1e-4).unwrap();
+        assert_eq!(r.depth(0.9e-3), (1e-4, 0.0));
+        assert_eq!(r.depth(1.1e-3), (0.0, 0.0));
+        let hs = HalfSine::new(2e-3, 1e-4).unwrap();
+        assert!((hs.depth(0.0).0 - 1e-4).abs() < 1e-18);
+        assert!((hs.depth(0.5e-3).0 - 1e-4 * (PI / 4.0).cos()).abs() < 1e-18);
         assert!(Defect::outer(f64::NAN, table_i()).is_err());
     }
 }

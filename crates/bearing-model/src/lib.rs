@@ -22,7 +22,7 @@
 //!   [`BearingModel::inner_race_acceleration`], [`BearingModel::contact_forces`],
 //!   [`BearingModel::energies`], [`BearingModel::generalized_forces`],
 //!   [`BearingModel::residual`], [`BearingModel::static_equilibrium`].
-//! * Runs: [`simulate`] (model + integrator + duration + sample rate → [`Response`] with
+//! * Runs: [`simulate()`] (model + integrator + duration + sample rate → [`Response`] with
 //!   time and `x`/`y` acceleration of the inner race, starting at rest in equilibrium).
 //!
 //! ```

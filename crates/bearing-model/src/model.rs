@@ -593,24 +593,95 @@ impl BearingModel {
     /// [`ode::System`] implementation calls). Allocation-free.
     ///
     /// `y` and `dydt` must have [`Self::state_dim`] components (the integrators keep the
-    /// length of the initial state, which [`crate::simulate`] checks).
+    /// length of the initial state, which [`crate::simulate()`] checks).
     pub fn derivatives(&self, _t: f64, y: &[f64], dydt: &mut [f64]) {
         let n = self.n_dof();
         dydt[..n].copy_from_slice(&y[n..2 * n]);
-        let mut fx = -self.support_stiffness * y[0] - self.support_damping * y[n];
-        let mut fy = -self.support_stiffness * y[1] - self.support_damping * y[n + 1] - self.load;
-        let w2 = self.cage_speed * self.cage_speed;
-        let inv_mb = 1.0 / self.ball_mass;
-        let acc = &mut dydt[n + 2..2 * n];
-        self.for_each_ball::<false>(y, |i, q, b| {
-            fx -= b.force_in * b.ux;
-            fy -= b.force_in * b.uy;
-            acc[i] = q * w2 + (b.force_in * b.dx_dq - b.force_out) * inv_mb;
-        });
+        let (fx, fy) = self.forces_fast(y, Some(&mut dydt[n + 2..2 * n]));
         dydt[n] = fx / self.inner_mass;
         dydt[n + 1] = fy / self.inner_mass;
         dydt[2 * n] = self.cage_speed;
         dydt[2 * n + 1] = self.shaft_speed;
+    }
+
+    /// Net force on the inner race and (if `acc` is given) the balls' radial
+    /// accelerations: the hot path of the right-hand side, dispatched once on the contact
+    /// law so the inner loops are branch-free.
+    #[inline]
+    fn forces_fast(&self, y: &[f64], acc: Option<&mut [f64]>) -> (f64, f64) {
+        match self.law {
+            ContactLaw::Linear => self.forces_kernel(y, acc, |d| d),
+            ContactLaw::Hertz => self.forces_kernel(y, acc, |d| d * d.sqrt()),
+            ContactLaw::Line => self.forces_kernel(y, acc, |d| d * d.cbrt().cbrt()),
+            ContactLaw::Power(e) => self.forces_kernel(y, acc, |d| d.powf(e)),
+        }
+    }
+
+    /// The same equations as [`Self::ball`] (module docs, "Equations of motion"), lean for
+    /// the hot path: the contact law is fixed by the caller (no `match` per ball), and a
+    /// ball out of reach of the inner race (tested on the squared distance) costs no
+    /// square root or division for that contact. The Lagrangian-residual test checks this
+    /// path against the generalised forces built from [`Self::ball`].
+    #[inline(always)]
+    fn forces_kernel(
+        &self,
+        y: &[f64],
+        mut acc: Option<&mut [f64]>,
+        pow: impl Fn(f64) -> f64,
+    ) -> (f64, f64) {
+        let n = self.n_dof();
+        let (x, yy, xd, yd) = (y[0], y[1], y[n], y[n + 1]);
+        let (sc, cc) = y[2 * n].sin_cos();
+        let w = self.cage_speed;
+        let w2 = w * w;
+        let inv_mb = 1.0 / self.ball_mass;
+        let reach = self.r_in + self.half_ball;
+        let reach2 = reach * reach;
+        let damp = self.contact_damping;
+        let has_defects = !self.outer_defects.is_empty();
+        let mut fx = -self.support_stiffness * x - self.support_damping * xd;
+        let mut fy = -self.support_stiffness * yy - self.support_damping * yd - self.load;
+        let xs = &y[2..n];
+        let qds = &y[n + 2..2 * n];
+        for (i, ((&xi, &qd), (&cp, &sp))) in xs
+            .iter()
+            .zip(qds)
+            .zip(self.cos_pitch.iter().zip(&self.sin_pitch))
+            .enumerate()
+        {
+            let c = cc * cp - sc * sp;
+            let s = sc * cp + cc * sp;
+            let q = self.q_ref + xi;
+            let dx = q * c - x;
+            let dy = q * s - yy;
+            let d2 = dx * dx + dy * dy;
+            let mut radial = 0.0;
+            if d2 < reach2 {
+                let dist = d2.sqrt();
+                let inv = 1.0 / dist;
+                let (u, v) = (dx * inv, dy * inv);
+                let dq = u * c + v * s;
+                let dth = q * (v * c - u * s);
+                let rate = u * xd + v * yd - dq * qd - dth * w;
+                let n_in = (self.k_in * pow(reach - dist) + damp * rate).max(0.0);
+                fx -= n_in * u;
+                fy -= n_in * v;
+                radial = n_in * dq;
+            }
+            let (h, dh) = if has_defects {
+                self.outer_drop(c, s)
+            } else {
+                (0.0, 0.0)
+            };
+            let d_out = xi - h;
+            if d_out > 0.0 {
+                radial -= (self.k_out * pow(d_out) + damp * (qd - dh * w)).max(0.0);
+            }
+            if let Some(a) = acc.as_deref_mut() {
+                a[i] = q * w2 + radial * inv_mb;
+            }
+        }
+        (fx, fy)
     }
 
     /// Acceleration `(ẍ, ÿ)` of the inner race, m/s², from the forces of state `y`.
@@ -623,13 +694,7 @@ impl BearingModel {
     }
 
     pub(crate) fn inner_race_acceleration_unchecked(&self, y: &[f64]) -> [f64; 2] {
-        let n = self.n_dof();
-        let mut fx = -self.support_stiffness * y[0] - self.support_damping * y[n];
-        let mut fy = -self.support_stiffness * y[1] - self.support_damping * y[n + 1] - self.load;
-        self.for_each_ball::<false>(y, |_, _, b| {
-            fx -= b.force_in * b.ux;
-            fy -= b.force_in * b.uy;
-        });
+        let (fx, fy) = self.forces_fast(y, None);
         [fx / self.inner_mass, fy / self.inner_mass]
     }
 
@@ -851,5 +916,70 @@ impl BearingModel {
 impl<S: ode::State> ode::System<S> for BearingModel {
     fn rhs(&self, t: f64, y: &S, dydt: &mut S) {
         self.derivatives(t, y.as_slice(), dydt.as_mut_slice());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    #[test]
+    fn builder_names_the_bad_field() {
+        let e = BearingModel::builder().build().unwrap_err();
+        assert!(matches!(e, ModelError::InvalidParameter { field: "geometry", .. }));
+        let e = presets::cwru_6205_builder().unwrap().contact_damping(-1.0).build().unwrap_err();
+        assert!(matches!(e, ModelError::InvalidParameter { field: "contact_damping", value, .. } if value == -1.0));
+        let e = presets::cwru_6205_builder().unwrap().inner_mass(0.0).build().unwrap_err();
+        assert!(matches!(e, ModelError::InvalidParameter { field: "inner_mass", .. }));
+        let e = presets::cwru_6205_builder().unwrap().load(f64::INFINITY).build().unwrap_err();
+        assert!(matches!(e, ModelError::InvalidParameter { field: "load", .. }));
+        let e = presets::cwru_6205_builder()
+            .unwrap()
+            .contact(ContactStiffness::Explicit {
+                law: ContactLaw::Hertz,
+                inner: -1.0,
+                outer: 1.0,
+            })
+            .build()
+            .unwrap_err();
+        assert!(matches!(e, ModelError::InvalidParameter { field: "contact_stiffness_inner", .. }));
+        let m = presets::cwru_6205().unwrap();
+        assert!(matches!(
+            m.inner_race_acceleration(&[0.0; 4]),
+            Err(ModelError::StateLength { expected: 24, got: 4 })
+        ));
+    }
+
+    #[test]
+    fn contacts_never_pull() {
+        // a ball separating fast from both races: the damper would pull, the clamp holds 0
+        let m = presets::cwru_6205().unwrap();
+        let mut y = m.static_equilibrium_at(1.5 * PI).unwrap().state;
+        let n = m.n_dof();
+        y[n + 2] = -20.0; // ball 0 (on the load line) moving inwards at 20 m/s
+        let (mut fi, mut fo) = (vec![0.0; 9], vec![0.0; 9]);
+        m.contact_forces(&y, &mut fi, &mut fo).unwrap();
+        assert!(fi.iter().chain(&fo).all(|f| *f >= 0.0));
+        assert_eq!(fo[0], 0.0); // outer contact opening at 20 m/s: c δ̇ = −1000 N, K δ^1.5 ≈ 530 N
+        // compressed contacts only: ball 4 (at 70°, above the displaced ring, inner gap
+        // ≈ 5 + 19 µm) moved 1 µm off the outer race floats free
+        y[n + 2] = 0.0;
+        y[2 + 4] = -1e-6;
+        m.contact_forces(&y, &mut fi, &mut fo).unwrap();
+        assert_eq!((fi[4], fo[4]), (0.0, 0.0));
+    }
+
+    #[test]
+    fn to_builder_round_trips() {
+        let m = presets::cwru_6205().unwrap();
+        let m2 = m.to_builder().build().unwrap();
+        let y = m.static_equilibrium().unwrap().state;
+        let (mut a, mut b) = (vec![0.0; y.len()], vec![0.0; y.len()]);
+        m.derivatives(0.0, &y, &mut a);
+        m2.derivatives(0.0, &y, &mut b);
+        for (p, q) in a.iter().zip(&b) {
+            assert!((p - q).abs() <= 1e-9 * p.abs().max(1.0));
+        }
     }
 }

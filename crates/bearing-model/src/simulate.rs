@@ -26,12 +26,16 @@ pub struct SimulationSettings {
     sample_rate: f64,
     rtol: f64,
     atol: f64,
+    atol_velocity: f64,
     contact_forces: bool,
 }
 
 impl SimulationSettings {
-    /// `duration` (s) sampled at `sample_rate` (Hz); defaults rtol = 1e-6, atol = 1e-12
-    /// (state in m, m/s, rad), no contact-force output.
+    /// `duration` (s) sampled at `sample_rate` (Hz); defaults rtol = 1e-6, absolute
+    /// tolerances 1e-12 m on positions, 1e-8 m/s on velocities and 1e-9 rad on the angles,
+    /// no contact-force output. (The velocity tolerance is still tighter than the position
+    /// tolerance times the loaded balls' radial mode, ≈ 3e5 rad/s; it saves ≈ 20 % of the
+    /// steps against 1e-12 everywhere at equal accuracy, see `docs/numerics.md`.)
     ///
     /// # Errors
     /// [`ModelError::InvalidParameter`] unless both are finite and positive.
@@ -41,6 +45,7 @@ impl SimulationSettings {
             sample_rate: check_positive("sample_rate", sample_rate)?,
             rtol: 1e-6,
             atol: 1e-12,
+            atol_velocity: 1e-8,
             contact_forces: false,
         })
     }
@@ -52,13 +57,34 @@ impl SimulationSettings {
         self.rtol = check_positive("rtol", rtol)?;
         Ok(self)
     }
-    /// Absolute tolerance of the Dormand-Prince run (same units as the state).
+    /// Absolute tolerance of the Dormand-Prince run on the positions, m (also used for
+    /// the angles if smaller than their default 1e-9 rad).
     ///
     /// # Errors
     /// [`ModelError::InvalidParameter`] unless finite and positive.
     pub fn with_atol(mut self, atol: f64) -> Result<Self, ModelError> {
         self.atol = check_positive("atol", atol)?;
         Ok(self)
+    }
+    /// Absolute tolerance of the Dormand-Prince run on the velocities, m/s.
+    ///
+    /// # Errors
+    /// [`ModelError::InvalidParameter`] unless finite and positive.
+    pub fn with_velocity_atol(mut self, atol: f64) -> Result<Self, ModelError> {
+        self.atol_velocity = check_positive("atol_velocity", atol)?;
+        Ok(self)
+    }
+    /// Per-component absolute tolerances for `model`'s state: positions, velocities,
+    /// angles.
+    pub fn atol_vec(&self, model: &BearingModel) -> Vec<f64> {
+        let n = model.n_dof();
+        let mut a = vec![self.atol; model.state_dim()];
+        for v in &mut a[n..2 * n] {
+            *v = self.atol_velocity;
+        }
+        a[2 * n] = self.atol.min(1e-9);
+        a[2 * n + 1] = self.atol.min(1e-9);
+        a
     }
     /// Also record the normal contact forces of every ball at each sample.
     pub fn with_contact_forces(mut self, on: bool) -> Self {
@@ -105,7 +131,7 @@ pub fn simulate(
 ) -> Result<Response, ModelError> {
     let dp = DormandPrince54::new()
         .with_rtol(settings.rtol)
-        .and_then(|d| d.with_atol(settings.atol))
+        .and_then(|d| d.with_atol_vec(settings.atol_vec(model)))
         .map_err(|e| ModelError::Integration(e.to_string()))?;
     simulate_with(
         model,

@@ -78,6 +78,16 @@ fn range(v: &[f64]) -> (f64, f64) {
     }
 }
 
+/// Tick label: 3 significant digits in scientific notation, exact 0 for round-off
+/// residues below 1e-9 of the axis scale.
+fn tick(v: f64, scale: f64) -> String {
+    if v.abs() <= 1e-9 * scale {
+        "0".to_owned()
+    } else {
+        format!("{v:.2e}")
+    }
+}
+
 fn check_panel(x: &[f64], y: &[f64]) -> Result<(), Error> {
     if x.len() != y.len() || x.is_empty() {
         return Err(Error::InvalidParameter {
@@ -143,11 +153,12 @@ fn stacked(
                 .y_label_area_size(80)
                 .build_cartesian_2d(x0..x1, (y0 - if y0 < 0.0 { pad } else { 0.0 })..(y1 + pad))
                 .map_err(plot_err)?;
+            let scale = y0.abs().max(y1.abs());
             chart
                 .configure_mesh()
                 .x_desc(x_label)
                 .y_desc(y_label)
-                .y_label_formatter(&|v| format!("{v:.3e}"))
+                .y_label_formatter(&|v| tick(*v, scale))
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
                 .map_err(plot_err)?;
@@ -220,11 +231,12 @@ pub fn curves(
             .y_label_area_size(90)
             .build_cartesian_2d(x0..x1, y0..(y1 + 0.08 * (y1 - y0)))
             .map_err(plot_err)?;
+        let scale = y0.abs().max(y1.abs());
         chart
             .configure_mesh()
             .x_desc(x_label)
             .y_desc(y_label)
-            .y_label_formatter(&|v| format!("{v:.3e}"))
+            .y_label_formatter(&|v| tick(*v, scale))
             .draw()
             .map_err(plot_err)?;
         for (i, c) in series.iter().enumerate() {
@@ -243,6 +255,7 @@ pub fn curves(
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::UpperMiddle)
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()

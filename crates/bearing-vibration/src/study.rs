@@ -42,6 +42,8 @@ pub struct PaperStudyConfig {
     pub presets: Vec<Bearing>,
     /// Shaft speed, rpm (default 1797, the speed of the paper's BPFO ≈ 107 Hz).
     pub shaft_rpm: f64,
+    /// Radial load in N (`None`, the default: each preset's own load).
+    pub load_n: Option<f64>,
     /// Simulated time per run, s (default 1.1: 0.1 s settling + 1 s analysed, 1 Hz bins).
     pub duration_s: f64,
     /// Start-up part discarded before the analysis, s (default 0.1).
@@ -59,6 +61,7 @@ impl Default for PaperStudyConfig {
         Self {
             presets: vec![Bearing::PaperTableI, Bearing::Cwru6205],
             shaft_rpm: 1797.0,
+            load_n: None,
             duration_s: 1.1,
             settle_s: 0.1,
             sample_rate_hz: 20_000.0,
@@ -99,8 +102,12 @@ pub struct AngleRow {
     pub bpfo3_snr: f64,
     /// Envelope amplitude at FTF, m/s².
     pub ftf_amplitude: f64,
+    /// FTF amplitude over its local background.
+    pub ftf_snr: f64,
     /// Envelope amplitude at the shaft frequency, m/s².
     pub shaft_amplitude: f64,
+    /// Shaft-line amplitude over its local background.
+    pub shaft_snr: f64,
     /// Demodulation band, Hz.
     pub band_hz: (f64, f64),
 }
@@ -125,7 +132,9 @@ impl AngleRow {
             bpfo2_snr: b2.snr,
             bpfo3_snr: b3.snr,
             ftf_amplitude: get("FTF").amplitude,
+            ftf_snr: get("FTF").snr,
             shaft_amplitude: get("shaft").amplitude,
+            shaft_snr: get("shaft").snr,
             band_hz: a.band_hz,
         }
     }
@@ -166,8 +175,8 @@ impl PresetStudy {
     }
 }
 
-/// The scenario of one run of the paper study (preset, speed, Table I defect at `deg`,
-/// fixed band `[4·BPFO, 0.45·fs]`).
+/// The scenario of one run of the paper study (preset, speed, load, Table I defect at
+/// `deg`, fixed band `[4·BPFO, 0.45·fs]`).
 ///
 /// # Errors
 /// [`Error::Model`] / [`Error::InvalidParameter`] for invalid settings.
@@ -176,7 +185,11 @@ pub fn paper_scenario(
     cfg: &PaperStudyConfig,
     deg: f64,
 ) -> Result<Scenario, Error> {
-    let s = Scenario::new(bearing.clone())?
+    let mut s = Scenario::new(bearing.clone())?;
+    if let Some(w) = cfg.load_n {
+        s = s.with_load_n(w)?;
+    }
+    let s = s
         .with_shaft_rpm(cfg.shaft_rpm)?
         .with_defect(DefectSpec::paper(deg))
         .with_duration_s(cfg.duration_s)?
@@ -387,8 +400,8 @@ fn spectrum_up_to(s: &diagnostics::spectrum::Spectrum, f_max: f64) -> (Vec<f64>,
     )
 }
 
-/// The three SVG figures of one preset: `(file name, svg)` for Fig. 4, Fig. 5 and the
-/// sweep (see [`write_paper_outputs`]).
+/// The SVG figures of one preset: `(file name, svg)` for Fig. 4, Fig. 5 and (if the
+/// sweep is not empty) the sweep (see [`write_paper_outputs`]).
 ///
 /// # Errors
 /// [`Error::Plot`] if drawing fails.
@@ -460,7 +473,7 @@ pub fn paper_figures(st: &PresetStudy) -> Result<Vec<(String, String)>, Error> {
             y: &bpfo,
         },
     ];
-    Ok(vec![
+    let mut figures = vec![
         (
             format!("fig4_time_{}.svg", st.preset),
             plot::time_panels(
@@ -480,7 +493,9 @@ pub fn paper_figures(st: &PresetStudy) -> Result<Vec<(String, String)>, Error> {
                 &spec_panels,
             )?,
         ),
-        (
+    ];
+    if !st.sweep.is_empty() {
+        figures.push((
             format!("sweep_{}.svg", st.preset),
             plot::curves(
                 &format!(
@@ -491,8 +506,9 @@ pub fn paper_figures(st: &PresetStudy) -> Result<Vec<(String, String)>, Error> {
                 "relative amplitude",
                 &curves,
             )?,
-        ),
-    ])
+        ));
+    }
+    Ok(figures)
 }
 
 // ---------------------------------------------------------------------------------------

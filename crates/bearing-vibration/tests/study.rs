@@ -64,6 +64,7 @@ fn paper_findings_hold_for_both_presets() {
             );
         }
         let at = |d: f64| st.row(d).unwrap();
+        assert!(at(270.0).rms > at(90.0).rms);
         for d in [0.0, 90.0, 180.0] {
             assert!(
                 at(270.0).peak_accel > at(d).peak_accel,
@@ -82,6 +83,34 @@ fn paper_findings_hold_for_both_presets() {
                 at(d).bpfo_amplitude
             );
         }
+    }
+    // The outputs the example writes: files, CSV headers, JSON keys of the issue.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("paper-outputs");
+    let written = study::write_paper_outputs(&studies, &dir, study::DataFormat::Csv).unwrap();
+    for name in [
+        "fig4_time_cwru_6205.svg",
+        "fig5_envelope_paper_table_i.svg",
+        "signal_cwru_6205_270.csv",
+        "envelope_spectrum_paper_table_i_090.csv",
+        "table_cwru_6205.csv",
+    ] {
+        assert!(written.contains(&dir.join(name)), "{name} not written");
+    }
+    let sig = std::fs::read_to_string(dir.join("signal_cwru_6205_270.csv")).unwrap();
+    assert!(sig.starts_with("time_s,accel_x,accel_y\n"));
+    let spec = std::fs::read_to_string(dir.join("envelope_spectrum_cwru_6205_000.csv")).unwrap();
+    assert!(spec.starts_with("frequency_hz,amplitude\n"));
+    let json = serde_json::to_value(&studies[0].table).unwrap();
+    for key in [
+        "preset",
+        "defect_deg",
+        "peak_accel",
+        "rms",
+        "bpfo_expected_hz",
+        "bpfo_detected_hz",
+        "bpfo_amplitude",
+    ] {
+        assert!(json[0].get(key).is_some(), "JSON key {key} missing");
     }
 }
 
@@ -179,4 +208,45 @@ fn cwru_outer_race_load_zone_record_is_strongest() {
 fn missing_cwru_folder_is_a_clear_error() {
     let e = study::cwru_validation(std::path::Path::new("/nonexistent/cwru"), &|_| {}).unwrap_err();
     assert!(e.to_string().contains("/nonexistent/cwru"), "{e}");
+}
+
+/// The examples' binaries (built by `cargo test` next to the test executable), if present.
+fn example(name: &str) -> Option<std::path::PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let p = exe.parent()?.parent()?.join("examples").join(name);
+    p.exists().then_some(p)
+}
+
+#[test]
+fn examples_reject_bad_flags_with_exit_code_2() {
+    for name in [
+        "paper_reproduction",
+        "diagnose",
+        "simulate",
+        "cwru_validation",
+    ] {
+        let Some(bin) = example(name) else {
+            eprintln!("skipping: example {name} not built");
+            continue;
+        };
+        let out = std::process::Command::new(&bin)
+            .arg("--no-such-flag")
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let help = std::process::Command::new(&bin)
+            .arg("--help")
+            .output()
+            .unwrap();
+        assert!(help.status.success());
+        assert!(String::from_utf8_lossy(&help.stdout).contains("Usage"));
+    }
+    if let Some(bin) = example("cwru_validation") {
+        let out = std::process::Command::new(bin)
+            .arg("/nonexistent/cwru")
+            .output()
+            .unwrap();
+        assert!(!out.status.success());
+        assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/cwru"));
+    }
 }

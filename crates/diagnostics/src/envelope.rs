@@ -38,22 +38,16 @@
 //! # }
 //! ```
 
-use std::sync::Arc;
-
 use num_complex::Complex64;
-use realfft::{RealFftPlanner, RealToComplex};
-use rustfft::{Fft, FftPlanner};
 
 use crate::error::{check_signal, DiagnosticsError, Result};
+use crate::fft::Plans;
 
 /// Reusable FFT plans and buffers for the analytic signal (SciPy's `hilbert`).
 pub struct EnvelopePlanner {
-    real: RealFftPlanner<f64>,
-    complex: FftPlanner<f64>,
-    plans: Option<(usize, Arc<dyn RealToComplex<f64>>, Arc<dyn Fft<f64>>)>,
+    plans: Plans,
     input: Vec<f64>,
     half: Vec<Complex64>,
-    scratch: Vec<Complex64>,
     analytic: Vec<Complex64>,
 }
 
@@ -66,7 +60,7 @@ impl Default for EnvelopePlanner {
 impl core::fmt::Debug for EnvelopePlanner {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("EnvelopePlanner")
-            .field("planned_len", &self.plans.as_ref().map(|p| p.0))
+            .field("buffer_len", &self.input.len())
             .finish_non_exhaustive()
     }
 }
@@ -75,25 +69,10 @@ impl EnvelopePlanner {
     /// A planner with no plan yet; plans are made on first use of each length.
     pub fn new() -> Self {
         Self {
-            real: RealFftPlanner::new(),
-            complex: FftPlanner::new(),
-            plans: None,
+            plans: Plans::new(),
             input: Vec::new(),
             half: Vec::new(),
-            scratch: Vec::new(),
             analytic: Vec::new(),
-        }
-    }
-
-    fn plans_for(&mut self, n: usize) -> (Arc<dyn RealToComplex<f64>>, Arc<dyn Fft<f64>>) {
-        match &self.plans {
-            Some((len, r, c)) if *len == n => (Arc::clone(r), Arc::clone(c)),
-            _ => {
-                let r = self.real.plan_fft_forward(n);
-                let c = self.complex.plan_fft_inverse(n);
-                self.plans = Some((n, Arc::clone(&r), Arc::clone(&c)));
-                (r, c)
-            }
         }
     }
 
@@ -112,16 +91,9 @@ impl EnvelopePlanner {
                 expected: n,
             });
         }
-        let (r2c, inv) = self.plans_for(n);
         self.input.clear();
         self.input.extend_from_slice(x);
-        self.half.resize(n / 2 + 1, Complex64::default());
-        let need = r2c.get_scratch_len().max(inv.get_inplace_scratch_len());
-        self.scratch.resize(need, Complex64::default());
-        r2c.process_with_scratch(&mut self.input, &mut self.half, &mut self.scratch)
-            .map_err(|_| DiagnosticsError::Internal {
-                reason: "FFT buffer size",
-            })?;
+        self.plans.forward_real(&mut self.input, &mut self.half)?;
         let scale = 1.0 / n as f64;
         let doubled_end = n.div_ceil(2); // bins 1..doubled_end get weight 2
         out[0] = self.half[0] * scale;
@@ -134,7 +106,7 @@ impl EnvelopePlanner {
         if n % 2 == 0 {
             out[n / 2] = self.half[n / 2] * scale;
         }
-        inv.process_with_scratch(out, &mut self.scratch[..inv.get_inplace_scratch_len()]);
+        self.plans.inverse_inplace(out);
         Ok(())
     }
 

@@ -70,6 +70,7 @@
 pub mod diagnosis;
 pub mod envelope;
 mod error;
+mod fft;
 pub mod filter;
 pub mod frequencies;
 pub mod indicators;

@@ -53,13 +53,11 @@
 //! # }
 //! ```
 
-use std::sync::Arc;
-
 use num_complex::Complex64;
-use realfft::{RealFftPlanner, RealToComplex};
 
 use crate::envelope::EnvelopePlanner;
 use crate::error::{check_positive, check_signal, DiagnosticsError, Result};
+use crate::fft::Plans;
 
 /// Data window applied before the FFT (periodic form).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -198,14 +196,12 @@ impl WelchConfig {
 
 /// Reusable FFT plans and buffers for spectra of signals of repeated lengths.
 pub struct SpectrumPlanner {
-    real: RealFftPlanner<f64>,
-    plan: Option<Arc<dyn RealToComplex<f64>>>,
+    plans: Plans,
     envelope: EnvelopePlanner,
     window: (Window, Vec<f64>),
     buf: Vec<f64>,
     env: Vec<f64>,
     half: Vec<Complex64>,
-    scratch: Vec<Complex64>,
 }
 
 impl Default for SpectrumPlanner {
@@ -217,7 +213,7 @@ impl Default for SpectrumPlanner {
 impl core::fmt::Debug for SpectrumPlanner {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("SpectrumPlanner")
-            .field("planned_len", &self.plan.as_ref().map(|p| p.len()))
+            .field("buffer_len", &self.buf.len())
             .finish_non_exhaustive()
     }
 }
@@ -226,14 +222,12 @@ impl SpectrumPlanner {
     /// A planner with no plan yet.
     pub fn new() -> Self {
         Self {
-            real: RealFftPlanner::new(),
-            plan: None,
+            plans: Plans::new(),
             envelope: EnvelopePlanner::new(),
             window: (Window::Rectangular, Vec::new()),
             buf: Vec::new(),
             env: Vec::new(),
             half: Vec::new(),
-            scratch: Vec::new(),
         }
     }
 
@@ -249,24 +243,9 @@ impl SpectrumPlanner {
         &self.window.1
     }
 
-    /// `|X[k]|` of `self.buf` into `self.half` (as magnitudes in the real part).
+    /// DFT bins `0..=n/2` of `self.buf` (destroyed) into `self.half`.
     fn fft_buf(&mut self) -> Result<()> {
-        let n = self.buf.len();
-        let plan = match &self.plan {
-            Some(p) if p.len() == n => Arc::clone(p),
-            _ => {
-                let p = self.real.plan_fft_forward(n);
-                self.plan = Some(Arc::clone(&p));
-                p
-            }
-        };
-        self.half.resize(n / 2 + 1, Complex64::default());
-        self.scratch
-            .resize(plan.get_scratch_len(), Complex64::default());
-        plan.process_with_scratch(&mut self.buf, &mut self.half, &mut self.scratch)
-            .map_err(|_| DiagnosticsError::Internal {
-                reason: "FFT buffer size",
-            })
+        self.plans.forward_real(&mut self.buf, &mut self.half)
     }
 
     /// Windowed one-sided amplitude spectrum of `self.buf` (scaling in the module docs).

@@ -115,6 +115,30 @@ fn hilbert_matches_scipy() {
     }
 }
 
+/// scipy.signal.hilbert of x[i] = sin(0.37 i) + 0.3 sin(0.011 i²) for n = 2026 and
+/// 3027 (a prime factor above 1000: the Good–Thomas + Bluestein plans), to 1e-10
+/// relative to max |a|.
+#[test]
+fn hilbert_bluestein_lengths_match_scipy() {
+    let g = golden();
+    let mut planner = EnvelopePlanner::new();
+    for n in [2026usize, 3027] {
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let i = i as f64;
+                (0.37 * i).sin() + 0.3 * (0.011 * i * i).sin()
+            })
+            .collect();
+        let im = &g[&format!("hilbert/formula_n{n}/im")];
+        let a = planner.analytic_signal(&x).unwrap();
+        let gim: Vec<f64> = a.iter().map(|c| c.im).collect();
+        let gre: Vec<f64> = a.iter().map(|c| c.re).collect();
+        let scale = max_abs(&x).max(max_abs(im));
+        assert_close(&format!("hilbert im n={n}"), &gim, im, 1e-10, scale);
+        assert_close(&format!("hilbert re n={n}"), &gre, &x, 1e-10, scale);
+    }
+}
+
 /// scipy.signal.welch(x, fs=500, nperseg=...) with its other defaults, to 1e-10
 /// relative to the largest PSD value (including a signal shorter than nperseg).
 #[test]

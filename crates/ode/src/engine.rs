@@ -57,7 +57,7 @@ const MAX_STAGES: usize = 8;
 /// `out = base + h Σ_j w_j k_j` (`base = 0` if `None`), zero weights skipped,
 /// in a single pass over the components (each element's sum is formed in
 /// registers; see `combine_n`).
-#[inline]
+#[inline(always)]
 fn combine<S: State>(out: &mut [f64], base: Option<&[f64]>, h: f64, w: &[f64], k: &[S]) {
     let n = out.len();
     let mut c = [0.0; MAX_STAGES];
@@ -87,7 +87,7 @@ fn combine<S: State>(out: &mut [f64], base: Option<&[f64]>, h: f64, w: &[f64], k
 }
 
 /// `out_i = base_i + Σ_{l<M} c_l k_l[i]` with `M` known at compile time.
-#[inline]
+#[inline(always)]
 fn combine_n<const M: usize>(
     out: &mut [f64],
     base: Option<&[f64]>,
@@ -126,6 +126,7 @@ fn combine_n<const M: usize>(
 /// given; writes the propagated solution into `y_out`. For FSAL tableaux the
 /// last stage is `f(t + h, y_out)`. Returns the number of evaluations.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn rk_stages<S: State, Sys: System<S>>(
     tab: &ButcherTableau,
     sys: &Sys,
@@ -377,6 +378,7 @@ impl StepControl {
 /// One attempted adaptive step: writes `y_new`, returns the error norm
 /// (`None` if non-finite) and counts evaluations.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn attempt<S: State, Sys: System<S>>(
     scheme: Scheme,
     sys: &Sys,
@@ -437,6 +439,10 @@ fn advance<S: State>(y: &mut S, y_new: &S, k: &mut [S], f_idx: usize) {
 }
 
 /// The adaptive driver shared by every embedded pair and step doubling.
+/// Always inlined into each method's `integrate`, so that there the scheme
+/// (the tableau) is a compile-time constant and the stage loops, zero
+/// weights and the `combine` dispatch fold away.
+#[inline(always)]
 pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
     scheme: &Scheme,
     set: &AdaptiveSettings,

@@ -27,7 +27,8 @@
 //!   on acceptance (at most 1 right after a rejection), `max(0.2, 0.9
 //!   err^(-1/(q+1)))` on rejection, accept iff `err < 1`, the last step
 //!   clipped to `t_end`. With the same tolerances and first step it takes the
-//!   same steps as `solve_ivp(method="RK45")`.
+//!   same steps as `solve_ivp(method="RK45")` (with `DormandPrince54`) and
+//!   `method="RK23"` (with `BogackiShampine32`); verified in `tests/scipy.rs`.
 //!
 //! ## Automatic initial step (HNW I Sec. II.4, "starting step size")
 //!

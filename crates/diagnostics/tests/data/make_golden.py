@@ -82,6 +82,14 @@ for n in (1, 2, 3, 255, 256, 400, 401):
     put(f"hilbert/n{n}/re", a.real)
     put(f"hilbert/n{n}/im", a.imag)
 
+# 2026 = 2 x 1013 and 3027 = 3 x 1009 take the Good-Thomas + Bluestein plans.
+# To keep the file small the input is a formula the Rust test re-evaluates
+# (x[i] = sin(0.37 i) + 0.3 sin(0.011 i^2)) and only Im(hilbert) is stored.
+for n in (2026, 3027):
+    i = np.arange(n, dtype=float)
+    x = np.sin(0.37 * i) + 0.3 * np.sin(0.011 * i * i)
+    put(f"hilbert/formula_n{n}/im", sig.hilbert(x).imag)
+
 # --- welch (defaults) ------------------------------------------------------------
 for n, nperseg in ((3000, 256), (1000, 100), (200, 256)):
     x = rng.standard_normal(n)
