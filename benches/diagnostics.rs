@@ -25,7 +25,10 @@ fn signal() -> Vec<f64> {
     let dir = std::env::var_os("CWRU_DATA_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
-            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/cwru"))
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../../shared/data/cwru"
+            ))
         });
     let path = dir.join("1797_OR_at6_7_DE12.npz");
     let read = || -> Option<Vec<f64>> {
@@ -64,7 +67,9 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             let sos = butter(4, BandType::Bandpass(2000.0, 4000.0), FS).unwrap();
             let y = sosfiltfilt(&sos, black_box(&x)).unwrap();
-            planner.envelope_spectrum(&y, FS, Window::Rectangular).unwrap()
+            planner
+                .envelope_spectrum(&y, FS, Window::Rectangular)
+                .unwrap()
         })
     });
     let sos = butter(4, BandType::Bandpass(2000.0, 4000.0), FS).unwrap();

@@ -1,13 +1,13 @@
 //! Step-convergence study: peak vertical acceleration and envelope BPFO line of the
 //! `cwru_6205` preset with the Table I spall at 270°, against the Dormand-Prince tolerance
 //! and the fixed RK4 step, plus the relative RMS difference of the acceleration signal
-//! from a reference run (Dormand-Prince, rtol 1e-11, atol 1e-12).
+//! from a reference run (Dormand-Prince, rtol 1e-11, the default absolute tolerances).
 //!
 //! `cargo run --release -p bearing-model --example step_convergence [-- duration_s]`
 #[path = "common/envelope.rs"]
 mod envelope;
 
-use bearing_model::{presets, simulate_with, BearingModel, Response};
+use bearing_model::{presets, simulate_with, BearingModel, Response, SimulationSettings};
 use ode::{DormandPrince54, Rk4};
 use std::time::Instant;
 
@@ -49,11 +49,13 @@ fn main() {
         .defect(presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap())
         .build()
         .unwrap();
+    // the tolerances of `SimulationSettings` (atol 1e-12 m, 1e-8 m/s, 1e-9 rad)
+    let atol = SimulationSettings::new(duration, FS).unwrap().atol_vec(&model);
     let dp = |rtol: f64| {
         DormandPrince54::new()
             .with_rtol(rtol)
             .unwrap()
-            .with_atol(1e-12)
+            .with_atol_vec(atol.clone())
             .unwrap()
     };
     let t0 = Instant::now();

@@ -478,13 +478,13 @@ fn select_band(
                 .unwrap_or((config.harmonics + 1) as f64 * f_max);
             let band = match k.best_with_min_bandwidth(min_bw) {
                 None => fallback(format!("no kurtogram band is {min_bw:.1} Hz wide")),
-                Some(b) if !Kurtogram::is_significant(&b, config.significance_z) => fallback(
-                    format!(
+                Some(b) if !Kurtogram::is_significant(&b, config.significance_z) => {
+                    fallback(format!(
                         "kurtogram maximum {:.3} is not significant (threshold {:.3})",
                         b.kurtosis,
                         config.significance_z * 2.0 / (b.samples as f64).sqrt()
-                    ),
-                ),
+                    ))
+                }
                 Some(b) => SelectedBand {
                     low_hz: b.low_hz,
                     high_hz: b.high_hz,
@@ -569,7 +569,11 @@ fn family_evidence(
     let mut estimated_hz = f0;
     let mut best_score = f64::NEG_INFINITY;
     // The range is bounded: a searched harmonic lies below the top of the spectrum.
-    let candidates = if orders.is_empty() { 1..=0 } else { k_lo..=k_hi };
+    let candidates = if orders.is_empty() {
+        1..=0
+    } else {
+        k_lo..=k_hi
+    };
     for k in candidates {
         let f = k as f64 * df;
         let score: f64 = orders

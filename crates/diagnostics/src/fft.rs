@@ -81,7 +81,11 @@ impl Plans {
         if let Some((_, _, f)) = self.cache.iter().find(|(l, d, _)| *l == n && *d == dir) {
             return Arc::clone(f);
         }
-        let (p, k) = if n >= 2 { largest_prime_factor(n) } else { (1, 0) };
+        let (p, k) = if n >= 2 {
+            largest_prime_factor(n)
+        } else {
+            (1, 0)
+        };
         let f: Arc<dyn Fft<f64>> = if p > 1000 && k == 1 {
             let inner = self.complex.plan_fft(smooth_at_least(2 * p - 1), dir);
             let blue: Arc<dyn Fft<f64>> = Arc::new(BluesteinsAlgorithm::new(p, inner));

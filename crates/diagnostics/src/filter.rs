@@ -163,7 +163,11 @@ pub fn butter(order: usize, band: BandType, fs: f64) -> Result<Sos> {
 }
 
 /// Zeros, poles and gain of the digital filter (SciPy's `output='zpk'`).
-fn butter_zpk(order: usize, band: BandType, fs: f64) -> Result<(Vec<Complex64>, Vec<Complex64>, f64)> {
+fn butter_zpk(
+    order: usize,
+    band: BandType,
+    fs: f64,
+) -> Result<(Vec<Complex64>, Vec<Complex64>, f64)> {
     if order == 0 || order > MAX_ORDER {
         return Err(DiagnosticsError::InvalidOrder {
             order,
@@ -208,7 +212,10 @@ fn butter_zpk(order: usize, band: BandType, fs: f64) -> Result<(Vec<Complex64>, 
         BandType::Highpass(f) => {
             let wo = warp(check_edge("cutoff", f, fs)?);
             let k = (one / prod_neg(&proto)).re;
-            let p = proto.iter().map(|&p| cdiv(Complex64::new(wo, 0.0), p)).collect();
+            let p = proto
+                .iter()
+                .map(|&p| cdiv(Complex64::new(wo, 0.0), p))
+                .collect();
             (vec![Complex64::new(0.0, 0.0); order], p, k)
         }
         BandType::Bandpass(lo, hi) => {
@@ -237,9 +244,9 @@ fn butter_zpk(order: usize, band: BandType, fs: f64) -> Result<(Vec<Complex64>, 
     // Bilinear transform with fs2 = 2 * 2.
     let fs2 = Complex64::new(4.0, 0.0);
     let degree = p.len() - z.len();
-    let k = k * (z.iter().fold(one, |a, &v| a * (fs2 - v))
-        / p.iter().fold(one, |a, &v| a * (fs2 - v)))
-    .re;
+    let k = k
+        * (z.iter().fold(one, |a, &v| a * (fs2 - v)) / p.iter().fold(one, |a, &v| a * (fs2 - v)))
+            .re;
     let mut zz: Vec<Complex64> = z.iter().map(|&v| cdiv(fs2 + v, fs2 - v)).collect();
     zz.resize(zz.len() + degree, Complex64::new(-1.0, 0.0));
     let pz: Vec<Complex64> = p.iter().map(|&v| cdiv(fs2 + v, fs2 - v)).collect();
@@ -612,7 +619,12 @@ pub fn sosfiltfilt_with_padlen(sos: &Sos, x: &[f64], padlen: usize) -> Result<Ve
     let mut ext = Vec::with_capacity(n + 2 * padlen);
     ext.extend(x[1..=padlen].iter().rev().map(|v| 2.0 * first - v));
     ext.extend_from_slice(x);
-    ext.extend(x[n - 1 - padlen..n - 1].iter().rev().map(|v| 2.0 * last - v));
+    ext.extend(
+        x[n - 1 - padlen..n - 1]
+            .iter()
+            .rev()
+            .map(|v| 2.0 * last - v),
+    );
     let zi = sosfilt_zi(sos);
     let mut state: Vec<[f64; 2]> = zi.iter().map(|z| [z[0] * ext[0], z[1] * ext[0]]).collect();
     run_cascade(&sos.sections, &mut state, ext.iter_mut());

@@ -408,12 +408,16 @@ mod tests {
         assert!(BearingGeometry::new(9, 5.0, 5.0, 0.0).is_err());
         assert!(BearingGeometry::new(9, 1.0, 5.0, 1.6).is_err());
         assert!(BearingGeometry::new(9, f64::NAN, 5.0, 0.0).is_err());
-        assert!(BearingGeometry::cwru_6205().fault_frequencies(-1.0).is_err());
+        assert!(BearingGeometry::cwru_6205()
+            .fault_frequencies(-1.0)
+            .is_err());
     }
 
     #[test]
     fn bands_and_metrics() {
-        let f = BearingGeometry::cwru_6205().fault_frequencies(30.0).unwrap();
+        let f = BearingGeometry::cwru_6205()
+            .fault_frequencies(30.0)
+            .unwrap();
         let b = FaultKind::Inner.bands(&f, 2, 1, 0.02).unwrap();
         assert_eq!(b.len(), 6);
         assert_eq!((b[1].harmonic, b[1].sideband), (1, -1));

@@ -122,7 +122,9 @@ pub fn peak_to_peak(x: &[f64]) -> Result<f64> {
     check_signal("x", x)?;
     let (lo, hi) = x
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+            (l.min(v), h.max(v))
+        });
     Ok(hi - lo)
 }
 

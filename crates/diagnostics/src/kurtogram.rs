@@ -231,7 +231,11 @@ impl Filters {
                 .collect()
         };
         let (h2, h3) = (shift(1.0 / 6.0), shift(1.0 / 3.0));
-        Self { h, g, h3: [h1, h2, h3] }
+        Self {
+            h,
+            g,
+            h3: [h1, h2, h3],
+        }
     }
 }
 

@@ -130,7 +130,11 @@ impl Spectrum {
     /// Index range of the bins with `low_hz ≤ f ≤ high_hz` (possibly empty),
     /// clipped to the spectrum.
     pub fn bin_range(&self, low_hz: f64, high_hz: f64) -> core::ops::Range<usize> {
-        if self.values.is_empty() || !(self.frequency_step_hz > 0.0) || low_hz.is_nan() || high_hz.is_nan() {
+        if self.values.is_empty()
+            || !(self.frequency_step_hz > 0.0)
+            || low_hz.is_nan()
+            || high_hz.is_nan()
+        {
             return 0..0;
         }
         let n = self.values.len();

@@ -16,7 +16,11 @@ const SHAFT_HZ: f64 = 1797.0 / 60.0;
 fn run(file: &str) -> Option<diagnostics::diagnosis::Diagnosis> {
     let dir = cwru_dir()?;
     let x = read_npz(&dir.join(file), "DE");
-    let fs = if file.contains("Normal") { 48_000.0 } else { 12_000.0 };
+    let fs = if file.contains("Normal") {
+        48_000.0
+    } else {
+        12_000.0
+    };
     let d = diagnose(
         &x,
         fs,
@@ -38,7 +42,11 @@ fn run(file: &str) -> Option<diagnostics::diagnosis::Diagnosis> {
                 None => format!("{:.1}", h.level_db),
             })
             .collect();
-        let sb: Vec<String> = e.sidebands.iter().map(|h| format!("{:.1}", h.level_db)).collect();
+        let sb: Vec<String> = e
+            .sidebands
+            .iter()
+            .map(|h| format!("{:.1}", h.level_db))
+            .collect();
         println!(
             "    {:?}: f̂ {:.2} Hz, harmonics dB [{}], sidebands dB [{}] -> {:?}",
             e.kind,

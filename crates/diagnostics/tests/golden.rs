@@ -24,7 +24,13 @@ fn butter_matches_scipy() {
     for (key, params) in g.iter().filter(|(k, _)| k.ends_with("/params")) {
         let case = key.trim_end_matches("/params");
         let want = &g[&format!("{case}/sos")];
-        let (order, code, f1, f2, fs) = (params[0] as usize, params[1], params[2], params[3], params[4]);
+        let (order, code, f1, f2, fs) = (
+            params[0] as usize,
+            params[1],
+            params[2],
+            params[3],
+            params[4],
+        );
         let band = match code as u8 {
             0 => BandType::Lowpass(f1),
             1 => BandType::Highpass(f1),
@@ -85,7 +91,13 @@ fn sosfilt_and_sosfiltfilt_match_scipy() {
             assert_close(&format!("sosfilt {case}"), &y, want, 1e-10, max_abs(want));
             let want = &g[&format!("filt/{name}/sosfiltfilt_x{n}")];
             let y = sosfiltfilt(&sos, x).unwrap();
-            assert_close(&format!("sosfiltfilt {case}"), &y, want, 1e-10, max_abs(want));
+            assert_close(
+                &format!("sosfiltfilt {case}"),
+                &y,
+                want,
+                1e-10,
+                max_abs(want),
+            );
         }
         let x = &g[&format!("filt/{name}/xpad")];
         let want = &g[&format!("filt/{name}/sosfiltfilt_pad10")];

@@ -27,8 +27,14 @@ fn butter_mag(band: BandType, f: f64, fs: f64, n: i32) -> f64 {
 }
 
 fn band_strategy() -> impl Strategy<Value = (usize, BandType, f64)> {
-    (1usize..=12, 0u8..4, 0.02f64..0.3, 1.2f64..1.6, 100.0f64..100_000.0).prop_map(
-        |(order, kind, a, ratio, fs)| {
+    (
+        1usize..=12,
+        0u8..4,
+        0.02f64..0.3,
+        1.2f64..1.6,
+        100.0f64..100_000.0,
+    )
+        .prop_map(|(order, kind, a, ratio, fs)| {
             let (lo, hi) = (a * fs / 2.0, (a * ratio).min(0.95) * fs / 2.0);
             let band = match kind {
                 0 => BandType::Lowpass(lo),
@@ -37,8 +43,7 @@ fn band_strategy() -> impl Strategy<Value = (usize, BandType, f64)> {
                 _ => BandType::Bandstop(lo, hi),
             };
             (order, band, fs)
-        },
-    )
+        })
 }
 
 proptest! {

@@ -39,7 +39,10 @@ pub fn cwru_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("CWRU_DATA_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
-            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/cwru"))
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../../shared/data/cwru"
+            ))
         });
     if dir.join("1797_OR_at6_7_DE12.npz").is_file() {
         return Some(dir);
