@@ -16,7 +16,7 @@ use clap::Parser;
 
 /// Diagnose every CWRU record in a folder and compare with the labels in the file names.
 #[derive(Parser, Debug)]
-#[command(version, about, long_about = None)]
+#[command(version)]
 struct Args {
     /// Folder holding the CWRU .npz records
     #[arg(default_value = "../shared/data/cwru")]

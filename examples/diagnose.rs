@@ -20,14 +20,16 @@ use clap::{Parser, ValueEnum};
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum Preset {
     /// SKF 6205-2RS JEM (CWRU drive end): 9 balls, d = 7.94 mm, D = 39.04 mm
+    #[value(name = "cwru-6205")]
     Cwru6205,
     /// SKF 6203-2RS JEM (CWRU fan end): 8 balls, d = 6.75 mm, D = 28.5 mm
+    #[value(name = "cwru-6203")]
     Cwru6203,
 }
 
 /// Diagnose a bearing vibration record (.npz, .npy, .wav or .csv).
 #[derive(Parser, Debug)]
-#[command(version, about, long_about = None)]
+#[command(version)]
 struct Args {
     /// The record: .npz (array chosen by --key), .npy (1-D or one column), .wav (channel
     /// --key as a number, default 0) or .csv (column --key by name or index)

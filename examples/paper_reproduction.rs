@@ -25,7 +25,7 @@ enum Format {
 
 /// Reproduce the paper's outer-race defect-position study (Fig. 4, Fig. 5, angle sweep).
 #[derive(Parser, Debug)]
-#[command(version, about, long_about = None)]
+#[command(version)]
 struct Args {
     /// Output folder for signals, spectra, tables and SVG figures (created if missing)
     #[arg(long, default_value = "target/paper-reproduction")]

@@ -42,7 +42,7 @@ enum Shape {
 
 /// Simulate one bearing run and write time, x and y inner-race acceleration to a file.
 #[derive(Parser, Debug)]
-#[command(version, about, long_about = None)]
+#[command(version)]
 struct Args {
     /// Output file; the extension chooses the format: .npy, .csv or .wav
     #[arg(long, default_value = "target/simulation.npy")]
@@ -113,6 +113,19 @@ fn solver(a: &Args) -> Result<Solver, Error> {
 }
 
 fn run(a: Args) -> Result<(), Error> {
+    let ext = a
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or_default()
+        .to_ascii_lowercase();
+    if !["npy", "csv", "wav"].contains(&ext.as_str()) {
+        return Err(Error::InvalidParameter {
+            name: "out",
+            value: a.out.display().to_string(),
+            reason: format!("unknown extension `{ext}` (expected npy, csv or wav)"),
+        });
+    }
     let mut s = Scenario::new(Bearing::from_name(&a.preset)?)?
         .with_duration_s(a.duration)?
         .with_sample_rate_hz(a.fs)?
@@ -166,12 +179,7 @@ fn run(a: Args) -> Result<(), Error> {
     if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)?;
     }
-    let ext = a
-        .out
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or_default()
-        .to_ascii_lowercase();
+
     match ext.as_str() {
         "npy" => io::write_npy_columns(&a.out, &[&sig.t, &sig.ax, &sig.ay])?,
         "csv" => io::write_csv(

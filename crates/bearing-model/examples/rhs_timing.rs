@@ -29,7 +29,11 @@ fn best_ns(m: &BearingModel) -> f64 {
 
 fn main() {
     let defect = || presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap();
-    let m = presets::cwru_6205_builder().unwrap().defect(defect()).build().unwrap();
+    let m = presets::cwru_6205_builder()
+        .unwrap()
+        .defect(defect())
+        .build()
+        .unwrap();
     println!("cwru_6205 (9 balls): {:.1} ns per evaluation", best_ns(&m));
     for z in [7usize, 9, 12, 15, 20] {
         let geo = Geometry::new(7.94e-3, 60e-3, z, 0.0, 10e-6, 0.52, 0.52).unwrap();
@@ -42,6 +46,9 @@ fn main() {
             .build()
             .unwrap();
         let t = best_ns(&m);
-        println!("{z:2} balls (d_m 60 mm): {t:6.1} ns, {:.1} ns per ball", t / z as f64);
+        println!(
+            "{z:2} balls (d_m 60 mm): {t:6.1} ns, {:.1} ns per ball",
+            t / z as f64
+        );
     }
 }

@@ -49,13 +49,19 @@ fn main() {
         .defect(presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap())
         .build()
         .unwrap();
-    // the tolerances of `SimulationSettings` (atol 1e-12 m, 1e-8 m/s, 1e-9 rad)
-    let atol = SimulationSettings::new(duration, FS).unwrap().atol_vec(&model);
+    // the tolerances of `SimulationSettings` (atol 1e-12 m, 1e-8 m/s, 1e-9 rad), with the
+    // velocity tolerance tightened with rtol below 1e-6 (down to 1e-12 m/s) so that it does
+    // not cap the convergence
     let dp = |rtol: f64| {
+        let atol = SimulationSettings::new(duration, FS)
+            .unwrap()
+            .with_velocity_atol((1e-8 * (rtol / 1e-6).min(1.0)).max(1e-12))
+            .unwrap()
+            .atol_vec(&model);
         DormandPrince54::new()
             .with_rtol(rtol)
             .unwrap()
-            .with_atol_vec(atol.clone())
+            .with_atol_vec(atol)
             .unwrap()
     };
     let t0 = Instant::now();

@@ -927,13 +927,42 @@ mod tests {
     #[test]
     fn builder_names_the_bad_field() {
         let e = BearingModel::builder().build().unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "geometry", .. }));
-        let e = presets::cwru_6205_builder().unwrap().contact_damping(-1.0).build().unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "contact_damping", value, .. } if value == -1.0));
-        let e = presets::cwru_6205_builder().unwrap().inner_mass(0.0).build().unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "inner_mass", .. }));
-        let e = presets::cwru_6205_builder().unwrap().load(f64::INFINITY).build().unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "load", .. }));
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter {
+                field: "geometry",
+                ..
+            }
+        ));
+        let e = presets::cwru_6205_builder()
+            .unwrap()
+            .contact_damping(-1.0)
+            .build()
+            .unwrap_err();
+        assert!(
+            matches!(e, ModelError::InvalidParameter { field: "contact_damping", value, .. } if value == -1.0)
+        );
+        let e = presets::cwru_6205_builder()
+            .unwrap()
+            .inner_mass(0.0)
+            .build()
+            .unwrap_err();
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter {
+                field: "inner_mass",
+                ..
+            }
+        ));
+        let e = presets::cwru_6205_builder()
+            .unwrap()
+            .load(f64::INFINITY)
+            .build()
+            .unwrap_err();
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter { field: "load", .. }
+        ));
         let e = presets::cwru_6205_builder()
             .unwrap()
             .contact(ContactStiffness::Explicit {
@@ -943,11 +972,20 @@ mod tests {
             })
             .build()
             .unwrap_err();
-        assert!(matches!(e, ModelError::InvalidParameter { field: "contact_stiffness_inner", .. }));
+        assert!(matches!(
+            e,
+            ModelError::InvalidParameter {
+                field: "contact_stiffness_inner",
+                ..
+            }
+        ));
         let m = presets::cwru_6205().unwrap();
         assert!(matches!(
             m.inner_race_acceleration(&[0.0; 4]),
-            Err(ModelError::StateLength { expected: 24, got: 4 })
+            Err(ModelError::StateLength {
+                expected: 24,
+                got: 4
+            })
         ));
     }
 
@@ -962,8 +1000,8 @@ mod tests {
         m.contact_forces(&y, &mut fi, &mut fo).unwrap();
         assert!(fi.iter().chain(&fo).all(|f| *f >= 0.0));
         assert_eq!(fo[0], 0.0); // outer contact opening at 20 m/s: c δ̇ = −1000 N, K δ^1.5 ≈ 530 N
-        // compressed contacts only: ball 4 (at 70°, above the displaced ring, inner gap
-        // ≈ 5 + 19 µm) moved 1 µm off the outer race floats free
+                                // compressed contacts only: ball 4 (at 70°, above the displaced ring, inner gap
+                                // ≈ 5 + 19 µm) moved 1 µm off the outer race floats free
         y[n + 2] = 0.0;
         y[2 + 4] = -1e-6;
         m.contact_forces(&y, &mut fi, &mut fo).unwrap();

@@ -131,3 +131,30 @@ fn load_zone_defect_gives_the_strongest_response() {
         assert!(l270 > 3.0 * l, "BPFO line at 270°: {l270}, at {a}°: {l}");
     }
 }
+
+#[test]
+fn a_run_starts_at_rest_in_equilibrium() {
+    // reference: a static equilibrium is a fixed point of the equations — without rotation
+    // the inner race must stay still (no ringing from the initial state), while the same
+    // model started with the ring at the origin rings at ~W/M = 1000 m/s²
+    let m = presets::cwru_6205_builder()
+        .unwrap()
+        .shaft_speed(0.0)
+        .build()
+        .unwrap();
+    let out = simulate(&m, &SimulationSettings::new(0.02, FS).unwrap()).unwrap();
+    let worst = out
+        .ax
+        .iter()
+        .chain(&out.ay)
+        .fold(0.0f64, |a, b| a.max(b.abs()));
+    // what remains is integration noise: the position tolerance 1e-12 m times the
+    // bearing stiffness ~1e8 N/m over M = 1 kg is 1e-4 m/s² (1e-7 of W/M); a start 1 nm off
+    // equilibrium would already ring at ~0.1 m/s²
+    assert!(
+        worst < 1e-3,
+        "peak acceleration {worst} m/s² from the equilibrium start"
+    );
+    let y0 = m.state_at_rest(&vec![0.0; m.n_dof()], 0.0, 0.0).unwrap();
+    assert!(m.inner_race_acceleration(&y0).unwrap()[1] < -500.0);
+}

@@ -189,6 +189,11 @@ fn npy_to_f64<R: Read>(npy: npyz::NpyFile<R>) -> Result<Vec<f64>, Error> {
     if !ok_shape {
         return Err(FormatError::UnsupportedShape(shape).into());
     }
+    npy_values(npy)
+}
+
+/// All elements in storage order, converted to `f64` by the rule of the module docs.
+fn npy_values<R: Read>(npy: npyz::NpyFile<R>) -> Result<Vec<f64>, Error> {
     let ts = match npy.dtype() {
         DType::Plain(ts) => ts,
         other => return Err(FormatError::UnsupportedDtype(other.descr()).into()),
@@ -275,8 +280,8 @@ pub fn write_npy_columns(path: impl AsRef<Path>, columns: &[&[f64]]) -> Result<(
     Ok(())
 }
 
-/// Reads one column of a 2-D `.npy` array (shape `(n, m)`, C or Fortran order) or the
-/// whole of a 1-D array (`column` must then be 0).
+/// Reads one column of a 2-D `.npy` array (shape `(n, m)`, C or Fortran order, any dtype
+/// of the conversion rule) or the whole of a 1-D array (`column` must then be 0).
 ///
 /// # Errors
 /// [`FormatError::MissingColumn`] if `column >= m`, otherwise as [`read_npy_from`].
@@ -296,12 +301,12 @@ pub fn read_npy_column(path: impl AsRef<Path>, column: usize) -> Result<Vec<f64>
             if column >= m {
                 return Err(FormatError::MissingColumn(column.to_string()).into());
             }
-            let v: Vec<f64> = match npy.dtype() {
-                DType::Plain(ts) if ts.type_char() == TypeChar::Float && ts.size_field() == 8 => {
-                    npy.into_vec().map_err(npy_err)?
-                }
-                other => return Err(FormatError::UnsupportedDtype(other.descr()).into()),
-            };
+            let v = npy_values(npy)?;
+            if Some(v.len()) != n.checked_mul(m) {
+                return Err(
+                    FormatError::Npy(format!("{} elements for shape ({n}, {m})", v.len())).into(),
+                );
+            }
             Ok(match order {
                 npyz::Order::C => (0..n).map(|i| v[i * m + column]).collect(),
                 npyz::Order::Fortran => v[column * n..(column + 1) * n].to_vec(),

@@ -113,13 +113,38 @@ pub struct AngleRow {
 }
 
 impl AngleRow {
-    fn from_result(r: &ScenarioResult) -> Self {
+    /// The row of one analysed run.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] if the analysis lacks one of the lines BPFO, 2xBPFO,
+    /// 3xBPFO, FTF, shaft (i.e. it was run with fewer than 3 harmonics or another family).
+    pub fn from_result(r: &ScenarioResult) -> Result<Self, Error> {
         let a = &r.analysis;
-        let get = |l: &str| a.line(l).cloned().unwrap_or_else(|| unreachable_line(l));
-        let (b1, b2, b3) = (get("BPFO"), get("2xBPFO"), get("3xBPFO"));
-        Self {
+        let get = |l: &str| {
+            a.line(l).cloned().ok_or_else(|| Error::InvalidParameter {
+                name: "analysis",
+                value: format!(
+                    "lines {:?}",
+                    a.lines.iter().map(|x| &x.label).collect::<Vec<_>>()
+                ),
+                reason: format!(
+                    "the paper table needs the {l} line (outer family, >= 3 harmonics)"
+                ),
+            })
+        };
+        let (b1, b2, b3) = (get("BPFO")?, get("2xBPFO")?, get("3xBPFO")?);
+        let (ftf, shaft) = (get("FTF")?, get("shaft")?);
+        Ok(Self {
             preset: r.bearing,
-            defect_deg: r.defect_deg.first().copied().unwrap_or(f64::NAN),
+            defect_deg: r
+                .defect_deg
+                .first()
+                .copied()
+                .ok_or_else(|| Error::InvalidParameter {
+                    name: "defects",
+                    value: "none".into(),
+                    reason: "the paper table needs a run with a defect".into(),
+                })?,
             peak_accel: a.indicators.peak,
             rms: a.indicators.rms,
             kurtosis: a.indicators.kurtosis,
@@ -131,25 +156,12 @@ impl AngleRow {
             bpfo_snr: b1.snr,
             bpfo2_snr: b2.snr,
             bpfo3_snr: b3.snr,
-            ftf_amplitude: get("FTF").amplitude,
-            ftf_snr: get("FTF").snr,
-            shaft_amplitude: get("shaft").amplitude,
-            shaft_snr: get("shaft").snr,
+            ftf_amplitude: ftf.amplitude,
+            ftf_snr: ftf.snr,
+            shaft_amplitude: shaft.amplitude,
+            shaft_snr: shaft.snr,
             band_hz: a.band_hz,
-        }
-    }
-}
-
-// The analysis always reports these lines (3 harmonics + FTF + shaft are configured by
-// `paper_scenario`); a missing one would be a bug of this module, reported as NaN.
-fn unreachable_line(label: &str) -> crate::LineAmplitude {
-    crate::LineAmplitude {
-        label: label.to_owned(),
-        expected_hz: f64::NAN,
-        detected_hz: f64::NAN,
-        amplitude: f64::NAN,
-        background: f64::NAN,
-        snr: f64::NAN,
+        })
     }
 }
 
@@ -233,7 +245,10 @@ pub fn paper_study(
         })
         .into_iter()
         .collect::<Result<Vec<_>, Error>>()?;
-        let rows: Vec<AngleRow> = results.iter().map(AngleRow::from_result).collect();
+        let rows = results
+            .iter()
+            .map(AngleRow::from_result)
+            .collect::<Result<Vec<AngleRow>, Error>>()?;
         let sweep = cfg
             .sweep_deg
             .iter()
@@ -817,10 +832,18 @@ pub fn cwru_positions(dir: &Path) -> Result<Vec<PositionRow>, Error> {
         let b = a
             .line("BPFO")
             .cloned()
-            .unwrap_or_else(|| unreachable_line("BPFO"));
+            .ok_or_else(|| Error::InvalidParameter {
+                name: "analysis",
+                value: rec.name.clone(),
+                reason: "no BPFO line in the analysis".into(),
+            })?;
         rows.push(PositionRow {
             name: rec.name.clone(),
-            angle_deg: clock_to_paper_deg(&pos).unwrap_or(f64::NAN),
+            angle_deg: clock_to_paper_deg(&pos).ok_or_else(|| Error::InvalidParameter {
+                name: "position",
+                value: pos.clone(),
+                reason: "not a clock position h:00".into(),
+            })?,
             position: pos,
             peak_g: a.indicators.peak,
             rms_g: a.indicators.rms,
@@ -849,7 +872,7 @@ pub fn model_positions(cfg: &PaperStudyConfig, angles_deg: &[f64]) -> Result<Vec
     par_map(angles_deg, |&d| {
         paper_scenario(&Bearing::Cwru6205, cfg, d)?
             .run()
-            .map(|r| AngleRow::from_result(&r))
+            .and_then(|r| AngleRow::from_result(&r))
     })
     .into_iter()
     .collect()

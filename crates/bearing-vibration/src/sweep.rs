@@ -8,7 +8,7 @@
 //! results (tested).
 //!
 //! [`par_map`] is the engine; [`Axis`] + [`sweep`] vary one parameter of a
-//! [`Scenario`](crate::Scenario) (defect angle, shaft speed or radial load) and return the
+//! [`Scenario`] (defect angle, shaft speed or radial load) and return the
 //! analysed result of every point. To bound the number of threads, run inside a local pool:
 //!
 //! ```
@@ -65,6 +65,20 @@ impl Axis {
 
 /// Runs `base` once per value of `axis`, in parallel, returning the results in the order of
 /// `values`. Each point is simulated and analysed by [`Scenario::run`].
+///
+/// ```
+/// use bearing_vibration::prelude::*;
+/// # fn main() -> Result<(), bearing_vibration::Error> {
+/// let base = Scenario::new(Bearing::PaperTableI)?
+///     .with_defect(DefectSpec::paper(0.0))
+///     .with_duration_s(0.3)?
+///     .with_analysis(EnvelopeAnalysis::new().with_band(430.0, 9000.0)?);
+/// let results = sweep(&base, Axis::DefectAngleDeg, &[0.0, 90.0, 180.0, 270.0])?;
+/// let peaks: Vec<f64> = results.iter().map(|r| r.analysis.indicators.peak).collect();
+/// assert!(peaks[3] > peaks[0] && peaks[3] > peaks[1]); // load zone strongest
+/// # Ok(())
+/// # }
+/// ```
 ///
 /// # Errors
 /// The first error (in input order) of any point.

@@ -41,6 +41,11 @@ fn numpy_dtypes_and_shapes_convert_by_value() {
         io::read_npy_column(data("f8_2col_fortran.npy"), 1).unwrap(),
         [10.0, 20.0, 30.0]
     );
+    // int32 (3,2) C order: column 1 is [-2, -4, -6].
+    assert_eq!(
+        io::read_npy_column(data("i32_2col.npy"), 1).unwrap(),
+        [-2.0, -4.0, -6.0]
+    );
 }
 
 #[test]

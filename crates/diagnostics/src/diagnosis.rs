@@ -570,11 +570,11 @@ fn family_evidence(
     let mut best_score = f64::NEG_INFINITY;
     // The range is bounded: a searched harmonic lies below the top of the spectrum.
     let candidates = if orders.is_empty() {
-        1..=0
+        0
     } else {
-        k_lo..=k_hi
+        k_hi - k_lo + 1
     };
-    for k in candidates {
+    for k in (k_lo..).take(candidates) {
         let f = k as f64 * df;
         let score: f64 = orders
             .iter()

@@ -97,8 +97,8 @@ impl EnvelopePlanner {
         let scale = 1.0 / n as f64;
         let doubled_end = n.div_ceil(2); // bins 1..doubled_end get weight 2
         out[0] = self.half[0] * scale;
-        for k in 1..doubled_end {
-            out[k] = self.half[k] * (2.0 * scale);
+        for (o, h) in out[1..doubled_end].iter_mut().zip(&self.half[1..]) {
+            *o = h * (2.0 * scale);
         }
         for v in out[doubled_end..].iter_mut() {
             *v = Complex64::default();

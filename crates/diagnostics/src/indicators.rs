@@ -70,7 +70,7 @@ impl Indicators {
             hi = hi.max(v);
         }
         let (m2, m3, m4) = (m2 / n, m3 / n, m4 / n);
-        if !(m2 > 0.0) {
+        if m2.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
             return Err(DiagnosticsError::Degenerate {
                 name: "x",
                 reason: "constant signal (zero variance)",

@@ -365,7 +365,7 @@ pub fn fast_kurtogram(x: &[f64], fs: f64, nlevel: usize) -> Result<Kurtogram> {
         nodes = next;
     }
     for v in rows.iter_mut().flatten() {
-        if !(*v > 0.0) {
+        if v.is_nan() || *v < 0.0 {
             *v = 0.0;
         }
     }

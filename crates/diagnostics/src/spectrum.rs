@@ -131,7 +131,8 @@ impl Spectrum {
     /// clipped to the spectrum.
     pub fn bin_range(&self, low_hz: f64, high_hz: f64) -> core::ops::Range<usize> {
         if self.values.is_empty()
-            || !(self.frequency_step_hz > 0.0)
+            || self.frequency_step_hz.is_nan()
+            || self.frequency_step_hz <= 0.0
             || low_hz.is_nan()
             || high_hz.is_nan()
         {
@@ -140,7 +141,7 @@ impl Spectrum {
         let n = self.values.len();
         let lo = (low_hz / self.frequency_step_hz).ceil().max(0.0);
         let hi = (high_hz / self.frequency_step_hz).floor();
-        if !(hi >= lo) || lo >= n as f64 {
+        if hi.is_nan() || hi < lo || lo >= n as f64 {
             return 0..0;
         }
         lo as usize..(hi as usize + 1).min(n)

@@ -168,3 +168,26 @@ fn welch_matches_scipy() {
         assert!((p.frequency_step_hz - g[&format!("{case}/df")][0]).abs() < 1e-12);
     }
 }
+
+/// The fast kurtogram against a line-by-line Python transcription of Antoni's
+/// `Fast_kurtogram.m` (2014 revision: recursive `K_wpQ_local`, `DBFB`, `TBFB`,
+/// `kurt(.., 'kurt2')`, with `scipy.signal.lfilter` and `firwin` for MATLAB's
+/// `filter` and `fir1`), for 3 and 5 levels on 4096 samples of noise with
+/// impulses: the whole matrix (Antoni's layout) to 1e-10 absolute.
+#[test]
+fn kurtogram_matches_antoni_reference() {
+    let g = golden();
+    let x = &g["kurtogram/x"];
+    for nlevel in [3usize, 5] {
+        let want = &g[&format!("kurtogram/nlevel{nlevel}")];
+        let k = diagnostics::kurtogram::fast_kurtogram(x, 1.0, nlevel).unwrap();
+        let got: Vec<f64> = k.matrix().into_iter().flatten().collect();
+        assert_close(
+            &format!("kurtogram nlevel={nlevel}"),
+            &got,
+            want,
+            1e-10,
+            1.0,
+        );
+    }
+}

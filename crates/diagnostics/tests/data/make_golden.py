@@ -98,9 +98,91 @@ for n, nperseg in ((3000, 256), (1000, 100), (200, 256)):
     put(f"welch/n{n}_seg{nperseg}/psd", p)
     put(f"welch/n{n}_seg{nperseg}/df", [f[1] - f[0]])
 
-# --- kurtogram generating filters: MATLAB fir1(N, wn) == scipy firwin(N+1, wn) ---
-put("fir1/16_0.4", sig.firwin(17, 0.4))
-put("fir1/24_0.8over3", sig.firwin(25, 0.8 / 3))
+# --- fast kurtogram: a line-by-line transcription of Antoni's Fast_kurtogram.m
+# (2014 revision)
+# (K_wpQ, K_wpQ_local, DBFB, TBFB, kurt 'kurt2'), recursive as in MATLAB, with
+# scipy.signal.lfilter as MATLAB's filter(b, 1, x).
+def _kurt(x):
+    if np.all(x == 0):
+        return 0.0
+    x = x - np.mean(x)
+    e = np.mean(np.abs(x) ** 2)
+    if e < np.finfo(float).eps:
+        return 0.0
+    k = np.mean(np.abs(x) ** 4) / e ** 2
+    return k - 3.0 if np.isrealobj(x) else k - 2.0
+
+
+def _dbfb(x, h, g):
+    a = sig.lfilter(h, 1, x)[1::2]
+    d = sig.lfilter(g, 1, x)[1::2]
+    return a, d
+
+
+def _tbfb(x, h1, h2, h3):
+    return tuple(sig.lfilter(f, 1, x)[2::3] for f in (h1, h2, h3))
+
+
+def _k_wpq_local(x, h, g, h1, h2, h3, nlevel, level):
+    a, d = _dbfb(x, h, g)
+    n = len(a)
+    d = d * (-1.0) ** np.arange(1, n + 1)
+    lh, lg = len(h), len(g)
+    k1 = _kurt(a[lh - 1:])
+    k2 = _kurt(d[lg - 1:])
+    if level > 2:
+        a1, a2, a3 = _tbfb(a, h1, h2, h3)
+        d1, d2, d3 = _tbfb(d, h1, h2, h3)
+        kq = [_kurt(v[lh - 1:]) for v in (a1, a2, a3, d1, d2, d3)]
+    else:
+        kq = [0.0] * 6
+    if level == 1:
+        K = np.array([[k1] * 3 + [k2] * 3])
+        KQ = np.array([kq])
+    if level > 1:
+        Ka, KaQ = _k_wpq_local(a, h, g, h1, h2, h3, nlevel, level - 1)
+        Kd, KdQ = _k_wpq_local(d, h, g, h1, h2, h3, nlevel, level - 1)
+        K = np.vstack([np.concatenate([[k1] * Ka.shape[1], [k2] * Kd.shape[1]]),
+                       np.hstack([Ka, Kd])])
+        long = 2 * KaQ.shape[1] // 6
+        top = np.concatenate([[v] * long for v in kq])
+        KQ = np.vstack([top, np.hstack([KaQ, KdQ])])
+    if level == nlevel:
+        k1 = _kurt(x)
+        K = np.vstack([[k1] * K.shape[1], K])
+        a1, a2, a3 = _tbfb(x, h1, h2, h3)
+        kq = [_kurt(v[lh - 1:]) for v in (a1, a2, a3)]
+        long = KQ.shape[1] // 3
+        KQ = np.vstack([np.concatenate([[v] * long for v in kq]), KQ[:-2, :]])
+    return K, KQ
+
+
+def fast_kurtogram(x, nlevel):
+    x = x - np.mean(x)
+    n = 16
+    fc = 0.4
+    h = sig.firwin(n + 1, fc) * np.exp(2j * np.pi * np.arange(n + 1) * 0.125)
+    nn = np.arange(2, n + 2)
+    g = h[(1 - nn) % n] * (-1.0) ** (1 - nn)
+    n = int(np.fix(3 / 2 * n))
+    h1 = sig.firwin(n + 1, 2 / 3 * fc) * np.exp(2j * np.pi * np.arange(n + 1) * 0.25 / 3)
+    h2 = h1 * np.exp(2j * np.pi * np.arange(n + 1) / 6)
+    h3 = h1 * np.exp(2j * np.pi * np.arange(n + 1) / 3)
+    KD, KQ = _k_wpq_local(x, h, g, h1, h2, h3, nlevel, nlevel)
+    K = np.zeros((2 * nlevel, 3 * 2 ** nlevel))
+    K[0] = KD[0]
+    for i in range(1, nlevel):
+        K[2 * i - 1] = KD[i]
+        K[2 * i] = KQ[i - 1]
+    K[2 * nlevel - 1] = KD[nlevel]
+    return K * (K > 0)
+
+
+i = np.arange(4096)
+xk = rng.standard_normal(4096) + 4.0 * (i % 97 == 0) * np.cos(2 * np.pi * 0.3 * i)
+put("kurtogram/x", xk)
+put("kurtogram/nlevel3", fast_kurtogram(xk, 3))
+put("kurtogram/nlevel5", fast_kurtogram(xk, 5))
 
 with open(OUT, "w") as fh:
     fh.write("\n".join(lines) + "\n")
