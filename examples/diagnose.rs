@@ -31,11 +31,13 @@ enum Preset {
 #[derive(Parser, Debug)]
 #[command(version)]
 struct Args {
-    /// The record: .npz (array chosen by --key), .npy (1-D or one column), .wav (channel
-    /// --key as a number, default 0) or .csv (column --key by name or index)
+    /// The record: .npz (array chosen by --key), .npy (1-D, or column --key of a 2-D
+    /// array), .wav (channel --key as a number, default 0) or .csv (column --key by name or
+    /// index)
     file: PathBuf,
-    /// Array name in a .npz (e.g. DE, FE, BA), column name/index in a .csv, channel index
-    /// in a .wav; default DE for .npz, 0 otherwise
+    /// Array name in a .npz (e.g. DE, FE, BA), column index in a .npy, column name/index in
+    /// a .csv, channel index in a .wav; default DE for .npz, the whole array or column 0
+    /// otherwise
     #[arg(long)]
     key: Option<String>,
     /// Sample rate in Hz (for .wav the file's rate is used if this is omitted)
@@ -102,7 +104,17 @@ fn read_signal(path: &Path, key: Option<&str>) -> Result<(Vec<f64>, Option<f64>)
     };
     match ext.as_str() {
         "npz" => Ok((io::read_npz(path, key.unwrap_or("DE"))?, None)),
-        "npy" => Ok((io::read_npy(path)?, None)),
+        "npy" => match key {
+            None => Ok((io::read_npy(path)?, None)),
+            Some(k) => {
+                let col = k.parse().map_err(|_| Error::InvalidParameter {
+                    name: "key",
+                    value: k.to_owned(),
+                    reason: "must be a column index (0, 1, ...) for .npy files".into(),
+                })?;
+                Ok((io::read_npy_column(path, col)?, None))
+            }
+        },
         "wav" => {
             let ch = match key {
                 Some(k) => k.parse().map_err(|_| bad_key(k))?,

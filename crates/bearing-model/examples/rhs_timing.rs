@@ -3,12 +3,15 @@
 //! load), for the `cwru_6205` preset and for 7-20 balls on a 60 mm pitch circle, each with
 //! the Table I spall at 270°.
 //!
-//! `cargo run --release -p bearing-model --example rhs_timing`
+//! `cargo run --release -p bearing-model --example rhs_timing [-- batches]`
+//!
+//! A small batch count (e.g. `-- 10`) makes a quick, repeatable workload for
+//! `valgrind --tool=callgrind` (instructions per evaluation).
 use bearing_model::{presets, BearingModel, ContactStiffness, Geometry, Material};
 use std::hint::black_box;
 use std::time::Instant;
 
-fn best_ns(m: &BearingModel) -> f64 {
+fn best_ns(m: &BearingModel, batches: usize) -> f64 {
     let mut y = m.static_equilibrium().unwrap().state;
     let n = m.n_dof();
     for (k, v) in y[n..2 * n].iter_mut().enumerate() {
@@ -17,7 +20,7 @@ fn best_ns(m: &BearingModel) -> f64 {
     y[2 * n] = 0.3;
     let mut dy = vec![0.0; y.len()];
     let mut best = f64::INFINITY;
-    for _ in 0..2000 {
+    for _ in 0..batches {
         let t0 = Instant::now();
         for _ in 0..1000 {
             m.derivatives(0.0, black_box(&y), black_box(&mut dy));
@@ -28,13 +31,17 @@ fn best_ns(m: &BearingModel) -> f64 {
 }
 
 fn main() {
+    let batches: usize = std::env::args()
+        .filter_map(|a| a.parse().ok())
+        .next()
+        .unwrap_or(2000);
     let defect = || presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap();
     let m = presets::cwru_6205_builder()
         .unwrap()
         .defect(defect())
         .build()
         .unwrap();
-    println!("cwru_6205 (9 balls): {:.1} ns per evaluation", best_ns(&m));
+    println!("cwru_6205 (9 balls): {:.1} ns per evaluation", best_ns(&m, batches));
     for z in [7usize, 9, 12, 15, 20] {
         let geo = Geometry::new(7.94e-3, 60e-3, z, 0.0, 10e-6, 0.52, 0.52).unwrap();
         let m = presets::cwru_6205_builder()
@@ -45,7 +52,7 @@ fn main() {
             .defect(defect())
             .build()
             .unwrap();
-        let t = best_ns(&m);
+        let t = best_ns(&m, batches);
         println!(
             "{z:2} balls (d_m 60 mm): {t:6.1} ns, {:.1} ns per ball",
             t / z as f64

@@ -250,3 +250,27 @@ fn examples_reject_bad_flags_with_exit_code_2() {
         assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/cwru"));
     }
 }
+
+#[test]
+fn simulated_outer_race_fault_is_diagnosed_as_outer() {
+    // Model → diagnostics, end to end: the diagnosis knows nothing of the model, only the
+    // signal, the sample rate, the speed and the CWRU 6205 geometry (same bearing).
+    for deg in [270.0, 0.0] {
+        let s = Scenario::new(Bearing::Cwru6205)
+            .unwrap()
+            .with_defect(DefectSpec::paper(deg))
+            .with_duration_s(0.6)
+            .unwrap();
+        let sig = s.simulate().unwrap();
+        let from = (0.1 * sig.sample_rate_hz) as usize;
+        let d = study::diagnose_signal(
+            &sig.ay[from..],
+            sig.sample_rate_hz,
+            s.shaft_rpm,
+            &bearing_vibration::diagnostics::frequencies::BearingGeometry::cwru_6205(),
+            &Default::default(),
+        )
+        .unwrap();
+        assert_eq!(d.verdict, Verdict::Outer, "{deg}°: {}", d.summary);
+    }
+}

@@ -256,14 +256,16 @@ impl SpectrumPlanner {
     /// Windowed one-sided amplitude spectrum of `self.buf` (scaling in the module docs).
     fn amplitude_of_buf(&mut self, fs: f64, window: Window) -> Result<Spectrum> {
         let n = self.buf.len();
-        self.window(window, n);
-        let w = &self.window.1;
-        let (sum, sum2) = w.iter().fold((0.0, 0.0), |(s, s2), v| (s + v, s2 + v * v));
-        if window != Window::Rectangular {
+        let (sum, sum2) = if window == Window::Rectangular {
+            (n as f64, n as f64)
+        } else {
+            self.window(window, n);
+            let w = &self.window.1;
             for (x, wi) in self.buf.iter_mut().zip(w) {
                 *x *= wi;
             }
-        }
+            w.iter().fold((0.0, 0.0), |(s, s2), v| (s + v, s2 + v * v))
+        };
         self.fft_buf()?;
         let mut values: Vec<f64> = self.half.iter().map(|c| 2.0 * c.norm() / sum).collect();
         values[0] /= 2.0;
@@ -294,7 +296,7 @@ impl SpectrumPlanner {
     }
 
     fn check_window(&mut self, window: Window, n: usize) -> Result<()> {
-        if self.window(window, n).iter().sum::<f64>() > 0.0 {
+        if window == Window::Rectangular || self.window(window, n).iter().sum::<f64>() > 0.0 {
             Ok(())
         } else {
             Err(DiagnosticsError::Degenerate {
