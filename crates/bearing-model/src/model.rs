@@ -61,7 +61,7 @@
 //! ```
 
 use crate::contact::{hertz_point_contact, inner_curvature, outer_curvature, ContactLaw, Material};
-use crate::defect::{Defect, DefectProfile, Race};
+use crate::defect::{wrap_angle, Defect, DefectProfile, Race};
 use crate::error::{check_finite, check_non_negative, check_positive, ModelError};
 use crate::geometry::Geometry;
 use std::f64::consts::PI;
@@ -209,9 +209,12 @@ impl ModelBuilder {
         // radial projection of a contact at angle α: F_r = K cos^(n+1)α δ_r^n
         let proj = geometry.contact_angle().cos().powf(law.exponent() + 1.0);
         let z = geometry.n_balls();
-        let (sin_pitch, cos_pitch) = (0..z)
-            .map(|i| (2.0 * PI * i as f64 / z as f64).sin_cos())
-            .unzip();
+        let pitch = (0..z)
+            .map(|i| {
+                let (s, c) = (2.0 * PI * i as f64 / z as f64).sin_cos();
+                [c, s]
+            })
+            .collect();
         let mut outer_defects = Vec::new();
         for def in &self.defects {
             match def.race() {
@@ -225,10 +228,14 @@ impl ModelBuilder {
                         });
                     }
                     let (s, c) = def.position().sin_cos();
+                    // a little wider than the defect: the filter must never miss a ball in it
+                    let span = (half * (1.0 + 1e-9) + 1e-12).min(PI);
                     outer_defects.push(DefectCache {
                         cos: c,
                         sin: s,
-                        cos_span: (half * (1.0 + 1e-9) + 1e-12).min(PI).cos(),
+                        cos_span: span.cos(),
+                        position: wrap_angle(def.position()),
+                        span,
                         profile: def.profile_arc(),
                     });
                 }
@@ -253,8 +260,9 @@ impl ModelBuilder {
             cage_speed,
             defects: self.defects,
             outer_defects,
-            cos_pitch,
-            sin_pitch,
+            pitch,
+            inv_ball_mass: 1.0 / ball_mass,
+            reach: r_in + 0.5 * d,
             q_ref: r_out - 0.5 * d,
         })
     }
@@ -262,9 +270,16 @@ impl ModelBuilder {
 
 #[derive(Debug, Clone)]
 struct DefectCache {
+    /// `cos φ_d`, `sin φ_d` of the position `φ_d`.
     cos: f64,
     sin: f64,
+    /// `cos` of `span`: a ball at `θ` can be in the defect only if `cos(θ − φ_d) >= cos_span`.
     cos_span: f64,
+    /// `φ_d` wrapped to `(−π, π]`, rad.
+    position: f64,
+    /// Half-angle of the arc searched for balls (the defect's half-length over `R_o`,
+    /// slightly widened), rad.
+    span: f64,
     profile: Arc<dyn DefectProfile>,
 }
 
@@ -288,8 +303,12 @@ pub struct BearingModel {
     cage_speed: f64,
     defects: Vec<Defect>,
     outer_defects: Vec<DefectCache>,
-    cos_pitch: Vec<f64>,
-    sin_pitch: Vec<f64>,
+    /// `(cos, sin)` of the pitch angles `2πi/z`.
+    pitch: Vec<[f64; 2]>,
+    /// `1 / m_b`.
+    inv_ball_mass: f64,
+    /// `R_i + D/2`: the centre distance below which a ball touches the inner race.
+    reach: f64,
     q_ref: f64,
 }
 
@@ -394,7 +413,7 @@ impl BearingModel {
     }
     /// Number of balls `z`.
     pub fn n_balls(&self) -> usize {
-        self.cos_pitch.len()
+        self.pitch.len()
     }
     /// Degrees of freedom `2 + z`.
     pub fn n_dof(&self) -> usize {
@@ -533,7 +552,7 @@ impl BearingModel {
         let dx = q * c - x;
         let dy = q * s - y;
         let d2 = dx * dx + dy * dy;
-        let reach = self.r_in + self.half_ball;
+        let reach = self.reach;
         if d2 < reach * reach {
             let dist = d2.sqrt();
             let inv = 1.0 / dist;
@@ -575,12 +594,7 @@ impl BearingModel {
         let (sc, cc) = y[2 * n].sin_cos();
         let qs = &y[2..n];
         let qds = &y[n + 2..2 * n];
-        for (i, ((&xi, &qd), (&cp, &sp))) in qs
-            .iter()
-            .zip(qds)
-            .zip(self.cos_pitch.iter().zip(&self.sin_pitch))
-            .enumerate()
-        {
+        for (i, ((&xi, &qd), &[cp, sp])) in qs.iter().zip(qds).zip(&self.pitch).enumerate() {
             // angle addition: θ_i = θ_c + 2πi/z from one sin_cos per call
             let c = cc * cp - sc * sp;
             let s = sc * cp + cc * sp;
@@ -596,59 +610,79 @@ impl BearingModel {
     /// length of the initial state, which [`crate::simulate()`] checks).
     pub fn derivatives(&self, _t: f64, y: &[f64], dydt: &mut [f64]) {
         let n = self.n_dof();
-        dydt[..n].copy_from_slice(&y[n..2 * n]);
-        let (fx, fy) = self.forces_fast(y, Some(&mut dydt[n + 2..2 * n]));
+        let dydt = &mut dydt[..2 * n + 2];
+        let (fx, fy) = self.forces_fast::<true>(y, dydt);
         dydt[n] = fx / self.inner_mass;
         dydt[n + 1] = fy / self.inner_mass;
         dydt[2 * n] = self.cage_speed;
         dydt[2 * n + 1] = self.shaft_speed;
     }
 
-    /// Net force on the inner race and (if `acc` is given) the balls' radial
-    /// accelerations: the hot path of the right-hand side, dispatched once on the contact
-    /// law so the inner loops are branch-free.
+    /// Net force on the inner race and, if `RHS`, the rest of the right-hand side in
+    /// `dydt` (velocities and the balls' radial accelerations; `dydt` is unused otherwise):
+    /// the hot path, dispatched once on the contact law so the inner loops are branch-light.
     #[inline]
-    fn forces_fast(&self, y: &[f64], acc: Option<&mut [f64]>) -> (f64, f64) {
+    fn forces_fast<const RHS: bool>(&self, y: &[f64], dydt: &mut [f64]) -> (f64, f64) {
         match self.law {
-            ContactLaw::Linear => self.forces_kernel(y, acc, |d| d),
-            ContactLaw::Hertz => self.forces_kernel(y, acc, |d| d * d.sqrt()),
-            ContactLaw::Line => self.forces_kernel(y, acc, |d| d * d.cbrt().cbrt()),
-            ContactLaw::Power(e) => self.forces_kernel(y, acc, |d| d.powf(e)),
+            ContactLaw::Linear => self.forces_kernel::<RHS>(y, dydt, |d| ContactLaw::Linear.pow(d)),
+            ContactLaw::Hertz => self.forces_kernel::<RHS>(y, dydt, |d| ContactLaw::Hertz.pow(d)),
+            ContactLaw::Line => self.forces_kernel::<RHS>(y, dydt, |d| ContactLaw::Line.pow(d)),
+            ContactLaw::Power(e) => self.forces_kernel::<RHS>(y, dydt, |d| d.powf(e)),
         }
     }
 
     /// The same equations as [`Self::ball`] (module docs, "Equations of motion"), lean for
-    /// the hot path: the contact law is fixed by the caller (no `match` per ball), and a
-    /// ball out of reach of the inner race (tested on the squared distance) costs no
-    /// square root or division for that contact. The Lagrangian-residual test checks this
-    /// path against the generalised forces built from [`Self::ball`].
+    /// the hot path: the contact law is fixed by the caller (no `match` per ball), every
+    /// slice is cut to its length once so the ball loop indexes without bounds checks, the
+    /// velocities are copied in the same loop, and a ball out of reach of the inner race
+    /// (tested on the squared distance) costs no square root or division for that contact.
+    /// The Lagrangian-residual test checks this path against the generalised forces built
+    /// from [`Self::ball`].
     #[inline(always)]
-    fn forces_kernel(
+    fn forces_kernel<const RHS: bool>(
         &self,
         y: &[f64],
-        mut acc: Option<&mut [f64]>,
+        dydt: &mut [f64],
         pow: impl Fn(f64) -> f64,
     ) -> (f64, f64) {
-        let n = self.n_dof();
+        let z = self.pitch.len();
+        let n = z + 2;
+        let y = &y[..2 * n + 1];
         let (x, yy, xd, yd) = (y[0], y[1], y[n], y[n + 1]);
         let (sc, cc) = y[2 * n].sin_cos();
+        let xs = &y[2..n];
+        let qds = &y[n + 2..2 * n];
+        let pitch = &self.pitch[..z];
+        let (vel, acc) = if RHS {
+            let (vel, rest) = dydt[..2 * n].split_at_mut(n);
+            (&mut vel[2..], &mut rest[2..])
+        } else {
+            (&mut [][..], &mut [][..])
+        };
+        if RHS && !self.outer_defects.is_empty() {
+            // outer-race drops `h`, `dh/dθ` of the balls in a defect, parked in `acc`/`vel`
+            // until the ball loop reads them
+            acc.fill(0.0);
+            vel.fill(0.0);
+            self.outer_drops(y[2 * n], |i, h, dh| {
+                if h > acc[i] {
+                    acc[i] = h;
+                    vel[i] = dh;
+                }
+            });
+        }
         let w = self.cage_speed;
         let w2 = w * w;
-        let inv_mb = 1.0 / self.ball_mass;
-        let reach = self.r_in + self.half_ball;
+        let inv_mb = self.inv_ball_mass;
+        let reach = self.reach;
         let reach2 = reach * reach;
         let damp = self.contact_damping;
         let has_defects = !self.outer_defects.is_empty();
         let mut fx = -self.support_stiffness * x - self.support_damping * xd;
         let mut fy = -self.support_stiffness * yy - self.support_damping * yd - self.load;
-        let xs = &y[2..n];
-        let qds = &y[n + 2..2 * n];
-        for (i, ((&xi, &qd), (&cp, &sp))) in xs
-            .iter()
-            .zip(qds)
-            .zip(self.cos_pitch.iter().zip(&self.sin_pitch))
-            .enumerate()
-        {
+        for i in 0..z {
+            let (xi, qd) = (xs[i], qds[i]);
+            let [cp, sp] = pitch[i];
             let c = cc * cp - sc * sp;
             let s = sc * cp + cc * sp;
             let q = self.q_ref + xi;
@@ -668,20 +702,51 @@ impl BearingModel {
                 fy -= n_in * v;
                 radial = n_in * dq;
             }
-            let (h, dh) = if has_defects {
-                self.outer_drop(c, s)
-            } else {
-                (0.0, 0.0)
-            };
-            let d_out = xi - h;
-            if d_out > 0.0 {
-                radial -= (self.k_out * pow(d_out) + damp * (qd - dh * w)).max(0.0);
-            }
-            if let Some(a) = acc.as_deref_mut() {
-                a[i] = q * w2 + radial * inv_mb;
+            // the outer contact acts on the ball only: not needed for the ring's force
+            if RHS {
+                let (h, dh) = if has_defects {
+                    (acc[i], vel[i])
+                } else {
+                    (0.0, 0.0)
+                };
+                let d_out = xi - h;
+                if d_out > 0.0 {
+                    radial -= (self.k_out * pow(d_out) + damp * (qd - dh * w)).max(0.0);
+                }
+                vel[i] = qd;
+                acc[i] = q * w2 + radial * inv_mb;
             }
         }
+        if RHS {
+            dydt[0] = xd;
+            dydt[1] = yd;
+        }
         (fx, fy)
+    }
+
+    /// Calls `f(i, h, dh/dθ)` for every ball `i` within the span of an outer-race defect
+    /// at cage angle `cage` (a ball in several defects: once per defect). The balls are
+    /// found from the angles themselves, `θ_i − φ_d = θ_c + 2πj/z − φ_d` for the integers
+    /// `j` (`i = j mod z`) that put the difference within the span: no trigonometry, and
+    /// nothing at all for the balls away from every defect.
+    #[inline]
+    fn outer_drops(&self, cage: f64, mut f: impl FnMut(usize, f64, f64)) {
+        let z = self.pitch.len();
+        let step = 2.0 * PI / z as f64;
+        let inv_step = z as f64 / (2.0 * PI);
+        for d in &self.outer_defects {
+            let base = d.position - cage;
+            let lo = ((base - d.span) * inv_step).ceil();
+            let hi = ((base + d.span) * inv_step).floor();
+            // bounded count (the span is at most π, so at most z/2 + 1 balls), NaN-safe
+            let count = (hi - lo + 1.0).clamp(0.0, z as f64 + 1.0) as usize;
+            for k in 0..count {
+                let j = lo + k as f64;
+                let i = (j as i64).rem_euclid(z as i64) as usize;
+                let (h, dh) = d.profile.depth(self.r_out * (j * step - base));
+                f(i, h, dh * self.r_out);
+            }
+        }
     }
 
     /// Acceleration `(ẍ, ÿ)` of the inner race, m/s², from the forces of state `y`.
@@ -694,7 +759,7 @@ impl BearingModel {
     }
 
     pub(crate) fn inner_race_acceleration_unchecked(&self, y: &[f64]) -> [f64; 2] {
-        let (fx, fy) = self.forces_fast(y, None);
+        let (fx, fy) = self.forces_fast::<false>(y, &mut []);
         [fx / self.inner_mass, fy / self.inner_mass]
     }
 

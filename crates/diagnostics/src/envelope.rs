@@ -13,7 +13,9 @@
 //! squared). Because the FFT treats `x` as periodic, the envelope shows an edge
 //! effect where the signal's end does not join its beginning.
 //!
-//! [`EnvelopePlanner`] keeps the FFT plans (realfft forward, rustfft inverse) and
+//! [`EnvelopePlanner`] keeps the FFT plans (realfft for the forward transform of even
+//! lengths, rustfft complex transforms otherwise — with a Good–Thomas + Bluestein
+//! plan for lengths with one prime factor above 1000) and
 //! the work buffers: repeated calls on signals of the same length neither re-plan
 //! nor allocate. The `*_into` methods writing into caller buffers are the primary
 //! API; `analytic_signal`, `envelope` and `squared_envelope` allocate their result.
@@ -91,14 +93,26 @@ impl EnvelopePlanner {
                 expected: n,
             });
         }
-        self.input.clear();
-        self.input.extend_from_slice(x);
-        self.plans.forward_real(&mut self.input, &mut self.half)?;
         let scale = 1.0 / n as f64;
         let doubled_end = n.div_ceil(2); // bins 1..doubled_end get weight 2
-        out[0] = self.half[0] * scale;
-        for (o, h) in out[1..doubled_end].iter_mut().zip(&self.half[1..]) {
-            *o = h * (2.0 * scale);
+        if n % 2 == 1 {
+            // Odd length: no real-FFT saving exists, transform in place in `out`.
+            for (o, &v) in out.iter_mut().zip(x) {
+                *o = Complex64::new(v, 0.0);
+            }
+            self.plans.forward_inplace(out);
+            out[0] *= scale;
+            for o in out[1..doubled_end].iter_mut() {
+                *o *= 2.0 * scale;
+            }
+        } else {
+            self.input.clear();
+            self.input.extend_from_slice(x);
+            self.plans.forward_real(&mut self.input, &mut self.half)?;
+            out[0] = self.half[0] * scale;
+            for (o, h) in out[1..doubled_end].iter_mut().zip(&self.half[1..]) {
+                *o = h * (2.0 * scale);
+            }
         }
         for v in out[doubled_end..].iter_mut() {
             *v = Complex64::default();

@@ -137,9 +137,18 @@ impl Plans {
         }
     }
 
+    /// In-place forward complex DFT of `data`.
+    pub(crate) fn forward_inplace(&mut self, data: &mut [Complex64]) {
+        self.inplace(data, FftDirection::Forward);
+    }
+
     /// In-place inverse complex DFT (unnormalised) of `data`.
     pub(crate) fn inverse_inplace(&mut self, data: &mut [Complex64]) {
-        let plan = self.complex(data.len(), FftDirection::Inverse);
+        self.inplace(data, FftDirection::Inverse);
+    }
+
+    fn inplace(&mut self, data: &mut [Complex64], dir: FftDirection) {
+        let plan = self.complex(data.len(), dir);
         self.scratch
             .resize(plan.get_inplace_scratch_len(), Complex64::default());
         plan.process_with_scratch(data, &mut self.scratch);
