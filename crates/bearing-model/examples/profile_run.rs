@@ -17,19 +17,22 @@ fn main() {
         .defect(presets::paper_defect(270f64.to_radians(), 7.94e-3 / 2.0).unwrap())
         .build()
         .unwrap();
-    let t0 = Instant::now();
-    let out = simulate(
-        &model,
-        &SimulationSettings::new(duration, 48_000.0).unwrap(),
-    )
-    .unwrap();
-    let wall = t0.elapsed().as_secs_f64();
+    let settings = SimulationSettings::new(duration, 48_000.0).unwrap();
+    let mut best = f64::INFINITY;
+    let mut stats = None;
+    for _ in 0..5 {
+        let t0 = Instant::now();
+        let out = simulate(&model, &settings).unwrap();
+        best = best.min(t0.elapsed().as_secs_f64());
+        stats = Some(out.stats);
+    }
+    let stats = stats.unwrap();
     println!(
-        "{duration} s simulated in {wall:.3} s ({:.2} s/s): {} accepted, {} rejected, {} rhs evaluations ({:.0} ns wall per evaluation)",
-        duration / wall,
-        out.stats.accepted,
-        out.stats.rejected,
-        out.stats.rhs_evals,
-        wall / out.stats.rhs_evals as f64 * 1e9
+        "{duration} s simulated in {best:.3} s (best of 5, {:.2} s/s): {} accepted, {} rejected, {} rhs evaluations ({:.0} ns wall per evaluation)",
+        duration / best,
+        stats.accepted,
+        stats.rejected,
+        stats.rhs_evals,
+        best / stats.rhs_evals as f64 * 1e9
     );
 }

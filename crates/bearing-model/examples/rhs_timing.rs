@@ -41,7 +41,10 @@ fn main() {
         .defect(defect())
         .build()
         .unwrap();
-    println!("cwru_6205 (9 balls): {:.1} ns per evaluation", best_ns(&m, batches));
+    println!(
+        "cwru_6205 (9 balls): {:.1} ns per evaluation",
+        best_ns(&m, batches)
+    );
     for z in [7usize, 9, 12, 15, 20] {
         let geo = Geometry::new(7.94e-3, 60e-3, z, 0.0, 10e-6, 0.52, 0.52).unwrap();
         let m = presets::cwru_6205_builder()

@@ -653,13 +653,14 @@ impl BearingModel {
         let xs = &y[2..n];
         let qds = &y[n + 2..2 * n];
         let pitch = &self.pitch[..z];
+        let has_defects = !self.outer_defects.is_empty();
         let (vel, acc) = if RHS {
             let (vel, rest) = dydt[..2 * n].split_at_mut(n);
             (&mut vel[2..], &mut rest[2..])
         } else {
             (&mut [][..], &mut [][..])
         };
-        if RHS && !self.outer_defects.is_empty() {
+        if RHS && has_defects {
             // outer-race drops `h`, `dh/dθ` of the balls in a defect, parked in `acc`/`vel`
             // until the ball loop reads them
             acc.fill(0.0);
@@ -677,7 +678,6 @@ impl BearingModel {
         let reach = self.reach;
         let reach2 = reach * reach;
         let damp = self.contact_damping;
-        let has_defects = !self.outer_defects.is_empty();
         let mut fx = -self.support_stiffness * x - self.support_damping * xd;
         let mut fy = -self.support_stiffness * yy - self.support_damping * yd - self.load;
         for i in 0..z {
@@ -736,15 +736,27 @@ impl BearingModel {
         let inv_step = z as f64 / (2.0 * PI);
         for d in &self.outer_defects {
             let base = d.position - cage;
-            let lo = ((base - d.span) * inv_step).ceil();
-            let hi = ((base + d.span) * inv_step).floor();
-            // bounded count (the span is at most π, so at most z/2 + 1 balls), NaN-safe
-            let count = (hi - lo + 1.0).clamp(0.0, z as f64 + 1.0) as usize;
-            for k in 0..count {
-                let j = lo + k as f64;
-                let i = (j as i64).rem_euclid(z as i64) as usize;
-                let (h, dh) = d.profile.depth(self.r_out * (j * step - base));
+            let (lo, hi) = ((base - d.span) * inv_step, (base + d.span) * inv_step);
+            if !(lo.is_finite() && hi.is_finite()) {
+                continue; // a non-finite cage angle meets no defect
+            }
+            // ⌈lo⌉ and ⌊hi⌋ by truncation (`ceil`/`floor` are library calls on the
+            // baseline x86-64 target); the span is at most π, so at most z/2 + 1 balls
+            let (t_lo, t_hi) = (lo as i64, hi as i64);
+            let j_lo = t_lo.saturating_add(i64::from((t_lo as f64) < lo));
+            let j_hi = t_hi.saturating_sub(i64::from((t_hi as f64) > hi));
+            let count = j_hi
+                .saturating_sub(j_lo)
+                .saturating_add(1)
+                .clamp(0, z as i64 + 1);
+            if count == 0 {
+                continue;
+            }
+            let mut i = j_lo.rem_euclid(z as i64) as usize;
+            for j in j_lo..j_lo.saturating_add(count) {
+                let (h, dh) = d.profile.depth(self.r_out * (j as f64 * step - base));
                 f(i, h, dh * self.r_out);
+                i = if i + 1 == z { 0 } else { i + 1 };
             }
         }
     }
@@ -774,20 +786,7 @@ impl BearingModel {
         inner: &mut [f64],
         outer: &mut [f64],
     ) -> Result<(), ModelError> {
-        self.check_state(y)?;
-        for out in [&*inner, &*outer] {
-            if out.len() != self.n_balls() {
-                return Err(ModelError::StateLength {
-                    expected: self.n_balls(),
-                    got: out.len(),
-                });
-            }
-        }
-        self.for_each_ball::<false>(y, |i, _, b| {
-            inner[i] = b.force_in;
-            outer[i] = b.force_out;
-        });
-        Ok(())
+        self.per_ball::<false>(y, inner, outer, |b| (b.force_in, b.force_out))
     }
 
     /// Contact deflections per ball (m, positive = compression), inner and outer.
@@ -800,6 +799,18 @@ impl BearingModel {
         inner: &mut [f64],
         outer: &mut [f64],
     ) -> Result<(), ModelError> {
+        self.per_ball::<true>(y, inner, outer, |b| (b.delta_in, b.delta_out))
+    }
+
+    /// Checks the lengths, then writes `pick(contact)` of every ball into `inner[i]`,
+    /// `outer[i]`.
+    fn per_ball<const GAP: bool>(
+        &self,
+        y: &[f64],
+        inner: &mut [f64],
+        outer: &mut [f64],
+        pick: impl Fn(&BallContact) -> (f64, f64),
+    ) -> Result<(), ModelError> {
         self.check_state(y)?;
         for out in [&*inner, &*outer] {
             if out.len() != self.n_balls() {
@@ -809,10 +820,7 @@ impl BearingModel {
                 });
             }
         }
-        self.for_each_ball::<true>(y, |i, _, b| {
-            inner[i] = b.delta_in;
-            outer[i] = b.delta_out;
-        });
+        self.for_each_ball::<GAP>(y, |i, _, b| (inner[i], outer[i]) = pick(b));
         Ok(())
     }
 
@@ -987,6 +995,7 @@ impl<S: ode::State> ode::System<S> for BearingModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::defect::HalfSine;
     use crate::presets;
 
     #[test]
@@ -1071,6 +1080,49 @@ mod tests {
         y[2 + 4] = -1e-6;
         m.contact_forces(&y, &mut fi, &mut fo).unwrap();
         assert_eq!((fi[4], fo[4]), (0.0, 0.0));
+    }
+
+    #[test]
+    fn ball_search_finds_the_drops_of_the_direct_evaluation() {
+        // reference: the drop evaluated at each ball's own angle (`outer_drop_at`: the
+        // angle difference by atan2 of the direction, a different algorithm from the
+        // integer search of `outer_drops`), for overlapping defects, one longer than the
+        // ball spacing, positions given beyond ±π, and cage angles up to 1000 rad
+        let r_out = presets::cwru_6205()
+            .unwrap()
+            .geometry()
+            .outer_raceway_radius();
+        let m = presets::cwru_6205_builder()
+            .unwrap()
+            .defect(presets::paper_defect(1.5 * PI, 7.94e-3 / 2.0).unwrap())
+            .defect(Defect::outer(-0.45 * PI, HalfSine::new(5e-3, 2e-5).unwrap()).unwrap())
+            .defect(Defect::outer(7.0, HalfSine::new(2.2 * r_out, 1e-5).unwrap()).unwrap())
+            .build()
+            .unwrap();
+        let z = m.n_balls();
+        let (mut hits, mut found) = (0, vec![(0.0, 0.0); z]);
+        for k in 0..4000 {
+            let cage = -20.0 + 0.2531 * k as f64 + 1e-3 * (k as f64).sin();
+            found.fill((0.0, 0.0));
+            m.outer_drops(cage, |i, h, dh| {
+                if h > found[i].0 {
+                    found[i] = (h, dh);
+                }
+            });
+            for (i, &(h, dh)) in found.iter().enumerate() {
+                let (h_ref, dh_ref) = m.outer_drop_at(m.ball_angle(i, cage));
+                assert!(
+                    (h - h_ref).abs() <= 1e-13,
+                    "cage {cage}, ball {i}: h {h} vs {h_ref}"
+                );
+                assert!(
+                    (dh - dh_ref).abs() <= 1e-10,
+                    "cage {cage}, ball {i}: {dh} vs {dh_ref}"
+                );
+                hits += usize::from(h_ref > 0.0);
+            }
+        }
+        assert!(hits > 4000, "only {hits} balls met a defect");
     }
 
     #[test]

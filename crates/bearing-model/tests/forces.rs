@@ -50,6 +50,17 @@ fn perturbed(m: &BearingModel, cage: f64, dq: &[f64], dv: &[f64]) -> Vec<f64> {
     y
 }
 
+/// True if some contact is in compression (`δ > 0`) but carries no force: the clamp
+/// `max(0, K δ^n + c δ̇)` is active.
+fn any_contact_clamped(m: &BearingModel, y: &[f64]) -> bool {
+    let z = m.n_balls();
+    let (mut fi, mut fo, mut di, mut d_o) =
+        (vec![0.0; z], vec![0.0; z], vec![0.0; z], vec![0.0; z]);
+    m.contact_forces(y, &mut fi, &mut fo).unwrap();
+    m.contact_deflections(y, &mut di, &mut d_o).unwrap();
+    (0..z).any(|i| (di[i] > 0.0 && fi[i] == 0.0) || (d_o[i] > 0.0 && fo[i] == 0.0))
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
     #[test]
@@ -62,6 +73,12 @@ proptest! {
         let m = &models()[which];
         let y = perturbed(m, cage, &dq, &dv);
         let n = m.n_dof();
+        // `−∂F/∂q̇` is the damping force only while no contact force is clamped at zero
+        // (documented on `generalized_forces`); a state with a clamped contact (in
+        // compression, yet zero force because the damper would pull) is outside this
+        // identity — e.g. a ball on the spall's edge, where the rolling term h'(θ)·ω_c of
+        // the compression rate is large. The clamp itself is tested in the crate's units.
+        prop_assume!(!any_contact_clamped(m, &y));
         let (mut cons, mut diss) = (vec![0.0; n], vec![0.0; n]);
         m.generalized_forces(&y, &mut cons, &mut diss).unwrap();
         let force_scale = m.load().abs().max(1.0);

@@ -3,9 +3,14 @@
 //! References: CWRU Bearing Data Center's published fault multiple BPFO = 3.5848 × shaft
 //! frequency for the 6205-2RS JEM; the paper's and CWRU's observation that a defect in
 //! the load zone (270°, 6:00) gives the strongest response. The envelope spectrum is a
-//! plain FFT computed here (Hilbert envelope via rustfft), not the diagnostics crate.
+//! plain FFT (Hilbert envelope via rustfft, `examples/common/envelope.rs`), not the
+//! diagnostics crate.
 use bearing_model::{presets, simulate, BearingModel, SimulationSettings};
-use rustfft::{num_complex::Complex, FftPlanner};
+
+// the examples' signal helpers (one copy for both); not every helper is used here
+#[allow(dead_code)]
+#[path = "../examples/common/envelope.rs"]
+mod envelope;
 
 const FS: f64 = 48_000.0;
 const SKIP: f64 = 0.04; // start-up from the static state
@@ -23,32 +28,6 @@ fn vertical_acceleration(m: &BearingModel, duration: f64) -> Vec<f64> {
     out.ay[(SKIP * FS) as usize..].to_vec()
 }
 
-/// Amplitude of the Hilbert-envelope spectrum at `f` (largest of the 3 nearest bins).
-fn envelope_line(x: &[f64], f: f64) -> f64 {
-    let n = x.len();
-    let mean = x.iter().sum::<f64>() / n as f64;
-    let mut buf: Vec<Complex<f64>> = x.iter().map(|v| Complex::new(v - mean, 0.0)).collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(n).process(&mut buf);
-    for (k, c) in buf.iter_mut().enumerate() {
-        if k == 0 || (n % 2 == 0 && k == n / 2) {
-        } else if k < n.div_ceil(2) {
-            *c *= 2.0;
-        } else {
-            *c = Complex::new(0.0, 0.0);
-        }
-    }
-    planner.plan_fft_inverse(n).process(&mut buf);
-    let env: Vec<f64> = buf.iter().map(|c| c.norm() / n as f64).collect();
-    let em = env.iter().sum::<f64>() / n as f64;
-    let mut spec: Vec<Complex<f64>> = env.iter().map(|v| Complex::new(v - em, 0.0)).collect();
-    planner.plan_fft_forward(n).process(&mut spec);
-    let bin = (f * n as f64 / FS).round() as usize;
-    (bin - 1..=bin + 1)
-        .map(|k| 2.0 * spec[k].norm() / n as f64)
-        .fold(0.0, f64::max)
-}
-
 #[test]
 fn impacts_repeat_at_the_ball_pass_frequency() {
     let m = with_defect(270.0);
@@ -59,7 +38,7 @@ fn impacts_repeat_at_the_ball_pass_frequency() {
         m.bpfo() / fs_shaft
     );
     let ay = vertical_acceleration(&m, 0.3);
-    let peak = ay.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let peak = envelope::peak(&ay);
     // impact times: first sample above half the peak after a quiet gap of half a period
     let period = 1.0 / m.bpfo();
     let gap = (0.5 * period * FS) as usize;
@@ -121,8 +100,8 @@ fn load_zone_defect_gives_the_strongest_response() {
         .map(|&a| {
             let m = with_defect(a);
             let ay = vertical_acceleration(&m, 0.24);
-            let peak = ay.iter().fold(0.0f64, |p, v| p.max(v.abs()));
-            (a, peak, envelope_line(&ay, m.bpfo()))
+            let peak = envelope::peak(&ay);
+            (a, peak, envelope::envelope_line(&ay, FS, m.bpfo()))
         })
         .collect();
     let (_, p270, l270) = res[0];

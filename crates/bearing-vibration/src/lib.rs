@@ -91,3 +91,8 @@ pub mod prelude {
     pub use diagnostics::frequencies::{BearingGeometry, FaultFrequencies, FaultKind};
     pub use diagnostics::spectrum::Spectrum;
 }
+
+/// The README's code blocks, compiled and run as doc tests so that they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;

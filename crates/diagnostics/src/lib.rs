@@ -12,6 +12,7 @@
 //! |---|---|---|
 //! | Butterworth design, zero-phase filtering | [`filter`] | [`filter::butter`], [`filter::BandType`], [`filter::Sos`], [`filter::sosfilt`], [`filter::sosfilt_zi`], [`filter::sosfiltfilt`], [`filter::sosfreqz`] |
 //! | analytic signal, envelope | [`envelope`] | [`envelope::EnvelopePlanner`] (`analytic_signal_into`, `envelope_into`, `squared_envelope_into` and allocating wrappers) |
+//! | anti-alias decimation | [`resample`] | [`resample::decimate`], [`resample::decimation_filter`] |
 //! | spectra | [`spectrum`] | [`spectrum::SpectrumPlanner`] (`amplitude_spectrum`, `envelope_spectrum`, `squared_envelope_spectrum`, `welch`), [`spectrum::Window`], [`spectrum::Spectrum`] |
 //! | bearing kinematics | [`frequencies`] | [`frequencies::BearingGeometry`], [`frequencies::FaultFrequencies`], [`frequencies::FaultKind`], [`frequencies::FaultBand`], [`frequencies::BandMetrics`] |
 //! | band selection | [`kurtogram`] | [`kurtogram::fast_kurtogram`], [`kurtogram::Kurtogram`] |
@@ -75,6 +76,7 @@ pub mod filter;
 pub mod frequencies;
 pub mod indicators;
 pub mod kurtogram;
+pub mod resample;
 pub mod spectrum;
 
 pub use error::{DiagnosticsError, Result};

@@ -191,3 +191,17 @@ fn kurtogram_matches_antoni_reference() {
         );
     }
 }
+
+/// `scipy.signal.decimate(x, q, ftype=dlti(*butter(8, 0.8/q)), zero_phase=True)` for
+/// q = 2, 5, 8 (the script checks it equals `sosfiltfilt(butter(8, 0.8/q, output='sos'),
+/// x)[::q]`, the reference stored): every sample within 1e-12 of the largest.
+#[test]
+fn decimate_matches_scipy() {
+    let g = golden();
+    for q in [2usize, 5, 8] {
+        let x = &g[&format!("decimate/q{q}/x")];
+        let want = &g[&format!("decimate/q{q}/y")];
+        let got = diagnostics::resample::decimate(x, q).unwrap();
+        assert_close(&format!("decimate q{q}"), &got, want, 1e-12, max_abs(want));
+    }
+}

@@ -1,5 +1,5 @@
-//! Shared signal helpers of the examples (plain FFTs; the diagnostics crate is not a
-//! dependency of the model).
+//! Shared signal helpers of the examples and of `tests/response.rs` (plain FFTs; the
+//! diagnostics crate is not a dependency of the model).
 use rustfft::{num_complex::Complex, FftPlanner};
 
 /// Amplitude of the Hilbert-envelope spectrum of `x` (sampled at `fs`) at `f`: largest of

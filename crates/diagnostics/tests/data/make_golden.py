@@ -184,6 +184,20 @@ put("kurtogram/x", xk)
 put("kurtogram/nlevel3", fast_kurtogram(xk, 3))
 put("kurtogram/nlevel5", fast_kurtogram(xk, 5))
 
+# --- decimate ------------------------------------------------------------------
+# diagnostics::resample::decimate(x, q) = scipy.signal.decimate(x, q,
+# ftype=dlti(*butter(8, 0.8/q)), zero_phase=True): order-8 Butterworth at 0.8 x the new
+# Nyquist, sosfiltfilt, every q-th sample from x[0]. SciPy's decimate filters that dlti
+# (complex poles) with filtfilt(b, a); the reference is the sos form, checked here to
+# agree with SciPy's decimate itself.
+for q, n in ((2, 101), (5, 203), (8, 400)):
+    x = rng.standard_normal(n) + np.sin(2 * np.pi * 0.01 * np.arange(n))
+    y = sig.sosfiltfilt(sig.butter(8, 0.8 / q, output="sos"), x)[::q]
+    ref = sig.decimate(x, q, ftype=sig.dlti(*sig.butter(8, 0.8 / q)), zero_phase=True)
+    assert np.max(np.abs(y - ref)) < 1e-8 * np.max(np.abs(y)), q
+    put(f"decimate/q{q}/x", x)
+    put(f"decimate/q{q}/y", y)
+
 with open(OUT, "w") as fh:
     fh.write("\n".join(lines) + "\n")
 print(f"wrote {len(lines)} records to {OUT} ({os.path.getsize(OUT)} bytes)", file=sys.stderr)

@@ -1,0 +1,220 @@
+//! Integer-factor decimation with a zero-phase anti-alias low-pass.
+//!
+//! Sampling a signal at rate `fs` folds every component at frequency `f > fs/2` onto
+//! `|f − k·fs|` in `[0, fs/2]` (aliasing). A data-acquisition system therefore
+//! band-limits the analogue signal before it samples it. [`decimate`] does the same in
+//! discrete time: to go from rate `fs` to `fs / q` it
+//!
+//! 1. low-passes `x` with an order-8 Butterworth filter ([`decimation_filter`]) whose
+//!    cut-off (−3.01 dB per pass) is [`DECIMATE_CUTOFF`] = 0.8 × the *new* Nyquist
+//!    frequency, i.e. `0.8 · fs / (2q)`, run forward and backward ([`sosfiltfilt`],
+//!    SciPy's odd padding), so the result has **zero phase** and the magnitude
+//!    response `|H(f)|²`;
+//! 2. keeps every q-th sample, starting with `x[0]`: `y[k] = (h ∗ x)[k q]`,
+//!    `k = 0, 1, …, ⌈n/q⌉ − 1` (so `y.len() = n.div_ceil(q)` and `y[k]` belongs to
+//!    the time `k q / fs` of the input grid).
+//!
+//! This is exactly `scipy.signal.decimate(x, q, ftype=scipy.signal.dlti(*butter(8,
+//! 0.8/q)), zero_phase=True)` (golden vectors in `tests/golden.rs`). It differs from
+//! SciPy's *default* `decimate(x, q)` (`ftype='iir'`), which uses an order-8
+//! **Chebyshev type I** low-pass with 0.05 dB pass-band ripple at the same 0.8 × new
+//! Nyquist edge: the Chebyshev filter keeps the band up to 0.8 × Nyquist within
+//! 0.1 dB (two passes) and falls faster above it, while the Butterworth filter used here
+//! has a monotone (ripple-free) response that is already −6.02 dB (two passes) at
+//! 0.8 × Nyquist. The two passes give the amplitude gain
+//! `G(f) = |H(f)|² = 1 / (1 + (f / 0.8 f_N)^16)`, with `f_N = fs/(2q)` the new Nyquist
+//! frequency; in dB (`20 log10 G`):
+//!
+//! | f / f_N | 0.5 | 0.6 | 0.7 | 0.8 | 1.0 | 1.2 | 1.5 |
+//! |---|---:|---:|---:|---:|---:|---:|---:|
+//! | gain, dB | −0.005 | −0.09 | −0.97 | −6.02 | −31.3 | −56.4 | −87.3 |
+//!
+//! Use the output up to about 0.6 f_N (0.3 × the new sample rate) as flat. A component
+//! at `f ≥ 1.2 f_N` that would alias into `[0, 0.8 f_N]` is attenuated by at least
+//! 56 dB, and one at `f ≥ 1.5 f_N` (folding below 0.5 f_N) by at least 87 dB.
+//!
+//! `q = 1` returns the input unchanged (no rate change, nothing can alias).
+//!
+//! ```
+//! use diagnostics::resample::decimate;
+//! # fn main() -> Result<(), diagnostics::DiagnosticsError> {
+//! // 1 kHz tone + 45 kHz tone sampled at 160 kHz, decimated to 20 kHz.
+//! let fs = 160_000.0;
+//! let x: Vec<f64> = (0..16_000)
+//!     .map(|i| {
+//!         let t = i as f64 / fs;
+//!         (2.0 * std::f64::consts::PI * 1e3 * t).sin()
+//!             + (2.0 * std::f64::consts::PI * 45e3 * t).sin()
+//!     })
+//!     .collect();
+//! let y = decimate(&x, 8)?;
+//! assert_eq!(y.len(), 2_000);
+//! // Point sampling at 20 kHz would fold 45 kHz onto 5 kHz at full amplitude; after the
+//! // anti-alias filter only the 1 kHz tone is left (at sample 1000, t = 50 ms).
+//! for (k, v) in y.iter().enumerate().skip(100).take(1_800) {
+//!     let t = k as f64 / 20_000.0;
+//!     assert!((v - (2.0 * std::f64::consts::PI * 1e3 * t).sin()).abs() < 1e-3);
+//! }
+//! # Ok(())
+//! # }
+//! ```
+
+use crate::error::{check_signal, DiagnosticsError, Result};
+use crate::filter::{butter, sosfiltfilt, BandType, Sos};
+
+/// Order of the Butterworth anti-alias low-pass of [`decimate`] (per pass).
+pub const DECIMATE_ORDER: usize = 8;
+
+/// Cut-off of the anti-alias low-pass as a fraction of the new Nyquist frequency.
+pub const DECIMATE_CUTOFF: f64 = 0.8;
+
+/// The anti-alias low-pass of [`decimate`] for factor `q ≥ 2`: order
+/// [`DECIMATE_ORDER`] Butterworth, cut-off [`DECIMATE_CUTOFF`]` / q` of the input
+/// Nyquist frequency, for a normalised input rate `fs = 2` (so frequencies in
+/// [`crate::filter::sosfreqz`] are fractions of the input Nyquist frequency).
+///
+/// # Errors
+/// [`DiagnosticsError::OutOfRange`] if `q < 2`.
+pub fn decimation_filter(q: usize) -> Result<Sos> {
+    if q < 2 {
+        return Err(DiagnosticsError::OutOfRange {
+            name: "q",
+            value: q as f64,
+            expected: "an integer >= 2 for an anti-alias filter",
+        });
+    }
+    butter(
+        DECIMATE_ORDER,
+        BandType::Lowpass(DECIMATE_CUTOFF / q as f64),
+        2.0,
+    )
+}
+
+/// Reduces the sample rate of `x` by the integer factor `q`: zero-phase anti-alias
+/// low-pass, then every q-th sample from `x[0]` (see the module docs). Returns
+/// `n.div_ceil(q)` samples.
+///
+/// # Errors
+/// * [`DiagnosticsError::OutOfRange`] for `q = 0`;
+/// * [`DiagnosticsError::EmptyInput`] / [`DiagnosticsError::NonFinite`] for an empty
+///   `x` or one holding NaN or ±∞;
+/// * [`DiagnosticsError::TooShort`] if `q ≥ 2` and `x` has no more samples than the
+///   filter's odd-extension length (27 for the order-8 filter).
+pub fn decimate(x: &[f64], q: usize) -> Result<Vec<f64>> {
+    if q == 0 {
+        return Err(DiagnosticsError::OutOfRange {
+            name: "q",
+            value: 0.0,
+            expected: "an integer >= 1",
+        });
+    }
+    check_signal("x", x)?;
+    if q == 1 {
+        return Ok(x.to_vec());
+    }
+    let sos = decimation_filter(q)?;
+    let padlen = sos.default_padlen();
+    if x.len() <= padlen {
+        return Err(DiagnosticsError::TooShort {
+            name: "x",
+            len: x.len(),
+            required: padlen + 1,
+            reason: "decimate's zero-phase anti-alias filter needs more samples than its padding",
+        });
+    }
+    let y = sosfiltfilt(&sos, x)?;
+    Ok(y.into_iter().step_by(q).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::filter::sosfreqz;
+    use core::f64::consts::PI;
+
+    /// Closed form of the two-pass Butterworth magnitude, |H|² = 1/(1 + (f/fc)^16),
+    /// checked at and above the new Nyquist frequency and in the pass band.
+    #[test]
+    fn response_matches_butterworth_closed_form() {
+        for q in [2usize, 5, 8, 14] {
+            let sos = decimation_filter(q).unwrap();
+            let nyq = 1.0 / q as f64; // new Nyquist, in units of the input Nyquist
+            let fr = [0.5 * nyq, 0.6 * nyq, 0.8 * nyq, nyq, 1.2 * nyq, 1.5 * nyq];
+            let h = sosfreqz(&sos, &fr, 2.0);
+            for (f, h) in fr.iter().zip(&h) {
+                let want = 1.0 / (1.0 + (f / (0.8 * nyq)).powi(16));
+                let got = h.norm_sqr();
+                assert!(
+                    (got - want).abs() <= 1e-9 * want.max(1e-12) + 1e-12,
+                    "q {q}, f {f}: {got:e} vs {want:e}"
+                );
+            }
+            // At the new Nyquist frequency and above: at least 31 dB down (two passes, 20 log10 |H|²).
+            let hs = sosfreqz(&sos, &[nyq, 1.3 * nyq, 2.0 * nyq, 0.9], 2.0);
+            assert!(hs.iter().all(|h| 20.0 * h.norm_sqr().log10() < -31.0));
+        }
+    }
+
+    /// A pass-band tone comes through with its amplitude and *zero* phase shift, and an
+    /// out-of-band tone that point sampling would fold into the band is removed.
+    #[test]
+    fn passband_tone_unchanged_alias_removed() {
+        let q = 8;
+        let n = 8_000;
+        let f_in = 0.02; // cycles/sample at the input rate = 0.32 x new Nyquist
+        let f_out = 0.47; // 7.5 x new Nyquist: would alias to 0.47*8 mod 1 = 0.76 -> 0.24
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let i = i as f64;
+                (2.0 * PI * f_in * i + 0.3).cos() + (2.0 * PI * f_out * i).cos()
+            })
+            .collect();
+        let y = decimate(&x, q).unwrap();
+        assert_eq!(y.len(), n.div_ceil(q));
+        for (k, v) in y.iter().enumerate().skip(50).take(y.len() - 100) {
+            let want = (2.0 * PI * f_in * (k * q) as f64 + 0.3).cos();
+            assert!((v - want).abs() < 1e-4, "k {k}: {v} vs {want}");
+        }
+    }
+
+    #[test]
+    fn lengths_and_errors() {
+        for (n, q) in [(28usize, 2usize), (100, 3), (101, 7), (64, 8)] {
+            let x = vec![1.0; n];
+            let y = decimate(&x, q).unwrap();
+            assert_eq!(y.len(), n.div_ceil(q));
+            // A constant passes a unit-DC-gain filter unchanged.
+            assert!(y.iter().all(|v| (v - 1.0).abs() < 1e-9));
+        }
+        let x = vec![0.5; 10];
+        assert_eq!(decimate(&x, 1).unwrap(), x);
+        assert!(matches!(
+            decimate(&x, 0),
+            Err(DiagnosticsError::OutOfRange { name: "q", .. })
+        ));
+        assert!(matches!(
+            decimate(&x, 2),
+            Err(DiagnosticsError::TooShort {
+                name: "x",
+                len: 10,
+                required: 28,
+                ..
+            })
+        ));
+        assert!(matches!(
+            decimate(&[], 2),
+            Err(DiagnosticsError::EmptyInput { name: "x" })
+        ));
+        let mut x = vec![0.0; 100];
+        x[17] = f64::NAN;
+        assert!(matches!(
+            decimate(&x, 4),
+            Err(DiagnosticsError::NonFinite {
+                name: "x",
+                index: 17,
+                ..
+            })
+        ));
+        assert!(decimation_filter(1).is_err());
+    }
+}
