@@ -14,8 +14,8 @@
 //!
 //! Kinematics with the outer race fixed and pure rolling: the cage turns at
 //! `ω_c = ω_s (1 − γ)/2` (FTF), balls pass a point of the outer race at
-//! `BPFO = z (1 − γ)/2 · f_s`, of the inner race at `BPFI = z (1 + γ)/2 · f_s`, and spin at
-//! `BSF = d_m/(2D) (1 − γ²) · f_s`.
+//! `BPFO = z (1 − γ)/2 · f_s` (the model needs only these two; every fault frequency of a
+//! bearing, BPFI and BSF included, is computed by the `diagnostics` crate).
 //!
 //! ```
 //! use bearing_model::Geometry;
@@ -160,18 +160,12 @@ impl Geometry {
     pub fn cage_ratio(&self) -> f64 {
         0.5 * (1.0 - self.gamma())
     }
-    /// BPFO / shaft frequency, `z (1 − γ)/2`.
+    /// BPFO / shaft frequency, `z (1 − γ)/2`: `z` balls each passing a point of the fixed
+    /// outer race once per cage revolution. (The other fault frequencies — BPFI, BSF — are
+    /// not needed by the model; they live in `diagnostics::frequencies`, their one
+    /// definition.)
     pub fn bpfo_ratio(&self) -> f64 {
         self.n_balls as f64 * self.cage_ratio()
-    }
-    /// BPFI / shaft frequency, `z (1 + γ)/2`.
-    pub fn bpfi_ratio(&self) -> f64 {
-        0.5 * self.n_balls as f64 * (1.0 + self.gamma())
-    }
-    /// Ball spin frequency / shaft frequency, `d_m/(2D) (1 − γ²)`.
-    pub fn bsf_ratio(&self) -> f64 {
-        let g = self.gamma();
-        self.pitch_diameter / (2.0 * self.ball_diameter) * (1.0 - g * g)
     }
     /// Mass of one solid ball of the given density (kg/m³): `ρ π D³/6`, kg.
     pub fn ball_mass(&self, density: f64) -> f64 {
@@ -188,9 +182,7 @@ mod tests {
         // CWRU Bearing Data Center's published multiples for the 6205-2RS JEM
         let g = Geometry::new(7.94e-3, 39.04e-3, 9, 0.0, 0.0, 0.52, 0.52).unwrap();
         assert!((g.bpfo_ratio() - 3.5848).abs() < 1e-4);
-        assert!((g.bpfi_ratio() - 5.4152).abs() < 1e-4);
         assert!((g.cage_ratio() - 0.39828).abs() < 5e-5); // CWRU rounds its dimensions
-        assert!((g.bsf_ratio() - 2.3570).abs() < 5e-4); // 2.35675 from the rounded dimensions
     }
 
     #[test]

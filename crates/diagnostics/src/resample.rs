@@ -160,7 +160,7 @@ mod tests {
     #[test]
     fn passband_tone_unchanged_alias_removed() {
         let q = 8;
-        let n = 8_000;
+        let n: usize = 8_000;
         let f_in = 0.02; // cycles/sample at the input rate = 0.32 x new Nyquist
         let f_out = 0.47; // 7.5 x new Nyquist: would alias to 0.47*8 mod 1 = 0.76 -> 0.24
         let x: Vec<f64> = (0..n)
