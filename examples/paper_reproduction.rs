@@ -2,6 +2,8 @@
 //! 180° and 270° plus a sweep over 0-350° in 10° steps; prints a table per preset and
 //! writes signals, envelope spectra, tables and SVG figures (counterparts of the paper's
 //! Fig. 4 and Fig. 5, and the amplitude-versus-angle sweep).
+//! Signals are simulated at `N x fs` and anti-alias decimated to `fs` (`--oversample N`,
+//! default automatic, 8 at 20 kHz; `--oversample 1` = point sampling, which aliases).
 //!
 //! ```text
 //! cargo run --release --example paper_reproduction
@@ -43,6 +45,10 @@ struct Args {
     /// Output sample rate of the simulated signals, Hz
     #[arg(long, default_value_t = 20_000.0)]
     fs: f64,
+    /// Oversampling factor: simulate at N x fs, then anti-alias decimate to fs (default:
+    /// automatic, the smallest N with N x fs >= 160 kHz; 1 = point sampling, aliases)
+    #[arg(long = "oversample")]
+    oversample: Option<usize>,
     /// Shaft speed, rpm
     #[arg(long, default_value_t = 1797.0)]
     rpm: f64,
@@ -93,6 +99,7 @@ fn run(args: Args) -> Result<(), bearing_vibration::Error> {
         duration_s: args.duration,
         settle_s: args.settle,
         sample_rate_hz: args.fs,
+        oversampling: args.oversample,
         sweep_deg,
         ..PaperStudyConfig::default()
     };

@@ -10,6 +10,10 @@
 //! `.csv`: header `time_s,accel_x,accel_y`; `.wav`: 32-bit float, two channels (x, y),
 //! normalised so that the largest |sample| is 1 (the factor is printed, multiply by it to
 //! get m/s²) unless `--wav-raw`.
+//!
+//! The model is sampled at `N x fs` and anti-alias decimated to `fs` (`--oversample N`,
+//! default automatic: the smallest N with `N x fs >= 160 kHz`); `--oversample 1` is plain
+//! point sampling, which folds the contact resonances into the band (aliasing).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -78,6 +82,10 @@ struct Args {
     /// Output sample rate, Hz (a positive integer for .wav)
     #[arg(long, default_value_t = 20_000.0)]
     fs: f64,
+    /// Oversampling factor: simulate at N x fs, then anti-alias decimate to fs (default:
+    /// automatic, the smallest N with N x fs >= 160 kHz; 1 = point sampling, aliases)
+    #[arg(long = "oversample")]
+    oversample: Option<usize>,
     /// Integration method
     #[arg(long, value_enum, default_value_t = Method::Dp54)]
     method: Method,
@@ -130,6 +138,9 @@ fn run(a: Args) -> Result<(), Error> {
         .with_duration_s(a.duration)?
         .with_sample_rate_hz(a.fs)?
         .with_solver(solver(&a)?);
+    if let Some(q) = a.oversample {
+        s = s.with_oversampling(q)?;
+    }
     if let Some(r) = a.rpm {
         s = s.with_shaft_rpm(r)?;
     }
@@ -158,13 +169,15 @@ fn run(a: Args) -> Result<(), Error> {
         });
     }
     eprintln!(
-        "simulating {} at {} rpm, load {} N, defects {:?}°, {} s at {} Hz with {}",
+        "simulating {} at {} rpm, load {} N, defects {:?}°, {} s at {} Hz (oversampled {}x, \
+         anti-alias decimated) with {}",
         s.bearing.name(),
         s.shaft_rpm,
         s.load_n,
         a.defect_deg,
         a.duration,
         a.fs,
+        s.oversampling_factor()?,
         s.solver.name()
     );
     let t0 = std::time::Instant::now();

@@ -3,39 +3,75 @@
 //! and the fixed RK4 step, plus the relative RMS difference of the acceleration signal
 //! from a reference run (Dormand-Prince, rtol 1e-11, the default absolute tolerances).
 //!
+//! Those columns measure the integrator's convergence on the point-sampled signal at fixed
+//! sample instants (48 kHz, no anti-alias filter), the right quantity for integrator
+//! accuracy; the timed run is that 48 kHz one. The last two columns repeat the peak and the
+//! signal difference for the band-limited signal users get: the same method run at
+//! 8 × 48 kHz and reduced to 48 kHz by `diagnostics::resample::decimate` (zero-phase
+//! anti-alias low-pass at 19.2 kHz), compared with the reference treated the same way.
+//!
 //! `cargo run --release -p bearing-model --example step_convergence [-- duration_s]`
 #[path = "common/envelope.rs"]
 mod envelope;
 
 use bearing_model::{presets, simulate_with, BearingModel, Response, SimulationSettings};
-use ode::{DormandPrince54, Rk4};
+use diagnostics::resample::decimate;
+use ode::{DormandPrince54, Integrator, Rk4};
 use std::time::Instant;
 
 const FS: f64 = 48_000.0;
+/// Oversampling factor of the anti-aliased run.
+const OVERSAMPLING: usize = 8;
 
+/// Vertical acceleration of `method` run at `OVERSAMPLING × FS` and decimated to `FS`.
+fn anti_aliased<I: Integrator>(model: &BearingModel, method: &I, duration: f64) -> Vec<f64> {
+    let fs = FS * OVERSAMPLING as f64;
+    let out = simulate_with(model, method, duration, fs, false).unwrap();
+    decimate(&out.ay, OVERSAMPLING).unwrap()
+}
+
+/// `‖a − r‖ / ‖r‖` over the samples after the start-up transient.
+fn rel_rms_diff(a: &[f64], r: &[f64]) -> f64 {
+    let skip = (0.04 * FS) as usize;
+    let d: Vec<f64> = a[skip..]
+        .iter()
+        .zip(&r[skip..])
+        .map(|(a, b)| a - b)
+        .collect();
+    envelope::rms(&d) / envelope::rms(&r[skip..])
+}
+
+/// Point-sampled run, its wall time, and the anti-aliased signal of the same method.
+struct Row<'a> {
+    out: &'a Response,
+    wall: f64,
+    aa: &'a [f64],
+}
+
+/// `reference`: the reference's point-sampled and anti-aliased `a_y` (none for itself).
 fn row(
     name: &str,
     model: &BearingModel,
-    out: &Response,
-    wall: f64,
-    reference: Option<&[f64]>,
+    r: Row,
+    reference: Option<(&[f64], &[f64])>,
     duration: f64,
 ) {
     let skip = (0.04 * FS) as usize;
-    let ay = &out.ay[skip..];
-    let diff = reference.map_or(0.0, |r| {
-        let d: Vec<f64> = ay.iter().zip(&r[skip..]).map(|(a, b)| a - b).collect();
-        envelope::rms(&d) / envelope::rms(&r[skip..])
+    let ay = &r.out.ay[skip..];
+    let (diff, diff_aa) = reference.map_or((0.0, 0.0), |(p, a)| {
+        (rel_rms_diff(&r.out.ay, p), rel_rms_diff(r.aa, a))
     });
     println!(
-        "{name:22} {:12.5e} {:12.5e} {:10.2e} {:9} {:8} {:7.3} {:6.2}",
+        "{name:22} {:12.5e} {:12.5e} {:10.2e} {:9} {:8} {:7.3} {:6.2} {:12.5e} {:10.2e}",
         envelope::peak(ay),
         envelope::envelope_line(ay, FS, model.bpfo()),
         diff,
-        out.stats.accepted,
-        out.stats.rejected,
-        wall,
-        duration / wall
+        r.out.stats.accepted,
+        r.out.stats.rejected,
+        r.wall,
+        duration / r.wall,
+        envelope::peak(&r.aa[skip..]),
+        diff_aa
     );
 }
 
@@ -67,29 +103,28 @@ fn main() {
     let t0 = Instant::now();
     let reference = simulate_with(&model, &dp(1e-11), duration, FS, false).unwrap();
     let wall_ref = t0.elapsed().as_secs_f64();
+    let reference_aa = anti_aliased(&model, &dp(1e-11), duration);
     println!("# cwru_6205 at 1797 rpm, spall at 270 deg, {duration} s, output {FS} Hz (first 0.04 s skipped)");
-    println!("# method                 peak|ay|     BPFO_line    rel_rms_diff  accepted rejected  wall_s  sim_s/s");
-    row(
-        "DP54 rtol 1e-11 (ref)",
-        &model,
-        &reference,
-        wall_ref,
-        None,
-        duration,
-    );
+    println!("# method                 peak|ay|     BPFO_line    rel_rms_diff  accepted rejected  wall_s  sim_s/s  aa_peak|ay|  aa_rel_rms_diff");
+    let r = Row {
+        out: &reference,
+        wall: wall_ref,
+        aa: &reference_aa,
+    };
+    row("DP54 rtol 1e-11 (ref)", &model, r, None, duration);
+    let refs = Some((&reference.ay[..], &reference_aa[..]));
     for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9] {
         let t0 = Instant::now();
         match simulate_with(&model, &dp(rtol), duration, FS, false) {
             Ok(out) => {
                 let wall = t0.elapsed().as_secs_f64();
-                row(
-                    &format!("DP54 rtol {rtol:.0e}"),
-                    &model,
-                    &out,
+                let aa = anti_aliased(&model, &dp(rtol), duration);
+                let r = Row {
+                    out: &out,
                     wall,
-                    Some(&reference.ay),
-                    duration,
-                );
+                    aa: &aa,
+                };
+                row(&format!("DP54 rtol {rtol:.0e}"), &model, r, refs, duration);
             }
             Err(e) => println!("DP54 rtol {rtol:.0e}         failed: {e}"),
         }
@@ -99,14 +134,13 @@ fn main() {
         match simulate_with(&model, &Rk4::new(h).unwrap(), duration, FS, false) {
             Ok(out) => {
                 let wall = t0.elapsed().as_secs_f64();
-                row(
-                    &format!("RK4 h {h:.3e} s"),
-                    &model,
-                    &out,
+                let aa = anti_aliased(&model, &Rk4::new(h).unwrap(), duration);
+                let r = Row {
+                    out: &out,
                     wall,
-                    Some(&reference.ay),
-                    duration,
-                );
+                    aa: &aa,
+                };
+                row(&format!("RK4 h {h:.3e} s"), &model, r, refs, duration);
             }
             Err(e) => println!("RK4 h {h:.3e} s      failed: {e}"),
         }

@@ -75,7 +75,9 @@ pub mod sweep;
 
 pub use analysis::{Band, EnvelopeAnalysis, EnvelopeResult, LineAmplitude};
 pub use error::Error;
-pub use scenario::{Bearing, DefectShape, DefectSpec, Scenario, ScenarioResult, Signal, Solver};
+pub use scenario::{
+    Bearing, DefectShape, DefectSpec, Scenario, ScenarioResult, Signal, Solver, AUTO_INTERNAL_RATE_HZ,
+};
 
 /// The names most programs need: `use bearing_vibration::prelude::*;`.
 pub mod prelude {

@@ -14,6 +14,25 @@
 //! acceleration `ÿ` (the paper's Fig. 4 and 5 are vertical responses) after discarding
 //! the first [`Scenario::settle_s`] seconds (start-up transient from the static state).
 //!
+//! ## Sampling: band-limited, as an accelerometer and DAQ record it
+//!
+//! The acceleration of a bearing with Hertz contacts has most of its power far above
+//! typical output rates (`cwru_6205`: ball contact modes near 45 kHz, about 60 % of the
+//! power above 10 kHz). Reading the integrator's dense output only at the output rate
+//! `fs` would fold that content into `[0, fs/2]` (aliasing), where envelope analysis
+//! demodulates it into spurious lines at `(fs mod BPFO)` and `k·BPFO ± n·(fs mod BPFO)`
+//! and inflates peak and kurtosis. So, like a real acquisition chain, the scenario
+//! samples the dense output at the *internal* rate `q·fs` and reduces it to `fs` with
+//! [`diagnostics::resample::decimate`] (zero-phase order-16 Butterworth at 0.8 × fs/2,
+//! then every q-th sample; flat to 0.35·fs, −6 dB at 0.4·fs, −62 dB at fs/2). The
+//! oversampling factor `q` ([`Scenario::with_oversampling`]) is by default the smallest
+//! integer with `q·fs ≥` [`AUTO_INTERNAL_RATE_HZ`] = 160 kHz (12 kHz → 14, 20 kHz → 8,
+//! 48 kHz → 4). `q = 1` is plain point sampling of the dense output, **which aliases**;
+//! it is kept for comparison and for models without high-frequency content. The output
+//! time grid is `t_k = k / fs ≤ duration` either way; with oversampling the integration
+//! runs 160 output periods past the duration so that the zero-phase filter's end effect
+//! falls on discarded samples.
+//!
 //! ```
 //! use bearing_vibration::prelude::*;
 //! # fn main() -> Result<(), bearing_vibration::Error> {
@@ -37,6 +56,17 @@ use diagnostics::frequencies::{BearingGeometry, FaultFrequencies};
 
 use crate::analysis::{EnvelopeAnalysis, EnvelopeResult};
 use crate::Error;
+
+/// Lowest internal sample rate (Hz) of the automatic oversampling factor: the default
+/// factor is the smallest integer `q` with `q · fs ≥ AUTO_INTERNAL_RATE_HZ` (see the
+/// module docs). 160 kHz resolves the `cwru_6205` contact modes (≈ 45 kHz) with a
+/// Nyquist frequency of 80 kHz.
+pub const AUTO_INTERNAL_RATE_HZ: f64 = 160_000.0;
+
+/// Output periods integrated beyond the requested duration when oversampling, then
+/// discarded: the decimation filter's end transient (its slowest pole pair decays by
+/// e^-1 in 4.1–5.4 output periods) has died out by e^-30 at the last kept sample.
+const END_MARGIN_SAMPLES: usize = 160;
 
 /// The bearing: a named preset of `bearing_model::presets` or a custom model builder.
 #[derive(Debug, Clone)]
@@ -242,6 +272,11 @@ pub struct Scenario {
     pub duration_s: f64,
     /// Output sample rate, Hz.
     pub sample_rate_hz: f64,
+    /// Oversampling factor `q` of the integration (internal rate `q · fs`, then
+    /// anti-alias decimation to `fs`); `None` (the default) = automatic, the smallest
+    /// integer with `q · fs ≥` [`AUTO_INTERNAL_RATE_HZ`]. Set with
+    /// [`Scenario::with_oversampling`]; `Some(1)` = point sampling (aliases).
+    pub oversampling: Option<usize>,
     /// Initial part discarded before the analysis, s.
     pub settle_s: f64,
     /// Integrator.
@@ -261,6 +296,9 @@ pub struct Signal {
     pub ay: Vec<f64>,
     /// Sample rate, Hz.
     pub sample_rate_hz: f64,
+    /// Oversampling factor used: simulated at `oversampling · sample_rate_hz`, then
+    /// anti-alias decimated (1 = point-sampled).
+    pub oversampling: usize,
     /// Integrator statistics (accepted/rejected steps, evaluations).
     #[serde(skip)]
     pub stats: ode::Stats,
@@ -287,6 +325,18 @@ pub struct ScenarioResult {
     pub analysis: EnvelopeResult,
 }
 
+fn check_oversampling(q: usize) -> Result<usize, Error> {
+    if q >= 1 {
+        Ok(q)
+    } else {
+        Err(Error::InvalidParameter {
+            name: "oversampling",
+            value: q.to_string(),
+            reason: "must be an integer >= 1 (1 = point sampling)".into(),
+        })
+    }
+}
+
 fn positive(name: &'static str, v: f64) -> Result<f64, Error> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
@@ -301,8 +351,9 @@ fn positive(name: &'static str, v: f64) -> Result<f64, Error> {
 
 impl Scenario {
     /// A scenario for `bearing` at the preset's speed and load, no defect, 1 s at
-    /// 20 kHz with 0.1 s settling, Dormand-Prince 5(4) at rtol 1e-6 / atol 1e-12, and the
-    /// default [`EnvelopeAnalysis`].
+    /// 20 kHz (automatic oversampling: simulated at 160 kHz, decimated) with 0.1 s
+    /// settling, Dormand-Prince 5(4) at rtol 1e-6 / atol 1e-12, and the default
+    /// [`EnvelopeAnalysis`].
     ///
     /// # Errors
     /// [`Error::Model`] if the bearing's model cannot be built.
@@ -315,6 +366,7 @@ impl Scenario {
             defects: Vec::new(),
             duration_s: 1.0,
             sample_rate_hz: 20_000.0,
+            oversampling: None,
             settle_s: 0.1,
             solver: Solver::dormand_prince(1e-6, 1e-12)?,
             analysis: EnvelopeAnalysis::default(),
@@ -386,6 +438,36 @@ impl Scenario {
         Ok(self)
     }
 
+    /// Sets the oversampling factor `q ≥ 1`: the model is sampled at `q · fs` and
+    /// decimated to `fs` through a zero-phase anti-alias low-pass (module docs).
+    /// `q = 1` is point sampling at `fs`, which aliases content above `fs/2`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for `factor = 0`.
+    pub fn with_oversampling(mut self, factor: usize) -> Result<Self, Error> {
+        self.oversampling = Some(check_oversampling(factor)?);
+        Ok(self)
+    }
+
+    /// Uses the automatic oversampling factor (the default; see
+    /// [`Scenario::oversampling_factor`]).
+    pub fn with_auto_oversampling(mut self) -> Self {
+        self.oversampling = None;
+        self
+    }
+
+    /// The oversampling factor a run uses: the one set, or the smallest integer `q`
+    /// with `q · fs ≥` [`AUTO_INTERNAL_RATE_HZ`].
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] if the field was set to `Some(0)` directly.
+    pub fn oversampling_factor(&self) -> Result<usize, Error> {
+        match self.oversampling {
+            Some(q) => check_oversampling(q),
+            None => Ok(((AUTO_INTERNAL_RATE_HZ / self.sample_rate_hz).ceil() as usize).max(1)),
+        }
+    }
+
     /// Sets the integrator.
     pub fn with_solver(mut self, solver: Solver) -> Self {
         self.solver = solver;
@@ -431,21 +513,46 @@ impl Scenario {
         Ok(bg.fault_frequencies(self.shaft_rpm / 60.0)?)
     }
 
-    /// Simulates the scenario (no analysis).
+    /// Simulates the scenario (no analysis): integrates, samples at
+    /// `q · fs` ([`Scenario::oversampling_factor`]) and decimates to `fs` with
+    /// [`diagnostics::resample::decimate`] (module docs). Time `t_k = k / fs`.
     ///
     /// # Errors
-    /// [`Error::Model`] for invalid parameters or a failed integration.
+    /// [`Error::Model`] for invalid parameters or a failed integration,
+    /// [`Error::InvalidParameter`] for an oversampling factor of 0, and
+    /// [`Error::Diagnostics`] if the run is too short for the anti-alias filter (fewer
+    /// than 52 internal samples).
     pub fn simulate(&self) -> Result<Signal, Error> {
         let model = self.model()?;
-        let r = self
-            .solver
-            .simulate(&model, self.duration_s, self.sample_rate_hz)?;
+        let q = self.oversampling_factor()?;
+        let fs = self.sample_rate_hz;
+        // Output grid t_k = k / fs <= duration (the integrator's own grid rule).
+        let n_out = (self.duration_s * fs + 1e-9).floor() as usize + 1;
+        let (ax, ay, stats) = if q == 1 {
+            let r = self.solver.simulate(&model, self.duration_s, fs)?;
+            (r.ax, r.ay, r.stats)
+        } else {
+            // A zero-phase filter cannot remove what lies at the very end of a record
+            // (the odd extension reflects the last sample), so integrate
+            // END_MARGIN_SAMPLES output periods further and drop them.
+            let end = self.duration_s + END_MARGIN_SAMPLES as f64 / fs;
+            let r = self.solver.simulate(&model, end, fs * q as f64)?;
+            let mut ax = diagnostics::resample::decimate(&r.ax, q)?;
+            let mut ay = diagnostics::resample::decimate(&r.ay, q)?;
+            ax.truncate(n_out);
+            ay.truncate(n_out);
+            (ax, ay, r.stats)
+        };
+        let t = (0..ay.len())
+            .map(|k| (k as f64 / fs).min(self.duration_s))
+            .collect();
         Ok(Signal {
-            t: r.t,
-            ax: r.ax,
-            ay: r.ay,
-            sample_rate_hz: self.sample_rate_hz,
-            stats: r.stats,
+            t,
+            ax,
+            ay,
+            sample_rate_hz: fs,
+            oversampling: q,
+            stats,
         })
     }
 

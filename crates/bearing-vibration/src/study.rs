@@ -50,6 +50,9 @@ pub struct PaperStudyConfig {
     pub settle_s: f64,
     /// Output sample rate, Hz (default 20 000).
     pub sample_rate_hz: f64,
+    /// Oversampling factor of the simulation (`None`, the default: automatic, 8 at
+    /// 20 kHz; see `Scenario::with_oversampling`; `Some(1)` = point sampling, aliases).
+    pub oversampling: Option<usize>,
     /// The angles of the table and of Fig. 4/5 (default 0, 90, 180, 270).
     pub table_deg: Vec<f64>,
     /// The angles of the sweep (default 0..=350 step 10).
@@ -65,6 +68,7 @@ impl Default for PaperStudyConfig {
             duration_s: 1.1,
             settle_s: 0.1,
             sample_rate_hz: 20_000.0,
+            oversampling: None,
             table_deg: vec![0.0, 90.0, 180.0, 270.0],
             sweep_deg: (0..36).map(|k| f64::from(k) * 10.0).collect(),
         }
@@ -200,6 +204,9 @@ pub fn paper_scenario(
     let mut s = Scenario::new(bearing.clone())?;
     if let Some(w) = cfg.load_n {
         s = s.with_load_n(w)?;
+    }
+    if let Some(q) = cfg.oversampling {
+        s = s.with_oversampling(q)?;
     }
     let s = s
         .with_shaft_rpm(cfg.shaft_rpm)?

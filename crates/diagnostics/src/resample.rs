@@ -5,7 +5,7 @@
 //! band-limits the analogue signal before it samples it. [`decimate`] does the same in
 //! discrete time: to go from rate `fs` to `fs / q` it
 //!
-//! 1. low-passes `x` with an order-8 Butterworth filter ([`decimation_filter`]) whose
+//! 1. low-passes `x` with an order-16 Butterworth filter ([`decimation_filter`]) whose
 //!    cut-off (−3.01 dB per pass) is [`DECIMATE_CUTOFF`] = 0.8 × the *new* Nyquist
 //!    frequency, i.e. `0.8 · fs / (2q)`, run forward and backward ([`sosfiltfilt`],
 //!    SciPy's odd padding), so the result has **zero phase** and the magnitude
@@ -14,24 +14,33 @@
 //!    `k = 0, 1, …, ⌈n/q⌉ − 1` (so `y.len() = n.div_ceil(q)` and `y[k]` belongs to
 //!    the time `k q / fs` of the input grid).
 //!
-//! This is exactly `scipy.signal.decimate(x, q, ftype=scipy.signal.dlti(*butter(8,
-//! 0.8/q)), zero_phase=True)` (golden vectors in `tests/golden.rs`). It differs from
+//! This is SciPy's `sosfiltfilt(butter(16, 0.8/q, output='sos'), x)[::q]`, i.e.
+//! `scipy.signal.decimate(x, q, ftype=dlti(*butter(16, 0.8/q)), zero_phase=True)` up to
+//! SciPy's use of the (ill-conditioned) transfer-function form for that `dlti` (golden
+//! vectors in `tests/golden.rs`). It differs from
 //! SciPy's *default* `decimate(x, q)` (`ftype='iir'`), which uses an order-8
 //! **Chebyshev type I** low-pass with 0.05 dB pass-band ripple at the same 0.8 × new
 //! Nyquist edge: the Chebyshev filter keeps the band up to 0.8 × Nyquist within
-//! 0.1 dB (two passes) and falls faster above it, while the Butterworth filter used here
-//! has a monotone (ripple-free) response that is already −6.02 dB (two passes) at
-//! 0.8 × Nyquist. The two passes give the amplitude gain
-//! `G(f) = |H(f)|² = 1 / (1 + (f / 0.8 f_N)^16)`, with `f_N = fs/(2q)` the new Nyquist
-//! frequency; in dB (`20 log10 G`):
+//! 0.1 dB (two passes) but reaches only −47 dB (two passes, q = 8) at the new Nyquist
+//! frequency, while the Butterworth filter used here has a monotone (ripple-free)
+//! response that is −6.02 dB (two passes) at 0.8 × Nyquist and −62 dB at the new
+//! Nyquist frequency. The order 16 (eight sections) makes the transition band narrow:
+//! an order-8 Butterworth would leave content just above the new Nyquist frequency only
+//! 31 dB down, and that content folds into the top of the band, where envelope analysis
+//! of impact signals usually looks. The two passes give the amplitude gain (bilinear-transform
+//! Butterworth) `G(f) = |H(f)|² = 1 / (1 + (tan(π f/fs) / tan(π f_c/fs))^16)`,
+//! `f_c = 0.8 f_N` (exponent 2N = 32), with `f_N = fs/(2q)` the new Nyquist frequency. For large `q` this is
+//! `1 / (1 + (f / 0.8 f_N)^32)`, tabulated here in dB (`20 log10 G`); for small `q` the
+//! exact gain loses less in the pass band and attenuates more above the cut-off, so the
+//! table is conservative on both sides:
 //!
-//! | f / f_N | 0.5 | 0.6 | 0.7 | 0.8 | 1.0 | 1.2 | 1.5 |
+//! | f / f_N | 0.5 | 0.6 | 0.7 | 0.8 | 0.9 | 1.0 | 1.2 |
 //! |---|---:|---:|---:|---:|---:|---:|---:|
-//! | gain, dB | −0.005 | −0.09 | −0.97 | −6.02 | −31.3 | −56.4 | −87.3 |
+//! | gain, dB | −0.000 | −0.001 | −0.12 | −6.02 | −32.7 | −62.0 | −112.7 |
 //!
-//! Use the output up to about 0.6 f_N (0.3 × the new sample rate) as flat. A component
-//! at `f ≥ 1.2 f_N` that would alias into `[0, 0.8 f_N]` is attenuated by at least
-//! 56 dB, and one at `f ≥ 1.5 f_N` (folding below 0.5 f_N) by at least 87 dB.
+//! The output is flat (< 0.12 dB) up to 0.7 f_N (0.35 × the new sample rate). A
+//! component at `f ≥ f_N` is attenuated by at least 62 dB, and one at `f ≥ 1.2 f_N`,
+//! which would fold into `[0, 0.8 f_N]`, by at least 112 dB.
 //!
 //! `q = 1` returns the input unchanged (no rate change, nothing can alias).
 //!
@@ -63,7 +72,7 @@ use crate::error::{check_signal, DiagnosticsError, Result};
 use crate::filter::{butter, sosfiltfilt, BandType, Sos};
 
 /// Order of the Butterworth anti-alias low-pass of [`decimate`] (per pass).
-pub const DECIMATE_ORDER: usize = 8;
+pub const DECIMATE_ORDER: usize = 16;
 
 /// Cut-off of the anti-alias low-pass as a fraction of the new Nyquist frequency.
 pub const DECIMATE_CUTOFF: f64 = 0.8;
@@ -99,7 +108,7 @@ pub fn decimation_filter(q: usize) -> Result<Sos> {
 /// * [`DiagnosticsError::EmptyInput`] / [`DiagnosticsError::NonFinite`] for an empty
 ///   `x` or one holding NaN or ±∞;
 /// * [`DiagnosticsError::TooShort`] if `q ≥ 2` and `x` has no more samples than the
-///   filter's odd-extension length (27 for the order-8 filter).
+///   filter's odd-extension length (51 for the order-16 filter).
 pub fn decimate(x: &[f64], q: usize) -> Result<Vec<f64>> {
     if q == 0 {
         return Err(DiagnosticsError::OutOfRange {
@@ -132,8 +141,9 @@ mod tests {
     use crate::filter::sosfreqz;
     use core::f64::consts::PI;
 
-    /// Closed form of the two-pass Butterworth magnitude, |H|² = 1/(1 + (f/fc)^16),
-    /// checked at and above the new Nyquist frequency and in the pass band.
+    /// Closed form of the digital Butterworth magnitude (textbook, bilinear transform):
+    /// |H|² = 1/(1 + (tan(πf/fs)/tan(πfc/fs))^32), checked in the pass band and at and
+    /// above the new Nyquist frequency.
     #[test]
     fn response_matches_butterworth_closed_form() {
         for q in [2usize, 5, 8, 14] {
@@ -141,17 +151,19 @@ mod tests {
             let nyq = 1.0 / q as f64; // new Nyquist, in units of the input Nyquist
             let fr = [0.5 * nyq, 0.6 * nyq, 0.8 * nyq, nyq, 1.2 * nyq, 1.5 * nyq];
             let h = sosfreqz(&sos, &fr, 2.0);
+            let tan = |f: f64| (PI * f / 2.0).tan();
             for (f, h) in fr.iter().zip(&h) {
-                let want = 1.0 / (1.0 + (f / (0.8 * nyq)).powi(16));
+                let want = 1.0 / (1.0 + (tan(*f) / tan(0.8 * nyq)).powi(32));
                 let got = h.norm_sqr();
                 assert!(
                     (got - want).abs() <= 1e-9 * want.max(1e-12) + 1e-12,
                     "q {q}, f {f}: {got:e} vs {want:e}"
                 );
             }
-            // At the new Nyquist frequency and above: at least 31 dB down (two passes, 20 log10 |H|²).
+            // At the new Nyquist frequency and above: at least 62 dB down (two passes,
+            // 20 log10 |H|²; analogue bound 20 log10(1 + 1.25^32) = 62.0 dB).
             let hs = sosfreqz(&sos, &[nyq, 1.3 * nyq, 2.0 * nyq, 0.9], 2.0);
-            assert!(hs.iter().all(|h| 20.0 * h.norm_sqr().log10() < -31.0));
+            assert!(hs.iter().all(|h| 20.0 * h.norm_sqr().log10() < -62.0));
         }
     }
 
@@ -179,7 +191,7 @@ mod tests {
 
     #[test]
     fn lengths_and_errors() {
-        for (n, q) in [(28usize, 2usize), (100, 3), (101, 7), (64, 8)] {
+        for (n, q) in [(52usize, 2usize), (100, 3), (101, 7), (64, 8)] {
             let x = vec![1.0; n];
             let y = decimate(&x, q).unwrap();
             assert_eq!(y.len(), n.div_ceil(q));
@@ -197,7 +209,7 @@ mod tests {
             Err(DiagnosticsError::TooShort {
                 name: "x",
                 len: 10,
-                required: 28,
+                required: 52,
                 ..
             })
         ));

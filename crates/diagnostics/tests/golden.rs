@@ -192,9 +192,9 @@ fn kurtogram_matches_antoni_reference() {
     }
 }
 
-/// `scipy.signal.decimate(x, q, ftype=dlti(*butter(8, 0.8/q)), zero_phase=True)` for
-/// q = 2, 5, 8 (the script checks it equals `sosfiltfilt(butter(8, 0.8/q, output='sos'),
-/// x)[::q]`, the reference stored): every sample within 1e-12 of the largest.
+/// `scipy.signal.sosfiltfilt(butter(16, 0.8/q, output='sos'), x)[::q]` (SciPy's
+/// `decimate` algorithm with that filter in SOS form) for q = 2, 5, 8: every sample
+/// within 1e-12 of the largest.
 #[test]
 fn decimate_matches_scipy() {
     let g = golden();

@@ -1,5 +1,6 @@
-//! Shared signal helpers of the examples and of `tests/response.rs` (plain FFTs; the
-//! diagnostics crate is not a dependency of the model).
+//! Shared signal helpers of `step_convergence` and of `tests/response.rs` (plain FFTs,
+//! kept independent of the diagnostics crate so that the model's tests do not rest on it;
+//! `defect_angle_sweep` uses diagnostics' envelope spectrum and decimation).
 use rustfft::{num_complex::Complex, FftPlanner};
 
 /// Amplitude of the Hilbert-envelope spectrum of `x` (sampled at `fs`) at `f`: largest of

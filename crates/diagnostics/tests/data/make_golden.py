@@ -185,16 +185,17 @@ put("kurtogram/nlevel3", fast_kurtogram(xk, 3))
 put("kurtogram/nlevel5", fast_kurtogram(xk, 5))
 
 # --- decimate ------------------------------------------------------------------
-# diagnostics::resample::decimate(x, q) = scipy.signal.decimate(x, q,
-# ftype=dlti(*butter(8, 0.8/q)), zero_phase=True): order-8 Butterworth at 0.8 x the new
-# Nyquist, sosfiltfilt, every q-th sample from x[0]. SciPy's decimate filters that dlti
-# (complex poles) with filtfilt(b, a); the reference is the sos form, checked here to
-# agree with SciPy's decimate itself.
+# diagnostics::resample::decimate(x, q): order-16 Butterworth at 0.8 x the new Nyquist,
+# sosfiltfilt, every q-th sample from x[0] -- SciPy's decimate(x, q, ftype=dlti(...),
+# zero_phase=True) with that filter, in SOS form. (SciPy's decimate itself filters a
+# dlti with complex poles by filtfilt(b, a), whose order-16 polynomial is too
+# ill-conditioned to serve as a reference; with order 8 the two agree to 2e-10.)
 for q, n in ((2, 101), (5, 203), (8, 400)):
     x = rng.standard_normal(n) + np.sin(2 * np.pi * 0.01 * np.arange(n))
-    y = sig.sosfiltfilt(sig.butter(8, 0.8 / q, output="sos"), x)[::q]
-    ref = sig.decimate(x, q, ftype=sig.dlti(*sig.butter(8, 0.8 / q)), zero_phase=True)
-    assert np.max(np.abs(y - ref)) < 1e-8 * np.max(np.abs(y)), q
+    y = sig.sosfiltfilt(sig.butter(16, 0.8 / q, output="sos"), x)[::q]
+    ref8 = sig.sosfiltfilt(sig.butter(8, 0.8 / q, output="sos"), x)[::q]
+    dec8 = sig.decimate(x, q, ftype=sig.dlti(*sig.butter(8, 0.8 / q)), zero_phase=True)
+    assert np.max(np.abs(ref8 - dec8)) < 1e-8 * np.max(np.abs(ref8)), q
     put(f"decimate/q{q}/x", x)
     put(f"decimate/q{q}/y", y)
 
