@@ -85,6 +85,11 @@ fn benches(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    // Anti-alias decimation by 8 (order-16 Butterworth, zero phase), as the facade does
+    // per channel for a simulation at 8 x the output rate.
+    g.bench_function("decimate_q8", |b| {
+        b.iter(|| diagnostics::resample::decimate(black_box(&x), 8).unwrap())
+    });
     g.bench_function("fast_kurtogram_nlevel6", |b| {
         b.iter(|| fast_kurtogram(black_box(&x), FS, 6).unwrap())
     });

@@ -43,6 +43,13 @@ fn scenario_bench(c: &mut Criterion) {
         g.bench_function(format!("{}_0.6s_20kHz", bearing.name()), |b| {
             b.iter(|| s.run().unwrap())
         });
+        // Point sampling (no oversampling, aliases): the cost of anti-aliasing is the
+        // difference to the line above.
+        let p = s.clone().with_oversampling(1).unwrap();
+        g.bench_function(
+            format!("{}_0.6s_20kHz_point_sampled", bearing.name()),
+            |b| b.iter(|| p.run().unwrap()),
+        );
     }
     g.finish();
 }

@@ -169,8 +169,8 @@ fn run(a: Args) -> Result<(), Error> {
         });
     }
     eprintln!(
-        "simulating {} at {} rpm, load {} N, defects {:?}°, {} s at {} Hz (oversampled {}x, \
-         anti-alias decimated) with {}",
+        "simulating {} at {} rpm, load {} N, defects {:?}°, {} s at {} Hz (oversampling {}, \
+         1 = point-sampled) with {}",
         s.bearing.name(),
         s.shaft_rpm,
         s.load_n,

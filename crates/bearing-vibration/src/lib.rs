@@ -76,7 +76,8 @@ pub mod sweep;
 pub use analysis::{Band, EnvelopeAnalysis, EnvelopeResult, LineAmplitude};
 pub use error::Error;
 pub use scenario::{
-    Bearing, DefectShape, DefectSpec, Scenario, ScenarioResult, Signal, Solver, AUTO_INTERNAL_RATE_HZ,
+    Bearing, DefectShape, DefectSpec, Scenario, ScenarioResult, Signal, Solver,
+    AUTO_INTERNAL_RATE_HZ,
 };
 
 /// The names most programs need: `use bearing_vibration::prelude::*;`.

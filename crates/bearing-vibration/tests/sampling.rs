@@ -41,7 +41,9 @@ fn alias_line_ratio(oversampling: Option<usize>) -> f64 {
 fn anti_aliased_signal_has_no_sample_rate_line() {
     let point = alias_line_ratio(Some(1));
     let anti_aliased = alias_line_ratio(None);
-    eprintln!("line at fs mod BPFO / BPFO: point-sampled {point:.4}, anti-aliased {anti_aliased:.6}");
+    eprintln!(
+        "line at fs mod BPFO / BPFO: point-sampled {point:.4}, anti-aliased {anti_aliased:.6}"
+    );
     // The test can fail: point sampling does produce the spurious line.
     assert!(point > 0.01, "point-sampled ratio {point}");
     assert!(anti_aliased < 0.01, "anti-aliased ratio {anti_aliased}");
@@ -52,11 +54,23 @@ fn oversampling_setting_is_validated_and_resolved() {
     let s = Scenario::new(Bearing::Cwru6205).unwrap();
     assert!(s.clone().with_oversampling(0).is_err());
     // Automatic: the smallest q with q * fs >= 160 kHz.
-    for (fs, q) in [(20_000.0, 8), (12_000.0, 14), (48_000.0, 4), (25_600.0, 7), (200_000.0, 1)] {
+    for (fs, q) in [
+        (20_000.0, 8),
+        (12_000.0, 14),
+        (48_000.0, 4),
+        (25_600.0, 7),
+        (200_000.0, 1),
+    ] {
         let s = s.clone().with_sample_rate_hz(fs).unwrap();
         assert_eq!(s.oversampling_factor().unwrap(), q, "fs {fs}");
     }
-    assert_eq!(s.with_oversampling(3).unwrap().oversampling_factor().unwrap(), 3);
+    assert_eq!(
+        s.with_oversampling(3)
+            .unwrap()
+            .oversampling_factor()
+            .unwrap(),
+        3
+    );
 }
 
 /// The output grid is the same with and without oversampling: `t_k = k / fs`, and the
@@ -67,7 +81,12 @@ fn output_grid_is_independent_of_oversampling() {
         .unwrap()
         .with_duration_s(0.05)
         .unwrap();
-    let a = base.clone().with_oversampling(1).unwrap().simulate().unwrap();
+    let a = base
+        .clone()
+        .with_oversampling(1)
+        .unwrap()
+        .simulate()
+        .unwrap();
     let b = base.with_oversampling(5).unwrap().simulate().unwrap();
     assert_eq!(a.t.len(), 1001);
     assert_eq!(a.t, b.t);
@@ -103,6 +122,9 @@ fn record_end_is_free_of_filter_end_effects() {
             .zip(&long.ay)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
-        assert!(worst < 1e-9 * peak, "end {d} s: max difference {worst:e} vs peak {peak:e}");
+        assert!(
+            worst < 1e-9 * peak,
+            "end {d} s: max difference {worst:e} vs peak {peak:e}"
+        );
     }
 }

@@ -189,6 +189,27 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        /// Invariants: `n.div_ceil(q)` samples; linear with unit DC gain, so an affine map
+        /// of the input maps the output the same way (within rounding).
+        #[test]
+        fn length_and_affine_invariance(
+            x in proptest::collection::vec(-1e3f64..1e3, 52..400),
+            q in 1usize..12,
+            a in -10.0f64..10.0,
+            b in -10.0f64..10.0,
+        ) {
+            let y = decimate(&x, q).unwrap();
+            proptest::prop_assert_eq!(y.len(), x.len().div_ceil(q));
+            let xa: Vec<f64> = x.iter().map(|v| a * v + b).collect();
+            let ya = decimate(&xa, q).unwrap();
+            let scale = 1e3 * a.abs() + b.abs() + 1.0;
+            for (u, v) in y.iter().zip(&ya) {
+                proptest::prop_assert!((a * u + b - v).abs() <= 1e-9 * scale);
+            }
+        }
+    }
+
     #[test]
     fn lengths_and_errors() {
         for (n, q) in [(52usize, 2usize), (100, 3), (101, 7), (64, 8)] {
