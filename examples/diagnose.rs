@@ -17,6 +17,9 @@ use bearing_vibration::study::{self, grade_name, verdict_name};
 use bearing_vibration::Error;
 use clap::{Parser, ValueEnum};
 
+#[path = "common/cli.rs"]
+mod cli;
+
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum Preset {
     /// SKF 6205-2RS JEM (CWRU drive end): 9 balls, d = 7.94 mm, D = 39.04 mm
@@ -229,11 +232,5 @@ fn run(args: Args) -> Result<(), Error> {
 }
 
 fn main() -> ExitCode {
-    match run(Args::parse()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    cli::exit_code(run(Args::parse()))
 }

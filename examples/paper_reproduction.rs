@@ -17,6 +17,9 @@ use bearing_vibration::study::{self, DataFormat, PaperStudyConfig};
 use bearing_vibration::Bearing;
 use clap::{Parser, ValueEnum};
 
+#[path = "common/cli.rs"]
+mod cli;
+
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum Format {
     /// CSV with a header line (time_s,accel_x,accel_y / frequency_hz,amplitude)
@@ -148,11 +151,5 @@ fn run(args: Args) -> Result<(), bearing_vibration::Error> {
 }
 
 fn main() -> ExitCode {
-    match run(Args::parse()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    cli::exit_code(run(Args::parse()))
 }

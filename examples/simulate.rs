@@ -22,6 +22,9 @@ use bearing_vibration::io::{self, WavNormalization};
 use bearing_vibration::{Bearing, DefectShape, DefectSpec, Error, Scenario, Solver};
 use clap::{Parser, ValueEnum};
 
+#[path = "common/cli.rs"]
+mod cli;
+
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum Method {
     /// Dormand-Prince 5(4), adaptive (uses --rtol, --atol)
@@ -225,11 +228,5 @@ fn run(a: Args) -> Result<(), Error> {
 }
 
 fn main() -> ExitCode {
-    match run(Args::parse()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    cli::exit_code(run(Args::parse()))
 }
