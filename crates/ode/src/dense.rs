@@ -31,6 +31,7 @@
 //! assert!((mid[0] - (-0.05f64).exp()).abs() < 1e-6);
 //! ```
 
+use crate::engine::{combine, MAX_STAGES};
 use crate::error::OdeError;
 use crate::tableau::Interpolant;
 use crate::State;
@@ -136,16 +137,13 @@ impl<'a, S: State> DenseStep<'a, S> {
                 }
             }
             Interpolant::Polynomial(p) => {
-                out.copy_from_slice(y0);
-                for (row, k) in p.iter().zip(self.k) {
-                    // weight of this stage: h * Σ_j P_ij θ^(j+1) (Horner)
-                    let w = h * theta * row.iter().rev().fold(0.0, |acc, &c| acc * theta + c);
-                    if w != 0.0 {
-                        for (o, ki) in out.iter_mut().zip(k.as_slice()) {
-                            *o += w * ki;
-                        }
-                    }
+                // weight of stage i: h * Σ_j P_ij θ^(j+1) (Horner)
+                let mut w = [0.0; MAX_STAGES];
+                for (wi, row) in w.iter_mut().zip(p) {
+                    *wi = h * theta * row.iter().rev().fold(0.0, |acc, &c| acc * theta + c);
                 }
+                let m = p.len().min(MAX_STAGES);
+                combine(out, Some(y0), 1.0, &w[..m], self.k);
             }
         }
         Ok(())

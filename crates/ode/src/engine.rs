@@ -52,79 +52,143 @@ impl Scheme {
 }
 
 /// Largest number of stages of a tableau in this crate.
-const MAX_STAGES: usize = 8;
+pub(crate) const MAX_STAGES: usize = 8;
 
-/// `out = base + h Σ_j w_j k_j` (`base = 0` if `None`), zero weights skipped,
-/// in a single pass over the components (each element's sum is formed in
-/// registers; see `combine_n`).
-#[inline(always)]
-fn combine<S: State>(out: &mut [f64], base: Option<&[f64]>, h: f64, w: &[f64], k: &[S]) {
-    let n = out.len();
-    let mut c = [0.0; MAX_STAGES];
-    let mut ks: [&[f64]; MAX_STAGES] = [&[]; MAX_STAGES];
-    let mut m = 0;
-    for (&wj, kj) in w.iter().zip(k) {
-        if wj != 0.0 && m < MAX_STAGES {
-            c[m] = h * wj;
-            ks[m] = &kj.as_slice()[..n];
-            m += 1;
+/// The nonzero terms of a combination `h Σ_j w_j k_j`: coefficients
+/// `c_l = h w_j` and the stage slices, each cut to the state length `n`.
+/// The first `m` entries are used.
+struct Terms<'a> {
+    m: usize,
+    c: [f64; MAX_STAGES],
+    k: [&'a [f64]; MAX_STAGES],
+}
+
+impl<'a> Terms<'a> {
+    /// Zero weights are skipped. With a constant tableau (every method's
+    /// `integrate` inlines the engine) `m` and the coefficients fold to
+    /// constants.
+    #[inline(always)]
+    fn new<S: State>(h: f64, w: &[f64], k: &'a [S], n: usize) -> Self {
+        let mut t = Terms {
+            m: 0,
+            c: [0.0; MAX_STAGES],
+            k: [&[]; MAX_STAGES],
+        };
+        for (&wj, kj) in w.iter().zip(k) {
+            if wj != 0.0 && t.m < MAX_STAGES {
+                t.c[t.m] = h * wj;
+                t.k[t.m] = &kj.as_slice()[..n];
+                t.m += 1;
+            }
         }
+        t
     }
-    match m {
-        0 => match base {
-            Some(y) => out.copy_from_slice(y),
-            None => out.fill(0.0),
-        },
-        1 => combine_n::<1>(out, base, &c, &ks),
-        2 => combine_n::<2>(out, base, &c, &ks),
-        3 => combine_n::<3>(out, base, &c, &ks),
-        4 => combine_n::<4>(out, base, &c, &ks),
-        5 => combine_n::<5>(out, base, &c, &ks),
-        6 => combine_n::<6>(out, base, &c, &ks),
-        7 => combine_n::<7>(out, base, &c, &ks),
-        _ => combine_n::<MAX_STAGES>(out, base, &c, &ks),
+
+    /// The first `M` terms as fixed-size arrays of slices of length exactly
+    /// `n`, which lets the compiler drop the bounds checks in the component
+    /// loops and vectorise them.
+    #[inline(always)]
+    fn fixed<const M: usize>(&self, n: usize) -> ([f64; M], [&'a [f64]; M]) {
+        let mut c = [0.0; M];
+        let mut k: [&[f64]; M] = [&[]; M];
+        for l in 0..M {
+            c[l] = self.c[l];
+            k[l] = &self.k[l][..n];
+        }
+        (c, k)
     }
 }
 
-/// `out_i = base_i + Σ_{l<M} c_l k_l[i]` with `M` known at compile time.
+/// `acc + Σ_{l<M} c_l k_l[i]`, summed in stage order.
 #[inline(always)]
-fn combine_n<const M: usize>(
-    out: &mut [f64],
-    base: Option<&[f64]>,
-    c: &[f64; MAX_STAGES],
-    ks: &[&[f64]; MAX_STAGES],
-) {
+fn term_sum<const M: usize>(mut acc: f64, c: &[f64; M], k: &[&[f64]; M], i: usize) -> f64 {
+    for l in 0..M {
+        acc += c[l] * k[l][i];
+    }
+    acc
+}
+
+/// Calls `f::<M>(args..)` with `M` the run-time term count `m` (a constant
+/// after inlining for a constant tableau, so the match folds away).
+macro_rules! with_term_count {
+    ($m:expr, $f:ident($($arg:expr),*)) => {
+        match $m {
+            0 => $f::<0>($($arg),*),
+            1 => $f::<1>($($arg),*),
+            2 => $f::<2>($($arg),*),
+            3 => $f::<3>($($arg),*),
+            4 => $f::<4>($($arg),*),
+            5 => $f::<5>($($arg),*),
+            6 => $f::<6>($($arg),*),
+            7 => $f::<7>($($arg),*),
+            _ => $f::<MAX_STAGES>($($arg),*),
+        }
+    };
+}
+
+/// `out = base + h Σ_j w_j k_j` (`base = 0` if `None`), zero weights skipped,
+/// in a single pass over the components (each element's sum is formed in
+/// registers).
+#[inline(always)]
+pub(crate) fn combine<S: State>(out: &mut [f64], base: Option<&[f64]>, h: f64, w: &[f64], k: &[S]) {
+    let terms = Terms::new(h, w, k, out.len());
+    with_term_count!(terms.m, combine_n(out, base, &terms));
+}
+
+/// [`combine`] with `M` terms known at compile time.
+#[inline(always)]
+fn combine_n<const M: usize>(out: &mut [f64], base: Option<&[f64]>, terms: &Terms<'_>) {
     let n = out.len();
-    // re-slicing to exactly `n` lets the compiler drop the bounds checks
-    // and vectorise over `i`
-    let ks: [&[f64]; M] = std::array::from_fn(|l| &ks[l][..n]);
-    let c: [f64; M] = std::array::from_fn(|l| c[l]);
+    let (c, k) = terms.fixed::<M>(n);
     match base {
         Some(b) => {
-            let b = &b[..n];
-            for i in 0..n {
-                let mut acc = b[i];
-                for l in 0..M {
-                    acc += c[l] * ks[l][i];
-                }
-                out[i] = acc;
+            for (i, (o, &bi)) in out.iter_mut().zip(&b[..n]).enumerate() {
+                *o = term_sum(bi, &c, &k, i);
             }
         }
         None => {
-            for i in 0..n {
-                let mut acc = 0.0;
-                for l in 0..M {
-                    acc += c[l] * ks[l][i];
-                }
-                out[i] = acc;
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = term_sum(0.0, &c, &k, i);
             }
         }
     }
+}
+
+/// One stage `i` of `tab` (see [`rk_stages`]); nothing for `i >= s`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn rk_stage<S: State, Sys: System<S>>(
+    i: usize,
+    tab: &ButcherTableau,
+    sys: &Sys,
+    t: f64,
+    y: &S,
+    h: f64,
+    k: &mut [S],
+    y_out: &mut S,
+    y_stage: &mut S,
+) {
+    let s = tab.stages();
+    if i >= s {
+        return;
+    }
+    let (done, rest) = k.split_at_mut(i);
+    let arg: &mut S = if tab.fsal && i == s - 1 {
+        y_out
+    } else {
+        y_stage
+    };
+    combine(arg.as_mut_slice(), Some(y.as_slice()), h, tab.a[i], done);
+    sys.rhs(t + tab.c[i] * h, arg, &mut rest[0]);
 }
 
 /// Stages `1..s` of one step of `tab` from `(t, y)` with `k[0] = f(t, y)`
 /// given; writes the propagated solution into `y_out`. For FSAL tableaux the
 /// last stage is `f(t + h, y_out)`. Returns the number of evaluations.
+///
+/// The stage loop is unrolled by hand (literal stage indices): with a
+/// constant tableau every row's weights are then constants, zero weights
+/// vanish and each combination is a fixed-length loop.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn rk_stages<S: State, Sys: System<S>>(
@@ -138,16 +202,14 @@ fn rk_stages<S: State, Sys: System<S>>(
     y_stage: &mut S,
 ) -> usize {
     let s = tab.stages();
-    for i in 1..s {
-        let (done, rest) = k.split_at_mut(i);
-        let arg: &mut S = if tab.fsal && i == s - 1 {
-            &mut *y_out
-        } else {
-            &mut *y_stage
-        };
-        combine(arg.as_mut_slice(), Some(y.as_slice()), h, tab.a[i], done);
-        sys.rhs(t + tab.c[i] * h, arg, &mut rest[0]);
-    }
+    debug_assert!(s <= MAX_STAGES);
+    rk_stage(1, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(2, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(3, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(4, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(5, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(6, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(7, tab, sys, t, y, h, k, y_out, y_stage);
     if !tab.fsal {
         combine(y_out.as_mut_slice(), Some(y.as_slice()), h, tab.b, k);
     }
@@ -192,30 +254,12 @@ struct Tol {
 
 impl Tol {
     /// RMS of `e_i / (atol_i + rtol_i max(|y_i|, |y_new_i|))` (Hairer's
-    /// norm); `None` if it or `y_new` is not finite.
-    fn norm(&self, e: &[f64], y: &[f64], yn: &[f64]) -> Option<f64> {
-        let n = y.len();
-        if n == 0 {
-            return Some(0.0);
-        }
-        let (e, yn, atol, rtol) = (&e[..n], &yn[..n], &self.atol[..n], &self.rtol[..n]);
-        let term = |i: usize| {
-            let q = e[i] / (atol[i] + rtol[i] * y[i].abs().max(yn[i].abs()));
-            q * q
-        };
-        // four partial sums: independent chains the compiler can vectorise
-        let mut acc = [0.0f64; 4];
-        let body = n - n % 4;
-        for i in (0..body).step_by(4) {
-            for (j, a) in acc.iter_mut().enumerate() {
-                *a += term(i + j);
-            }
-        }
-        for i in body..n {
-            acc[0] += term(i);
-        }
-        let err = (((acc[0] + acc[1]) + (acc[2] + acc[3])) / n as f64).sqrt();
-        (err.is_finite() && all_finite(yn)).then_some(err)
+    /// norm) of the error `e = h Σ_j w_j k_j`, formed component by component
+    /// in the same pass (never stored); `None` if it or `y_new` is not finite.
+    #[inline(always)]
+    fn norm<S: State>(&self, h: f64, w: &[f64], k: &[S], y: &[f64], yn: &[f64]) -> Option<f64> {
+        let terms = Terms::new(h, w, k, y.len());
+        with_term_count!(terms.m, norm_n(self, &terms, y, yn))
     }
 
     /// RMS of `v_i / (atol_i + rtol_i |y_i|)` (initial-step norm).
@@ -231,6 +275,61 @@ impl Tol {
             .sum();
         (s / n as f64).sqrt()
     }
+}
+
+/// The terms of [`norm_n`], as a struct so that their evaluation is
+/// reliably inlined into the unrolled sum.
+struct ScaledSquare<'a, const M: usize> {
+    c: [f64; M],
+    k: [&'a [f64]; M],
+    y: &'a [f64],
+    yn: &'a [f64],
+    atol: &'a [f64],
+    rtol: &'a [f64],
+}
+
+impl<const M: usize> ScaledSquare<'_, M> {
+    /// `(e_i / sc_i)^2 + y_new_i * 0`.
+    #[inline(always)]
+    fn at(&self, i: usize) -> f64 {
+        let e = term_sum(0.0, &self.c, &self.k, i);
+        let q = e / (self.atol[i] + self.rtol[i] * self.y[i].abs().max(self.yn[i].abs()));
+        q * q + self.yn[i] * 0.0
+    }
+}
+
+/// [`Tol::norm`] with `M` error terms known at compile time. Four partial
+/// sums: independent chains the compiler can vectorise. Each term carries
+/// `y_new_i * 0`, which is 0 for finite `y_new_i` and NaN otherwise, so the
+/// finiteness check of `y_new` costs no extra pass (`f64::max` in the scale
+/// would ignore a NaN).
+#[inline(always)]
+fn norm_n<const M: usize>(tol: &Tol, terms: &Terms<'_>, y: &[f64], yn: &[f64]) -> Option<f64> {
+    let n = y.len();
+    if n == 0 {
+        return Some(0.0);
+    }
+    let (c, k) = terms.fixed::<M>(n);
+    let sq = ScaledSquare {
+        c,
+        k,
+        y: &y[..n],
+        yn: &yn[..n],
+        atol: &tol.atol[..n],
+        rtol: &tol.rtol[..n],
+    };
+    let mut acc = [0.0f64; 4];
+    let body = n - n % 4;
+    for i in (0..body).step_by(4) {
+        for (j, a) in acc.iter_mut().enumerate() {
+            *a += sq.at(i + j);
+        }
+    }
+    for i in body..n {
+        acc[0] += sq.at(i);
+    }
+    let err = (((acc[0] + acc[1]) + (acc[2] + acc[3])) / n as f64).sqrt();
+    err.is_finite().then_some(err)
 }
 
 /// Automatic first step (HNW I Sec. II.4 = SciPy `select_initial_step`).
@@ -393,10 +492,10 @@ fn attempt<S: State, Sys: System<S>>(
 ) -> Option<f64> {
     match scheme {
         Scheme::Embedded(tab) => {
-            let [y_stage, err, _] = aux;
+            let [y_stage, _, _] = aux;
             *evals += rk_stages(tab, sys, t, y, h, k, y_new, y_stage);
-            combine(err.as_mut_slice(), None, h, tab.e.unwrap_or(&[]), k);
-            tol.norm(err.as_slice(), y.as_slice(), y_new.as_slice())
+            let e = tab.e.unwrap_or(&[]);
+            tol.norm(h, e, k, y.as_slice(), y_new.as_slice())
         }
         Scheme::StepDoubling => {
             let [y_stage, y_big, y_mid] = aux;
@@ -421,21 +520,30 @@ fn attempt<S: State, Sys: System<S>>(
                 *b = (*n - *b) / 15.0;
                 *n += *b;
             }
-            tol.norm(y_big.as_slice(), y.as_slice(), y_new.as_slice())
+            let e = std::slice::from_ref(y_big);
+            tol.norm(1.0, &[1.0], e, y.as_slice(), y_new.as_slice())
         }
     }
 }
 
-/// After an accepted step: `y <- y_new`, `k[0] <- f(t_new, y_new)`. Copies
-/// (one pass each) rather than swaps, which cost three passes for array
-/// states; `y_new` and `k[f_idx]` are overwritten by the next step anyway.
+/// After an accepted step: `y <- y_new`, `k[0] <- f(t_new, y_new)`
+/// (`y_new` and `k[f_idx]` are overwritten by the next step anyway). A swap
+/// moves `size_of::<S>()` bytes three times, a copy the components once: heap
+/// states (`Vec`, `DVector`) are swapped (a pointer swap), inline ones
+/// (arrays, `SVector`) copied. The choice folds at compile time.
 #[inline]
-fn advance<S: State>(y: &mut S, y_new: &S, k: &mut [S], f_idx: usize) {
-    y.as_mut_slice().copy_from_slice(y_new.as_slice());
-    let (first, rest) = k.split_at_mut(1);
-    first[0]
-        .as_mut_slice()
-        .copy_from_slice(rest[f_idx - 1].as_slice());
+fn advance<S: State>(y: &mut S, y_new: &mut S, k: &mut [S], f_idx: usize) {
+    let n = y.dim();
+    if 3 * std::mem::size_of::<S>() < n * std::mem::size_of::<f64>() {
+        std::mem::swap(y, y_new);
+        k.swap(0, f_idx);
+    } else {
+        y.as_mut_slice().copy_from_slice(y_new.as_slice());
+        let (first, rest) = k.split_at_mut(1);
+        first[0]
+            .as_mut_slice()
+            .copy_from_slice(rest[f_idx - 1].as_slice());
+    }
 }
 
 /// The adaptive driver shared by every embedded pair and step doubling.
@@ -529,7 +637,7 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
                     f_new: &k[f_idx],
                     interpolant: scheme.interpolant(),
                 });
-                advance(&mut y, &y_new, &mut k, f_idx);
+                advance(&mut y, &mut y_new, &mut k, f_idx);
                 t = t_new;
                 last_non_finite = false;
                 if t >= t_end || control == Control::Stop {
@@ -601,7 +709,7 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
             f_new: &k[f_idx],
             interpolant: tab.interpolant,
         });
-        advance(&mut y, &y_new, &mut k, f_idx);
+        advance(&mut y, &mut y_new, &mut k, f_idx);
         t = t_new;
         if control == Control::Stop {
             break;
@@ -609,4 +717,54 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
         i += 1.0;
     }
     Ok(stats)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{DormandPrince54, IntegratorExt, Rk4, Rk4StepDoubling};
+
+    const N: usize = 12;
+
+    /// Decoupled decays `y_i' = -(i + 1) y_i`, closed form
+    /// `y_i(t) = exp(-(i + 1) t)`.
+    fn rate(i: usize) -> f64 {
+        (i + 1) as f64
+    }
+
+    /// `advance` swaps heap states (`Vec`, 12 components) and copies array
+    /// states: both must give bit-identical runs, close to the closed form.
+    #[test]
+    fn heap_and_inline_states_agree() {
+        let arr = |_t: f64, y: &[f64; N], d: &mut [f64; N]| {
+            for i in 0..N {
+                d[i] = -rate(i) * y[i];
+            }
+        };
+        let vec = |_t: f64, y: &Vec<f64>, d: &mut Vec<f64>| {
+            for i in 0..N {
+                d[i] = -rate(i) * y[i];
+            }
+        };
+        let (ya, yv) = ([1.0; N], vec![1.0; N]);
+        let check = |a: &[f64], v: &[f64], tol: f64| {
+            assert_eq!(a, v);
+            for (i, x) in a.iter().enumerate() {
+                assert!((x - (-rate(i)).exp()).abs() < tol, "component {i}: {x}");
+            }
+        };
+        let dp = DormandPrince54::new();
+        let a = dp.solve_steps(&arr, 0.0, &ya, 1.0).unwrap();
+        let v = dp.solve_steps(&vec, 0.0, &yv, 1.0).unwrap();
+        assert_eq!(a.stats, v.stats);
+        check(&a.y[a.y.len() - 1], &v.y[v.y.len() - 1], 1e-6);
+        let sd = Rk4StepDoubling::new();
+        let a = sd.solve_steps(&arr, 0.0, &ya, 1.0).unwrap();
+        let v = sd.solve_steps(&vec, 0.0, &yv, 1.0).unwrap();
+        assert_eq!(a.stats, v.stats);
+        check(&a.y[a.y.len() - 1], &v.y[v.y.len() - 1], 1e-6);
+        let rk = Rk4::new(1e-3).unwrap();
+        let a = rk.solve_steps(&arr, 0.0, &ya, 1.0).unwrap();
+        let v = rk.solve_steps(&vec, 0.0, &yv, 1.0).unwrap();
+        check(&a.y[a.y.len() - 1], &v.y[v.y.len() - 1], 1e-9);
+    }
 }
