@@ -143,7 +143,7 @@ impl<'a, S: State> DenseStep<'a, S> {
                     *wi = h * theta * row.iter().rev().fold(0.0, |acc, &c| acc * theta + c);
                 }
                 let m = p.len().min(MAX_STAGES);
-                combine(out, Some(y0), 1.0, &w[..m], self.k);
+                combine(out, y0, 1.0, &w[..m], self.k);
             }
         }
         Ok(())

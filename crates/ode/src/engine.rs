@@ -74,7 +74,9 @@ impl<'a> Terms<'a> {
             c: [0.0; MAX_STAGES],
             k: [&[]; MAX_STAGES],
         };
-        for (&wj, kj) in w.iter().zip(k) {
+        // `k` cut to the weight count (a constant for a tableau), also where
+        // it is the whole, run-time-length stage list
+        for (&wj, kj) in w.iter().zip(&k[..w.len()]) {
             if wj != 0.0 && t.m < MAX_STAGES {
                 t.c[t.m] = h * wj;
                 t.k[t.m] = &kj.as_slice()[..n];
@@ -126,31 +128,21 @@ macro_rules! with_term_count {
     };
 }
 
-/// `out = base + h Σ_j w_j k_j` (`base = 0` if `None`), zero weights skipped,
-/// in a single pass over the components (each element's sum is formed in
-/// registers).
+/// `out = base + h Σ_j w_j k_j`, zero weights skipped, in a single pass
+/// over the components (each element's sum is formed in registers).
 #[inline(always)]
-pub(crate) fn combine<S: State>(out: &mut [f64], base: Option<&[f64]>, h: f64, w: &[f64], k: &[S]) {
+pub(crate) fn combine<S: State>(out: &mut [f64], base: &[f64], h: f64, w: &[f64], k: &[S]) {
     let terms = Terms::new(h, w, k, out.len());
     with_term_count!(terms.m, combine_n(out, base, &terms));
 }
 
 /// [`combine`] with `M` terms known at compile time.
 #[inline(always)]
-fn combine_n<const M: usize>(out: &mut [f64], base: Option<&[f64]>, terms: &Terms<'_>) {
+fn combine_n<const M: usize>(out: &mut [f64], base: &[f64], terms: &Terms<'_>) {
     let n = out.len();
     let (c, k) = terms.fixed::<M>(n);
-    match base {
-        Some(b) => {
-            for (i, (o, &bi)) in out.iter_mut().zip(&b[..n]).enumerate() {
-                *o = term_sum(bi, &c, &k, i);
-            }
-        }
-        None => {
-            for (i, o) in out.iter_mut().enumerate() {
-                *o = term_sum(0.0, &c, &k, i);
-            }
-        }
+    for (i, (o, &bi)) in out.iter_mut().zip(&base[..n]).enumerate() {
+        *o = term_sum(bi, &c, &k, i);
     }
 }
 
@@ -178,7 +170,7 @@ fn rk_stage<S: State, Sys: System<S>>(
     } else {
         y_stage
     };
-    combine(arg.as_mut_slice(), Some(y.as_slice()), h, tab.a[i], done);
+    combine(arg.as_mut_slice(), y.as_slice(), h, tab.a[i], done);
     sys.rhs(t + tab.c[i] * h, arg, &mut rest[0]);
 }
 
@@ -211,7 +203,7 @@ fn rk_stages<S: State, Sys: System<S>>(
     rk_stage(6, tab, sys, t, y, h, k, y_out, y_stage);
     rk_stage(7, tab, sys, t, y, h, k, y_out, y_stage);
     if !tab.fsal {
-        combine(y_out.as_mut_slice(), Some(y.as_slice()), h, tab.b, k);
+        combine(y_out.as_mut_slice(), y.as_slice(), h, tab.b, k);
     }
     s - 1
 }
@@ -721,7 +713,44 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
 
 #[cfg(test)]
 mod tests {
+    use super::Tol;
     use crate::{DormandPrince54, IntegratorExt, Rk4, Rk4StepDoubling};
+
+    /// The fused norm against Hairer's formula written out by hand
+    /// (HNW I eq. II.4.11), and its finiteness check of `y_new`: a NaN or inf
+    /// in `y_new` must give `None` even where the error terms are finite
+    /// (`f64::max` in the scale would drop a NaN, an inf scale gives q = 0).
+    #[test]
+    fn fused_norm_matches_formula_and_rejects_non_finite_y_new() {
+        let n = 5;
+        let tol = Tol {
+            rtol: vec![1e-3; n],
+            atol: vec![1e-6, 1e-5, 1e-4, 1e-3, 1e-2],
+        };
+        let y: [f64; 5] = [1.0, -2.0, 0.5, 0.0, 3.0];
+        let yn: [f64; 5] = [1.1, -1.9, 0.4, 1e-3, 2.5];
+        let k = [
+            vec![1.0, 2.0, 3.0, 4.0, 5.0],
+            vec![-0.5, 0.25, 1.0, 0.0, 2.0],
+        ];
+        let (h, w) = (0.1, [0.3, -0.7]);
+        let mut sum = 0.0;
+        for i in 0..n {
+            let e = h * w[0] * k[0][i] + h * w[1] * k[1][i];
+            let sc = tol.atol[i] + tol.rtol[i] * f64::max(y[i].abs(), yn[i].abs());
+            sum += (e / sc).powi(2);
+        }
+        let want = (sum / n as f64).sqrt();
+        let got = tol.norm(h, &w, &k, &y, &yn).unwrap();
+        assert!((got - want).abs() <= 1e-14 * want, "{got} vs {want}");
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for i in 0..n {
+                let mut yb = yn;
+                yb[i] = bad;
+                assert_eq!(tol.norm(h, &w, &k, &y, &yb), None, "y_new[{i}] = {bad}");
+            }
+        }
+    }
 
     const N: usize = 12;
 
