@@ -8,10 +8,12 @@
 //! length (the formula of the Python script) when the folder is absent.
 
 use std::hint::black_box;
-use std::path::PathBuf;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+
+#[path = "../crates/diagnostics/tests/common/data_dir.rs"]
+mod data_dir;
 use diagnostics::diagnosis::{diagnose, DiagnosisConfig};
 use diagnostics::filter::{butter, sosfiltfilt, BandType};
 use diagnostics::frequencies::BearingGeometry;
@@ -22,14 +24,7 @@ const N: usize = 121_991;
 const FS: f64 = 12_000.0;
 
 fn signal() -> Vec<f64> {
-    let dir = std::env::var_os("CWRU_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/data/cwru"
-            ))
-        });
+    let dir = data_dir::cwru_data_dir();
     let path = dir.join("1797_OR_at6_7_DE12.npz");
     let read = || -> Option<Vec<f64>> {
         let file = std::fs::File::open(&path).ok()?;

@@ -246,10 +246,7 @@ fn csv_malformed_cases() {
 
 #[test]
 fn cwru_record_matches_numpy() {
-    let dir = match std::env::var_os("CWRU_DATA_DIR") {
-        Some(d) => PathBuf::from(d),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/cwru"),
-    };
+    let dir = bearing_vibration::study::default_cwru_dir();
     let file = dir.join("1797_OR_at6_7_DE12.npz");
     if !file.exists() {
         assert!(

@@ -4,6 +4,8 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
+mod data_dir;
+
 /// Golden vectors written by `tests/data/make_golden.py` (SciPy).
 pub fn golden() -> HashMap<String, Vec<f64>> {
     let text = include_str!("../data/golden.txt");
@@ -36,14 +38,7 @@ pub fn max_abs(v: &[f64]) -> f64 {
 /// The CWRU folder, or `None` (with the reason printed) when it is absent.
 /// Panics when absent and `CI=true`.
 pub fn cwru_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("CWRU_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/data/cwru"
-            ))
-        });
+    let dir = data_dir::cwru_data_dir();
     if dir.join("1797_OR_at6_7_DE12.npz").is_file() {
         return Some(dir);
     }
