@@ -1,10 +1,17 @@
 //! Criterion benches of the bearing model: one right-hand-side evaluation (9 balls, and
-//! growth with 7..20 balls) and simulated seconds per wall-clock second for `cwru_6205`
-//! at 1797 rpm with Dormand-Prince 5(4), rtol 1e-6, output at 48 kHz.
+//! growth with 7..20 balls; per fault type: outer, inner, ball, all three) and simulated
+//! seconds per wall-clock second for `cwru_6205` at 1797 rpm with Dormand-Prince 5(4) and
+//! Tsitouras 5(4), rtol 1e-6, output at 48 kHz, per fault type.
+//!
+//! The fault types: outer = the Table I spall at 270°; inner = a 2 mm, 0.1 mm deep spall
+//! (0.2 mm edge radius) on the inner race, on the load line at t = 0; ball = a 1 mm,
+//! 50 µm deep pit (0.1 mm edge radius) on ball 0, facing the outer race at t = 0 (the
+//! defects of `crates/bearing-model/tests/faults.rs`).
 //!
 //! `cargo bench -p bearing-model --bench model_rhs`
 use bearing_model::{
-    presets, simulate, BearingModel, ContactStiffness, Geometry, Material, SimulationSettings,
+    presets, simulate, simulate_with, BearingModel, ContactStiffness, Defect, EdgeRadius, Geometry,
+    Material, SimulationSettings,
 };
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
@@ -17,6 +24,30 @@ fn cwru_with_defect() -> BearingModel {
         .unwrap()
         .build()
         .unwrap()
+}
+
+/// The fault types of the module docs: (name, defects).
+fn fault_types() -> Vec<(&'static str, Vec<Defect>)> {
+    let outer = || presets::paper_defect(270f64.to_radians()).unwrap();
+    let inner = || {
+        let spall = EdgeRadius::new(2e-3, 0.1e-3, 0.2e-3).unwrap();
+        Defect::inner(270f64.to_radians(), spall).unwrap()
+    };
+    let ball = || Defect::ball(0, 0.0, EdgeRadius::new(1e-3, 50e-6, 0.1e-3).unwrap()).unwrap();
+    vec![
+        ("outer", vec![outer()]),
+        ("inner", vec![inner()]),
+        ("ball", vec![ball()]),
+        ("outer+inner+ball", vec![outer(), inner(), ball()]),
+    ]
+}
+
+fn cwru_with_defects(defects: &[Defect]) -> BearingModel {
+    let mut b = presets::cwru_6205_builder().unwrap();
+    for d in defects {
+        b = b.with_defect(d.clone()).unwrap();
+    }
+    b.build().unwrap()
 }
 
 fn loaded_state(m: &BearingModel) -> Vec<f64> {
@@ -63,6 +94,16 @@ fn bench_rhs(c: &mut Criterion) {
         });
     }
     g.finish();
+    let mut g = c.benchmark_group("rhs_fault_type");
+    for (name, defects) in fault_types() {
+        let m = cwru_with_defects(&defects);
+        let y = loaded_state(&m);
+        let mut dy = vec![0.0; y.len()];
+        g.bench_function(name, |b| {
+            b.iter(|| m.derivatives(0.0, black_box(&y), black_box(&mut dy)))
+        });
+    }
+    g.finish();
 }
 
 fn bench_simulate(c: &mut Criterion) {
@@ -73,6 +114,23 @@ fn bench_simulate(c: &mut Criterion) {
     g.bench_function("0.1_s_simulated", |b| {
         b.iter(|| simulate(black_box(&m), &settings).unwrap())
     });
+    let tsit5 = ode::Tsitouras54::new()
+        .with_rtol(settings.rtol())
+        .and_then(|t| t.with_atol_vec(settings.atol_vec(&m)))
+        .unwrap();
+    g.bench_function("0.1_s_simulated_tsit5", |b| {
+        b.iter(|| simulate_with(black_box(&m), &tsit5, 0.1, 48_000.0, false).unwrap())
+    });
+    g.finish();
+    // simulated seconds per wall second = 0.1 s / the time of one iteration
+    let mut g = c.benchmark_group("simulate_fault_type_0.1_s_dp54_rtol1e-6_48kHz");
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
+    for (name, defects) in fault_types() {
+        let m = cwru_with_defects(&defects);
+        g.bench_function(name, |b| {
+            b.iter(|| simulate(black_box(&m), &settings).unwrap())
+        });
+    }
     g.finish();
 }
 

@@ -1,13 +1,18 @@
 //! Best-of-many timing of one right-hand-side evaluation (the minimum over 2000 batches of
 //! 1000 calls, robust on a shared machine where criterion's mean is inflated by other
 //! load), for the `cwru_6205` preset and for 7-20 balls on a 60 mm pitch circle, each with
-//! the Table I spall at 270°.
+//! the Table I spall at 270°; then for `cwru_6205` with each fault type (outer: the Table
+//! I spall at 270°; inner: a 2 mm, 0.1 mm deep spall on the inner race, on the load line
+//! at t = 0; ball: a 1 mm, 50 µm deep pit on ball 0; and all three at once — the defects
+//! of `tests/faults.rs` and of the `model_rhs` bench).
 //!
 //! `cargo run --release -p bearing-model --example rhs_timing [-- batches]`
 //!
 //! A small batch count (e.g. `-- 10`) makes a quick, repeatable workload for
 //! `valgrind --tool=callgrind` (instructions per evaluation).
-use bearing_model::{presets, BearingModel, ContactStiffness, Geometry, Material};
+use bearing_model::{
+    presets, BearingModel, ContactStiffness, Defect, EdgeRadius, Geometry, Material,
+};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -67,5 +72,25 @@ fn main() {
             "{z:2} balls (d_m 60 mm): {t:6.1} ns, {:.1} ns per ball",
             t / z as f64
         );
+    }
+    let outer = || presets::paper_defect(270f64.to_radians()).unwrap();
+    let inner = || {
+        let spall = EdgeRadius::new(2e-3, 0.1e-3, 0.2e-3).unwrap();
+        Defect::inner(270f64.to_radians(), spall).unwrap()
+    };
+    let ball = || Defect::ball(0, 0.0, EdgeRadius::new(1e-3, 50e-6, 0.1e-3).unwrap()).unwrap();
+    let faults: [(&str, Vec<Defect>); 4] = [
+        ("outer", vec![outer()]),
+        ("inner", vec![inner()]),
+        ("ball", vec![ball()]),
+        ("outer+inner+ball", vec![outer(), inner(), ball()]),
+    ];
+    for (name, defects) in faults {
+        let mut b = presets::cwru_6205_builder().unwrap();
+        for d in defects {
+            b = b.with_defect(d).unwrap();
+        }
+        let t = best_ns(&b.build().unwrap(), batches);
+        println!("cwru_6205, fault {name}: {t:6.1} ns per evaluation");
     }
 }

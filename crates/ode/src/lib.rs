@@ -108,7 +108,7 @@ pub use events::{Direction, Event, EventHit, EventSolution};
 pub use ext::{IntegratorExt, Solution};
 pub use methods::{
     AdaptiveRk, BogackiShampine32, CashKarp54, DormandPrince54, FixedRk, Integrator, Rk4,
-    Rk4StepDoubling,
+    Rk4StepDoubling, Tsitouras54,
 };
 pub use settings::{AdaptiveSettings, Controller, Tolerance};
 pub use stats::Stats;

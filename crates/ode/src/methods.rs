@@ -5,6 +5,7 @@
 //! | [`Rk4`] | [`RK4`] | 4 (4, Hermite) | fixed `h` | 4 |
 //! | [`Rk4StepDoubling`] | RK4 ×3 | 5 (4, Hermite) | Richardson | 11 |
 //! | [`DormandPrince54`] | [`DOPRI5`] | 5 (4) | embedded 4 | 6 (FSAL) |
+//! | [`Tsitouras54`] | [`TSIT5`] | 5 (4) | embedded 4 | 6 (FSAL) |
 //! | [`BogackiShampine32`] | [`BS32`] | 3 (3) | embedded 2 | 3 (FSAL) |
 //! | [`CashKarp54`] | [`CASH_KARP`] | 5 (4, Hermite) | embedded 4 | 6 |
 //! | [`FixedRk`] | yours | yours | fixed `h` | `s` (`s - 1` if FSAL) |
@@ -25,7 +26,7 @@ use crate::engine::scheme::Scheme;
 use crate::error::{positive, OdeError, TableauError};
 use crate::settings::{adaptive_builders, AdaptiveSettings, Controller};
 use crate::stats::Stats;
-use crate::tableau::{ButcherTableau, BS32, CASH_KARP, DOPRI5, RK4};
+use crate::tableau::{ButcherTableau, BS32, CASH_KARP, DOPRI5, RK4, TSIT5};
 use crate::{State, System};
 
 /// An integration method: advances `y' = f(t, y)` from `(t0, y0)` to `t_end`,
@@ -129,6 +130,14 @@ adaptive_method!(
     /// 4th-order dense output.
     DormandPrince54,
     Scheme::Embedded(&DOPRI5)
+);
+adaptive_method!(
+    /// Tsitouras 5(4) ([`TSIT5`]): the cost of Dormand-Prince (FSAL, 6
+    /// evaluations per step, 5th-order solution, 4th-order dense output)
+    /// with smaller 5th-order error coefficients; OrdinaryDiffEq.jl's
+    /// `Tsit5`.
+    Tsitouras54,
+    Scheme::Embedded(&TSIT5)
 );
 adaptive_method!(
     /// Bogacki-Shampine 3(2) ([`BS32`]): MATLAB's

@@ -216,6 +216,110 @@ pub const DOPRI5: ButcherTableau = ButcherTableau {
     ]),
 };
 
+/// Tsitouras 5(4), FSAL, propagating the 5th-order solution, with its
+/// 4th-order continuous extension. The pair satisfies only the first-column
+/// simplifying assumption, which leaves the freedom to make the 5th-order
+/// error coefficients smaller than Dormand-Prince's at the same cost
+/// (7 stages, 6 evaluations per step).
+///
+/// Source: Ch. Tsitouras, *Runge-Kutta pairs of order 5(4) satisfying only
+/// the first column simplifying assumption*, Comput. Math. Appl. 62 (2011)
+/// 770-775, Table 1 (`c`, `a`, `b`, `b̂`; the coefficients to 16 digits as
+/// printed there and in OrdinaryDiffEq.jl's `Tsit5`) and the dense-output
+/// polynomials `b_i(θ)` of its Section 3, expanded in powers of `θ`.
+pub const TSIT5: ButcherTableau = ButcherTableau {
+    name: "Tsitouras 5(4)",
+    source: "Tsitouras 2011, Comput. Math. Appl. 62:770, Table 1 and Sec. 3",
+    c: &[0.0, 0.161, 0.327, 0.9, 0.980_025_540_904_509_7, 1.0, 1.0],
+    a: &[
+        &[],
+        &[0.161],
+        &[-0.008_480_655_492_356_989, 0.335_480_655_492_357],
+        &[
+            2.897_153_057_105_493_5,
+            -6.359_448_489_975_075,
+            4.362_295_432_869_581_5,
+        ],
+        &[
+            5.325_864_828_439_257,
+            -11.748_883_564_062_828,
+            7.495_539_342_889_836_5,
+            -0.092_495_066_361_755_25,
+        ],
+        &[
+            5.861_455_442_946_42,
+            -12.920_969_317_847_11,
+            8.159_367_898_576_159,
+            -0.071_584_973_281_401,
+            -0.028_269_050_394_068_383,
+        ],
+        &[
+            0.096_460_766_818_065_23,
+            0.01,
+            0.479_889_650_414_499_6,
+            1.379_008_574_103_742,
+            -3.290_069_515_436_081,
+            2.324_710_524_099_774,
+        ],
+    ],
+    b: &[
+        0.096_460_766_818_065_23,
+        0.01,
+        0.479_889_650_414_499_6,
+        1.379_008_574_103_742,
+        -3.290_069_515_436_081,
+        2.324_710_524_099_774,
+        0.0,
+    ],
+    // b̂ - b (b̂ the 4th-order weights of Table 1; the sign does not matter)
+    e: Some(&[
+        -0.001_780_011_052_225_771_4,
+        -0.000_816_434_459_656_746_9,
+        0.007_880_878_010_261_996,
+        -0.144_711_007_173_262_9,
+        0.582_357_165_452_555_2,
+        -0.458_082_105_929_186_95,
+        1.0 / 66.0,
+    ]),
+    order: 5,
+    error_order: 4,
+    fsal: true,
+    interpolant: Interpolant::Polynomial(&[
+        &[
+            1.0,
+            -2.763_706_197_274_826,
+            2.913_255_461_821_912_6,
+            -1.053_088_497_729_021_6,
+        ],
+        &[0.0, 0.1317, -0.2234, 0.1017],
+        &[
+            0.0,
+            3.930_296_236_894_751_6,
+            -5.941_033_872_131_505,
+            2.490_627_285_651_253,
+        ],
+        &[
+            0.0,
+            -12.411_077_166_933_676,
+            30.338_188_630_282_32,
+            -16.548_102_889_244_902,
+        ],
+        &[
+            0.0,
+            37.509_313_416_511_04,
+            -88.178_904_894_766_4,
+            47.379_521_962_819_28,
+        ],
+        &[
+            0.0,
+            -27.896_526_289_197_286,
+            65.091_894_674_793_66,
+            -34.870_657_861_496_61,
+        ],
+        &[0.0, 1.5, -4.0, 2.5],
+    ]),
+};
+
 /// Bogacki-Shampine 3(2), FSAL, propagating the 3rd-order solution, with its
 /// cubic Hermite continuous extension written as stage weights.
 ///
@@ -301,7 +405,7 @@ mod tests {
     /// independent of our engine, so a typo in a coefficient fails here.
     #[test]
     fn order_conditions() {
-        for t in [&RK4, &DOPRI5, &BS32, &CASH_KARP] {
+        for t in [&RK4, &DOPRI5, &TSIT5, &BS32, &CASH_KARP] {
             let s = t.stages();
             let a = |i: usize, j: usize| if j < i { t.a[i][j] } else { 0.0 };
             let b = t.b;
@@ -336,6 +440,36 @@ mod tests {
             };
             for (k, (got, want)) in conds.iter().take(n).enumerate() {
                 assert!((got - want).abs() < 1e-13, "{} condition {k}", t.name);
+            }
+            if t.order >= 5 {
+                // the nine conditions of order 5 (Butcher 2016, Table 312(I))
+                let ac = |i: usize| sum(&|j| a(i, j) * c[j]);
+                let ac2 = |i: usize| sum(&|j| a(i, j) * c[j] * c[j]);
+                let aac = |i: usize| sum(&|j| a(i, j) * ac(j));
+                let five: Vec<(f64, f64)> = vec![
+                    (sum(&|i| b[i] * c[i].powi(4)), 1.0 / 5.0),
+                    (sum(&|i| b[i] * c[i] * c[i] * ac(i)), 1.0 / 10.0),
+                    (sum(&|i| b[i] * c[i] * ac2(i)), 1.0 / 15.0),
+                    (sum(&|i| b[i] * c[i] * aac(i)), 1.0 / 30.0),
+                    (sum(&|i| b[i] * ac(i) * ac(i)), 1.0 / 20.0),
+                    (
+                        sum(&|i| b[i] * sum(&|j| a(i, j) * c[j].powi(3))),
+                        1.0 / 20.0,
+                    ),
+                    (
+                        sum(&|i| b[i] * sum(&|j| a(i, j) * c[j] * ac(j))),
+                        1.0 / 40.0,
+                    ),
+                    (sum(&|i| b[i] * sum(&|j| a(i, j) * ac2(j))), 1.0 / 60.0),
+                    (sum(&|i| b[i] * sum(&|j| a(i, j) * aac(j))), 1.0 / 120.0),
+                ];
+                for (k, (got, want)) in five.iter().enumerate() {
+                    assert!(
+                        (got - want).abs() < 1e-13,
+                        "{} order-5 condition {k}",
+                        t.name
+                    );
+                }
             }
             if let Some(e) = t.e {
                 // b̂ = b - e must be consistent of order >= 1 (weights sum to 1)

@@ -11,7 +11,9 @@
 mod common;
 
 use common::{local_errors, order, problems, run_errors, Problem};
-use ode::{BogackiShampine32, CashKarp54, DormandPrince54, Integrator, Rk4, Rk4StepDoubling};
+use ode::{
+    BogackiShampine32, CashKarp54, DormandPrince54, Integrator, Rk4, Rk4StepDoubling, Tsitouras54,
+};
 
 fn assert_order(what: &str, got: f64, expected: f64) {
     assert!(
@@ -48,6 +50,38 @@ fn dormand_prince_is_order_5() {
     for p in problems().iter().filter(|p| p.name != "riccati") {
         let (end, _) = global(|h| at_fixed_step!(DormandPrince54::new(), h), p, 40.0);
         assert_order(&format!("DP5 {}", p.name), end, 5.0);
+    }
+}
+
+/// Tsitouras 5(4): solution of order 5 (global and local) and a continuous
+/// extension of local order 4 (Tsitouras 2011, Sec. 3), on every problem but
+/// the logistic one's inflection start for the local orders (as for DP5).
+#[test]
+fn tsitouras_is_order_5_with_dense_output_of_local_order_4() {
+    for p in problems().iter().filter(|p| p.name != "riccati") {
+        let (end, _) = global(|h| at_fixed_step!(Tsitouras54::new(), h), p, 80.0);
+        assert_order(&format!("Tsit5 {}", p.name), end, 5.0);
+    }
+    // Tsitouras made the leading error coefficients small, so the next order
+    // still shows at DP5's steps (observed 5.3 globally at n = 40, 5.4
+    // locally on the decay at h = 0.1): twice as many steps, half the local
+    // steps reach the asymptotic regime
+    let hs = [0.05, 0.025];
+    for p in problems().iter().filter(|p| p.name != "logistic") {
+        let ts = |h| at_fixed_step!(Tsitouras54::new(), h);
+        let (e1, d1) = local_errors(&ts(hs[0]), p, hs[0]);
+        let (e2, d2) = local_errors(&ts(hs[1]), p, hs[1]);
+        // on the Riccati problem the solution's local error reaches round-off
+        // (2e-13) at h = 0.025, and at h = 0.1 its leading coefficient nearly
+        // vanishes (observed 7.5), as for DP5: only its dense output is tested
+        if p.name != "riccati" {
+            assert_order(&format!("Tsit5 local {}", p.name), order(e1, e2) - 1.0, 5.0);
+        }
+        assert_order(
+            &format!("Tsit5 dense local {}", p.name),
+            order(d1, d2) - 1.0,
+            4.0,
+        );
     }
 }
 

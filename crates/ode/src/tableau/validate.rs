@@ -184,12 +184,12 @@ impl ButcherTableau {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{BS32, CASH_KARP, DOPRI5, RK4};
+    use super::super::{BS32, CASH_KARP, DOPRI5, RK4, TSIT5};
     use super::*;
 
     #[test]
     fn the_crate_tableaux_are_valid() {
-        for t in [&RK4, &DOPRI5, &BS32, &CASH_KARP] {
+        for t in [&RK4, &DOPRI5, &TSIT5, &BS32, &CASH_KARP] {
             assert_eq!(t.validate(), Ok(()), "{}", t.name);
         }
     }

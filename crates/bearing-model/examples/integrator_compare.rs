@@ -1,0 +1,118 @@
+//! Cost and accuracy of the adaptive integrators on the `cwru_6205` preset (1797 rpm,
+//! Table I spall at 270°), all at `SimulationSettings`' tolerances (rtol 1e-6, atol
+//! 1e-12 m / 1e-8 m/s / 1e-9 rad), output at 48 kHz: steps, rejections, evaluations, the
+//! best-of-3 simulated seconds per wall second, and the relative RMS difference of the
+//! `a_y` signal (after 40 ms) from a Dormand-Prince rtol 1e-10 reference, against which
+//! the default's own error is the accuracy to keep.
+//!
+//! `cargo run --release -p bearing-model --example integrator_compare [-- duration_s]`
+use bearing_model::{presets, simulate, simulate_with, BearingModel, SimulationSettings};
+use ode::{Controller, DormandPrince54, Integrator, Tsitouras54};
+use std::time::Instant;
+
+const FS: f64 = 48_000.0;
+
+/// `‖a − r‖ / ‖r‖` over the samples after the start-up transient (40 ms).
+fn rel_rms_diff(a: &[f64], r: &[f64]) -> f64 {
+    let skip = (0.04 * FS) as usize;
+    let (mut d2, mut r2) = (0.0, 0.0);
+    for (x, y) in a[skip..].iter().zip(&r[skip..]) {
+        d2 += (x - y) * (x - y);
+        r2 += y * y;
+    }
+    (d2 / r2).sqrt()
+}
+
+fn row<I: Integrator>(name: &str, m: &BearingModel, method: &I, duration: f64, reference: &[f64]) {
+    let mut best = f64::INFINITY;
+    let mut out = None;
+    for _ in 0..3 {
+        let t0 = Instant::now();
+        let o = simulate_with(m, method, duration, FS, false).unwrap();
+        best = best.min(t0.elapsed().as_secs_f64());
+        out = Some(o);
+    }
+    let out = out.unwrap();
+    let s = out.stats;
+    println!(
+        "| {name} | {} | {} ({:.1} %) | {} | {:.2} | {:.2e} |",
+        s.accepted,
+        s.rejected,
+        100.0 * s.rejected as f64 / (s.accepted + s.rejected) as f64,
+        s.rhs_evals,
+        duration / best,
+        rel_rms_diff(&out.ay, reference)
+    );
+}
+
+fn pi(beta: f64, safety: f64) -> Controller {
+    Controller::HairerPi {
+        safety,
+        facmin: 0.2,
+        facmax: 10.0,
+        beta,
+    }
+}
+
+fn main() {
+    let duration: f64 = std::env::args()
+        .filter_map(|a| a.parse().ok())
+        .next()
+        .unwrap_or(0.3);
+    let m = presets::cwru_6205_builder()
+        .unwrap()
+        .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
+        .unwrap()
+        .build()
+        .unwrap();
+    let set = SimulationSettings::new(duration, FS).unwrap();
+    let reference = simulate(
+        &m,
+        &set.with_rtol(1e-10)
+            .and_then(|s| s.with_velocity_atol_m_per_s(1e-12))
+            .unwrap(),
+    )
+    .unwrap()
+    .ay;
+    let atol = set.atol_vec(&m);
+    let dp = DormandPrince54::new()
+        .with_rtol(1e-6)
+        .and_then(|d| d.with_atol_vec(atol.clone()))
+        .unwrap();
+    let ts = Tsitouras54::new()
+        .with_rtol(1e-6)
+        .and_then(|d| d.with_atol_vec(atol.clone()))
+        .unwrap();
+    println!("{duration} s simulated, output at {FS} Hz, reference DP54 rtol 1e-10");
+    println!("| method | accepted | rejected | rhs evals | sim s / wall s | rel. RMS diff |");
+    println!("|---|---:|---:|---:|---:|---:|");
+    row("DP54 (default)", &m, &dp, duration, &reference);
+    for (beta, safety) in [(0.08, 0.9), (0.13, 0.9), (0.04, 0.8), (0.08, 0.8)] {
+        let c = dp.clone().with_controller(pi(beta, safety)).unwrap();
+        row(
+            &format!("DP54 β {beta} safety {safety}"),
+            &m,
+            &c,
+            duration,
+            &reference,
+        );
+    }
+    row("Tsit5", &m, &ts, duration, &reference);
+    for va in [3e-8, 1e-7, 3e-7] {
+        let a = set.with_velocity_atol_m_per_s(va).unwrap().atol_vec(&m);
+        let d = dp.clone().with_atol_vec(a.clone()).unwrap();
+        row(&format!("DP54 v-atol {va}"), &m, &d, duration, &reference);
+        let t = ts.clone().with_atol_vec(a).unwrap();
+        row(&format!("Tsit5 v-atol {va}"), &m, &t, duration, &reference);
+    }
+    for (beta, safety) in [(0.08, 0.9), (0.04, 0.8)] {
+        let c = ts.clone().with_controller(pi(beta, safety)).unwrap();
+        row(
+            &format!("Tsit5 β {beta} safety {safety}"),
+            &m,
+            &c,
+            duration,
+            &reference,
+        );
+    }
+}
