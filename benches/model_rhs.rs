@@ -6,16 +6,20 @@
 //! The fault types: outer = the Table I spall at 270°; inner = a 2 mm, 0.1 mm deep spall
 //! (0.2 mm edge radius) on the inner race, on the load line at t = 0; ball = a 1 mm,
 //! 50 µm deep pit (0.1 mm edge radius) on ball 0, facing the outer race at t = 0 (the
-//! defects of `crates/bearing-model/tests/faults.rs`).
+//! defects of `crates/bearing-model/tests/faults.rs`, in `examples/common/faults.rs`).
 //!
 //! `cargo bench -p bearing-model --bench model_rhs`
 use bearing_model::{
-    presets, simulate, simulate_with, BearingModel, ContactStiffness, Defect, EdgeRadius, Geometry,
-    Material, SimulationSettings,
+    presets, simulate, simulate_with, BearingModel, ContactStiffness, Geometry, Material,
+    SimulationSettings,
 };
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
 use std::time::Duration;
+
+#[path = "../crates/bearing-model/examples/common/faults.rs"]
+mod faults;
+use faults::{cwru_with_defects, fault_types};
 
 fn cwru_with_defect() -> BearingModel {
     presets::cwru_6205_builder()
@@ -24,30 +28,6 @@ fn cwru_with_defect() -> BearingModel {
         .unwrap()
         .build()
         .unwrap()
-}
-
-/// The fault types of the module docs: (name, defects).
-fn fault_types() -> Vec<(&'static str, Vec<Defect>)> {
-    let outer = || presets::paper_defect(270f64.to_radians()).unwrap();
-    let inner = || {
-        let spall = EdgeRadius::new(2e-3, 0.1e-3, 0.2e-3).unwrap();
-        Defect::inner(270f64.to_radians(), spall).unwrap()
-    };
-    let ball = || Defect::ball(0, 0.0, EdgeRadius::new(1e-3, 50e-6, 0.1e-3).unwrap()).unwrap();
-    vec![
-        ("outer", vec![outer()]),
-        ("inner", vec![inner()]),
-        ("ball", vec![ball()]),
-        ("outer+inner+ball", vec![outer(), inner(), ball()]),
-    ]
-}
-
-fn cwru_with_defects(defects: &[Defect]) -> BearingModel {
-    let mut b = presets::cwru_6205_builder().unwrap();
-    for d in defects {
-        b = b.with_defect(d.clone()).unwrap();
-    }
-    b.build().unwrap()
 }
 
 fn loaded_state(m: &BearingModel) -> Vec<f64> {

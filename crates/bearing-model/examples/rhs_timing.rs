@@ -6,13 +6,18 @@
 //! at t = 0; ball: a 1 mm, 50 µm deep pit on ball 0; and all three at once — the defects
 //! of `tests/faults.rs` and of the `model_rhs` bench).
 //!
-//! `cargo run --release -p bearing-model --example rhs_timing [-- batches]`
+//! `cargo run --release -p bearing-model --example rhs_timing [-- batches] [fault]`
+//!
+//! With a fault name (`outer`, `inner`, `ball`, `outer+inner+ball`) only that case runs:
+//! one model per process, so that `callgrind` counts its instructions alone.
 //!
 //! A small batch count (e.g. `-- 10`) makes a quick, repeatable workload for
 //! `valgrind --tool=callgrind` (instructions per evaluation).
-use bearing_model::{
-    presets, BearingModel, ContactStiffness, Defect, EdgeRadius, Geometry, Material,
-};
+#[path = "common/faults.rs"]
+mod faults;
+
+use bearing_model::{presets, BearingModel, ContactStiffness, Geometry, Material};
+use faults::{cwru_with_defects, fault_types};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -40,6 +45,9 @@ fn main() {
         .filter_map(|a| a.parse().ok())
         .next()
         .unwrap_or(2000);
+    let only: Option<String> = std::env::args()
+        .skip(1)
+        .find(|a| a.parse::<usize>().is_err());
     let defect = || presets::paper_defect(270f64.to_radians()).unwrap();
     let m = presets::cwru_6205_builder()
         .unwrap()
@@ -47,11 +55,16 @@ fn main() {
         .unwrap()
         .build()
         .unwrap();
-    println!(
-        "cwru_6205 (9 balls): {:.1} ns per evaluation",
-        best_ns(&m, batches)
-    );
-    for z in [7usize, 9, 12, 15, 20] {
+    if only.is_none() {
+        println!(
+            "cwru_6205 (9 balls): {:.1} ns per evaluation",
+            best_ns(&m, batches)
+        );
+    }
+    for z in [7usize, 9, 12, 15, 20]
+        .into_iter()
+        .filter(|_| only.is_none())
+    {
         let geo = Geometry::new(z, 7.94e-3, 60e-3)
             .and_then(|g| g.with_diametral_clearance_m(10e-6))
             .unwrap();
@@ -73,24 +86,11 @@ fn main() {
             t / z as f64
         );
     }
-    let outer = || presets::paper_defect(270f64.to_radians()).unwrap();
-    let inner = || {
-        let spall = EdgeRadius::new(2e-3, 0.1e-3, 0.2e-3).unwrap();
-        Defect::inner(270f64.to_radians(), spall).unwrap()
-    };
-    let ball = || Defect::ball(0, 0.0, EdgeRadius::new(1e-3, 50e-6, 0.1e-3).unwrap()).unwrap();
-    let faults: [(&str, Vec<Defect>); 4] = [
-        ("outer", vec![outer()]),
-        ("inner", vec![inner()]),
-        ("ball", vec![ball()]),
-        ("outer+inner+ball", vec![outer(), inner(), ball()]),
-    ];
-    for (name, defects) in faults {
-        let mut b = presets::cwru_6205_builder().unwrap();
-        for d in defects {
-            b = b.with_defect(d).unwrap();
-        }
-        let t = best_ns(&b.build().unwrap(), batches);
+    for (name, defects) in fault_types()
+        .into_iter()
+        .filter(|(n, _)| only.as_deref().map_or(true, |o| o == *n))
+    {
+        let t = best_ns(&cwru_with_defects(&defects), batches);
         println!("cwru_6205, fault {name}: {t:6.1} ns per evaluation");
     }
 }

@@ -1,0 +1,31 @@
+//! The fault types of the speed figures (`rhs_timing`, the `model_rhs` bench,
+//! `docs/numerics.md` §1.13), with the defects of `tests/faults.rs`: outer = the Table I
+//! spall at 270°; inner = a 2 mm, 0.1 mm deep spall (0.2 mm edge radius) on the inner
+//! race, on the load line at t = 0; ball = a 1 mm, 50 µm deep pit (0.1 mm edge radius) on
+//! ball 0, facing the outer race at t = 0; and all three at once.
+use bearing_model::{presets, BearingModel, Defect, EdgeRadius};
+
+/// `(name, defects)` of every fault type.
+pub fn fault_types() -> Vec<(&'static str, Vec<Defect>)> {
+    let outer = || presets::paper_defect(270f64.to_radians()).unwrap();
+    let inner = || {
+        let spall = EdgeRadius::new(2e-3, 0.1e-3, 0.2e-3).unwrap();
+        Defect::inner(270f64.to_radians(), spall).unwrap()
+    };
+    let ball = || Defect::ball(0, 0.0, EdgeRadius::new(1e-3, 50e-6, 0.1e-3).unwrap()).unwrap();
+    vec![
+        ("outer", vec![outer()]),
+        ("inner", vec![inner()]),
+        ("ball", vec![ball()]),
+        ("outer+inner+ball", vec![outer(), inner(), ball()]),
+    ]
+}
+
+/// `cwru_6205` with `defects`.
+pub fn cwru_with_defects(defects: &[Defect]) -> BearingModel {
+    let mut b = presets::cwru_6205_builder().unwrap();
+    for d in defects {
+        b = b.with_defect(d.clone()).unwrap();
+    }
+    b.build().unwrap()
+}
