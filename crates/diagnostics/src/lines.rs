@@ -9,7 +9,12 @@
 //!   inside) or `±n` bins around the bin nearest `f` ([`PeakSearch::Bins`]);
 //! * **background** `B`: the median of `S` over `f ± max(f₀/4, 10 Δf)`
 //!   ([`crate::background`]);
-//! * **level** `L = 20 log10(A / B)` dB ([`level_db`]), and `snr = A / B`.
+//! * **level** `L = 20 log10(A / B)` dB ([`level_db`]), and `snr = A / B`;
+//! * **line frequency** between the bins ([`LineEvidence::with_window`],
+//!   [`sub_bin_hz`]): at a peak bin `k` that is a local maximum, the interpolated peak
+//!   of [`crate::peak`] for the spectrum's window, `(k ± δ) Δf` (Rife–Vincent for the
+//!   rectangular window, Grandke for Hann); on a 1 s record a line 30 dB over the
+//!   noise is placed within 0.1 % where the bin alone is off by up to `Δf/2`.
 //!
 //! [`line_evidence`] measures a typed line ([`LineKey`]: `BPFO`, `2×BPFO`, `FTF`,
 //! `f_r`, ...) of a [`FaultFrequencies`]; [`line_evidence_at`] any frequency.
@@ -40,7 +45,8 @@ use crate::background::{local_median, BackgroundWindow};
 use crate::discount::DeterministicLines;
 use crate::error::{DiagnosticsError, Result};
 use crate::frequencies::{check_slip, BandMetrics, FaultFrequencies, LineKey};
-use crate::spectrum::Spectrum;
+use crate::peak::LineEstimator;
+use crate::spectrum::{Spectrum, Window};
 
 /// Where the peak of a line is searched around its expected frequency `f`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -94,6 +100,12 @@ pub struct LineEvidence {
     pub background: f64,
     /// `20 log10(amplitude / background)` ([`level_db`]).
     pub level_db: f64,
+    /// The line's frequency between bins, Hz: the interpolated peak of
+    /// [`crate::peak::LineEstimator`] at the peak's bin for the spectrum's window
+    /// ([`LineEvidence::with_window`]); `detected_hz` until a window is stated, or if
+    /// the peak is not a local maximum.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub line_hz: f64,
 }
 
 impl LineEvidence {
@@ -105,7 +117,16 @@ impl LineEvidence {
             amplitude: peak.amplitude,
             background,
             level_db: level_db(peak.amplitude, background),
+            line_hz: peak.frequency_hz,
         }
+    }
+
+    /// The same evidence with [`LineEvidence::line_hz`] estimated between the bins of
+    /// `spectrum` (the one it was read from), computed with `window`.
+    pub fn with_window(mut self, spectrum: &Spectrum, window: Window) -> Self {
+        let bin = spectrum.nearest_bin(self.detected_hz);
+        self.line_hz = sub_bin_hz(&LineEstimator::new(window), spectrum, bin);
+        self
     }
 
     /// `amplitude / background` (infinite for a zero background).
@@ -166,6 +187,15 @@ pub fn find_peak(spectrum: &Spectrum, centre_hz: f64, search: PeakSearch) -> Res
             Ok(peak_near(spectrum, centre_hz, n))
         }
     }
+}
+
+/// The frequency of the line at `bin` of `spectrum`, Hz: the interpolated peak of
+/// `estimator` ([`LineEstimator::line_at`]) if `bin` is a local maximum with two
+/// neighbours, else the bin's frequency.
+pub fn sub_bin_hz(estimator: &LineEstimator, spectrum: &Spectrum, bin: usize) -> f64 {
+    estimator
+        .line_at(spectrum, bin)
+        .map_or(spectrum.frequency(bin), |l| l.frequency_hz)
 }
 
 /// Largest value within `±tol` bins of the bin nearest `f` (ties: the nearest bin,

@@ -207,3 +207,35 @@ fn envelope_spectrum_peaks_at_bpfo() {
     println!("envelope spectrum peak {f:.3} Hz, BPFO {bpfo:.3} Hz");
     assert!((f - bpfo).abs() <= 0.01 * bpfo, "peak at {f} Hz");
 }
+
+/// The speed the diagnosis estimates from the shaft harmonics of the envelope
+/// spectrum lies within 0.2 % of the rpm in every record's name (1797 rpm; the data's
+/// README: the speed drifts by a few rpm), and it is the speed the diagnosis used.
+#[test]
+fn speed_estimates_match_the_names() {
+    let folders = [cwru_dir(), cwru_extra_dir()];
+    for dir in folders.iter().flatten() {
+        let mut files: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|f| f.ends_with(".npz"))
+            .collect();
+        files.sort();
+        for f in files {
+            let d = diagnose_record(dir, &f);
+            let rpm: f64 = f.split('_').next().unwrap().parse().unwrap();
+            let e = d.speed.estimate.as_ref().unwrap_or_else(|| {
+                panic!("{f}: no speed estimate ({:?})", d.speed);
+            });
+            let est = e.shaft_rpm();
+            println!(
+                "{f}: estimated {est:.2} rpm from {} harmonics of the {:?} spectrum (name {rpm})",
+                e.comb.harmonics_used,
+                d.speed.spectrum.unwrap()
+            );
+            assert!((est - rpm).abs() <= 0.002 * rpm, "{f}: estimated {est} rpm");
+            assert_eq!(d.speed.shaft_hz, e.shaft_hz);
+            assert_eq!(d.fault_frequencies.shaft, e.shaft_hz, "{f}");
+        }
+    }
+}

@@ -128,3 +128,69 @@ fn bad_inputs_give_typed_errors_or_none() {
     assert!(est.strongest_line(&bad, 90.0, 110.0).is_err());
     assert!(est.amplitude_at(&bad, 100.2).is_err());
 }
+
+/// The diagnosis places its detected lines between the bins: a 1 s record (1 Hz
+/// bins) of 3 kHz rings at BPFO, BPFI or BSF, each placed at a fractional bin offset
+/// 0.2 ..= 0.5 (shaft speeds chosen for it), in seeded noise. Every counted harmonic
+/// of the family lies within 0.1 % of `h f0`, where the bin alone is off by up to
+/// `0.5 Δf / (h f0)` (0.47 % for BPFO, 0.71 % for BSF).
+#[test]
+fn diagnosis_lines_lie_within_a_tenth_of_a_percent() {
+    use bearing_kinematics::catalogue;
+    use diagnostics::diagnosis::{diagnose, DiagnosisConfig};
+    use diagnostics::frequencies::FaultKind;
+    use synthetic::ring_at;
+
+    let g = catalogue::lookup("6205-2RS JEM").unwrap();
+    let mut worst_bin: f64 = 0.0;
+    for (kind, offset) in [
+        (FaultKind::Outer, 0.5),
+        (FaultKind::Outer, 0.3),
+        (FaultKind::Inner, 0.45),
+        (FaultKind::Ball, 0.2),
+    ] {
+        // The shaft speed near 29.9 Hz that puts the fundamental `offset` above a bin.
+        let c = kind.fundamental(&g.fault_frequencies_hz(1.0).unwrap());
+        let f0 = (29.9 * c).floor() + offset;
+        let shaft = f0 / c;
+        let period = 1.0 / f0;
+        let impacts: Vec<f64> = (0..)
+            .map(|i| i as f64 * period)
+            .take_while(|&t| t < 1.0)
+            .collect();
+        let x: Vec<f64> = ring_at(&impacts, FS, N, 3000.0, 800.0)
+            .iter()
+            .zip(noise(N, 0.05, 11))
+            .map(|(a, b)| a + b)
+            .collect();
+        let d = diagnose(&x, FS, shaft, &g, &DiagnosisConfig::default()).unwrap();
+        let e = d.evidence_for(kind).unwrap();
+        // The lines the diagnosis counts as the family's (detected, not attributed to
+        // another family or to a shaft or mains line, whose frequency they then carry).
+        let counted: Vec<_> = e.harmonics.iter().filter(|h| h.counted()).collect();
+        assert!(counted.len() >= 2, "{kind:?}: {e:?}");
+        for h in counted {
+            let truth = h.order as f64 * f0;
+            let rel = (h.frequency_hz - truth).abs() / truth;
+            let bin = (truth.round() - truth).abs() / truth;
+            worst_bin = worst_bin.max(bin);
+            println!(
+                "{kind:?} {}x: {:.4} Hz, truth {truth:.4} Hz: {:.4} % (the bin alone {:.3} %)",
+                h.order,
+                h.frequency_hz,
+                100.0 * rel,
+                100.0 * bin
+            );
+            assert!(
+                rel <= 1e-3,
+                "{kind:?} {}x at {} Hz, truth {truth}",
+                h.order,
+                h.frequency_hz
+            );
+        }
+    }
+    assert!(
+        worst_bin > 1e-3,
+        "the test must place lines where the bin alone fails"
+    );
+}

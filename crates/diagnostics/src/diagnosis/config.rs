@@ -12,6 +12,8 @@ use crate::filter::check_order;
 use crate::frequencies::{check_harmonics, check_slip, FaultFrequencies, FaultKind};
 use crate::spectrum::Window;
 
+use super::speed::SpeedSource;
+
 /// Settings of [`super::diagnose`]; `Default` gives the values in the module docs.
 ///
 /// Every setter validates its value and returns [`crate::DiagnosticsError::Parameter`]
@@ -43,6 +45,26 @@ struct Settings {
     mains_hz: Option<f64>,
     #[cfg_attr(feature = "serde", serde(default = "default_speed_tolerance"))]
     speed_tolerance: f64,
+    #[cfg_attr(feature = "serde", serde(default))]
+    speed: SpeedSource,
+    #[cfg_attr(feature = "serde", serde(default))]
+    prewhitening: Prewhitening,
+}
+
+/// Pre-whitening of the signal before band selection (step 0 of the module docs of
+/// [`super`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Prewhitening {
+    /// The signal as it is (the default: on the shared CWRU records pre-whitening did
+    /// not improve the verdicts, `docs/diagnostics.md`).
+    #[default]
+    None,
+    /// Cepstrum pre-whitening, `x_w = Re IFFT(X / |X|)` (Borghesani et al. 2013,
+    /// [`crate::whiten`]): shaft harmonics and other discrete lines, and the
+    /// resonances' spectral shape, flattened before the kurtogram and the band-pass.
+    Cepstrum,
 }
 
 /// Default relative uncertainty of the stated shaft speed (0.2 %).
@@ -70,6 +92,8 @@ impl Default for DiagnosisConfig {
             clear_db: 16.0,
             mains_hz: None,
             speed_tolerance: SPEED_TOLERANCE,
+            speed: SpeedSource::default(),
+            prewhitening: Prewhitening::None,
         })
     }
 }
@@ -89,6 +113,7 @@ impl Settings {
         check::finite("clear_db", self.clear_db)?;
         self.mains_hz.map(check_mains).transpose()?;
         check_speed_tolerance(self.speed_tolerance)?;
+        self.speed.check()?;
         Ok(DiagnosisConfig(self))
     }
 }
@@ -241,6 +266,23 @@ fields! {
     /// # Errors
     /// A value outside `[0, 0.05]`.
     with_speed_tolerance;
+
+    /// Where the shaft speed is taken from (default: refined from the shaft harmonics
+    /// within ±1 % of the given speed, [`SpeedSource::ShaftHarmonics`]).
+    speed: SpeedSource,
+    /// Sets where the shaft speed is taken from ([`SpeedSource`]).
+    ///
+    /// # Errors
+    /// A search fraction outside `(0, 0.2]`.
+    with_speed;
+
+    /// Pre-whitening before band selection (default [`Prewhitening::None`]).
+    prewhitening: Prewhitening,
+    /// Sets the pre-whitening.
+    ///
+    /// # Errors
+    /// Never (every choice is valid).
+    with_prewhitening;
 }
 
 impl DiagnosisConfig {
@@ -316,6 +358,18 @@ mod tests {
         assert_eq!(name(c.with_speed_tolerance(0.1)), "speed_tolerance");
         assert_eq!(c.with_mains_hz(Some(60.0)).unwrap().mains_hz(), Some(60.0));
         assert_eq!(c.mains_hz(), None);
+        let search = |search_fraction| SpeedSource::ShaftHarmonics { search_fraction };
+        assert_eq!(name(c.with_speed(search(0.0))), "search_fraction");
+        assert_eq!(name(c.with_speed(search(0.3))), "search_fraction");
+        assert_eq!(name(c.with_speed(search(f64::NAN))), "search_fraction");
+        assert_eq!(c.speed(), search(0.01));
+        assert_eq!(
+            c.with_speed(SpeedSource::Given).unwrap().speed(),
+            SpeedSource::Given
+        );
+        assert_eq!(c.prewhitening(), Prewhitening::None);
+        let w = c.with_prewhitening(Prewhitening::Cepstrum).unwrap();
+        assert_eq!(w.prewhitening(), Prewhitening::Cepstrum);
         assert_eq!(
             name(c.with_band(BandSelection::Fixed {
                 low_hz: -1.0,

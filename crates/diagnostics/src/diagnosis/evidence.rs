@@ -1,14 +1,17 @@
-//! Evidence of each fault family in the envelope spectrum (step 3 of the module
+//! Evidence of each fault family in the envelope spectrum (step 5 of the module
 //! docs of [`super`]), measured with [`crate::lines`] and [`crate::background`], with
-//! the known deterministic lines of [`crate::discount`] masked.
+//! the known deterministic lines of [`crate::discount`] masked; each line's frequency
+//! estimated between the bins ([`crate::lines::sub_bin_hz`]).
 
 use crate::background::{local_median, BackgroundWindow};
 use crate::discount::{DeterministicLines, Discount};
 use crate::error::Result;
 use crate::frequencies::{FaultFrequencies, FaultKind, Line, LineKey};
 use crate::lines::{
-    comb_fundamental_masked, harmonic_tolerance_bins, level_db, peak_near, peak_near_where, Peak,
+    comb_fundamental_masked, harmonic_tolerance_bins, level_db, peak_near, peak_near_where,
+    sub_bin_hz, Peak,
 };
+use crate::peak::LineEstimator;
 use crate::spectrum::Spectrum;
 
 use super::{DiagnosisConfig, Grade, Support};
@@ -20,9 +23,11 @@ use super::{DiagnosisConfig, Grade, Support};
 pub struct HarmonicEvidence {
     /// Harmonic number (1 = fundamental).
     pub order: usize,
-    /// Frequency of the peak found, Hz.
+    /// Frequency of the line found, Hz: between the bins, by the interpolated peak of
+    /// [`crate::peak`] at the peak's bin (the bin's frequency if it is not a local
+    /// maximum).
     pub frequency_hz: f64,
-    /// Peak amplitude (units of the envelope spectrum).
+    /// Peak amplitude (units of the envelope spectrum): the value of the peak's bin.
     pub amplitude: f64,
     /// Local median background.
     pub background: f64,
@@ -55,7 +60,8 @@ pub struct SidebandEvidence {
     pub harmonic: usize,
     /// Offset in spacings (−1 = one spacing below).
     pub offset: i32,
-    /// Frequency of the peak found, Hz.
+    /// Frequency of the line found, Hz (between the bins, as
+    /// [`HarmonicEvidence::frequency_hz`]).
     pub frequency_hz: f64,
     /// Peak amplitude.
     pub amplitude: f64,
@@ -157,7 +163,12 @@ pub(super) fn family_evidence(
     let estimated_hz = comb_fundamental_masked(s, f0, cfg.slip(), &teeth, lines)?;
     let scale = estimated_hz / f0;
     let spacing = kind.sideband_spacing(freqs).map(|sb| sb * scale);
-    let line = |f: (f64, f64), h: usize, b: f64| measure(s, lines, f, h, b, cfg);
+    let estimator = LineEstimator::new(cfg.demodulation().window());
+    let line = |f: (f64, f64), h: usize, b: f64| {
+        let (mut peak, discounted) = measure(s, lines, f, h, b, cfg);
+        peak.frequency_hz = sub_bin_hz(&estimator, s, peak.bin);
+        (peak, discounted)
+    };
     let mut harmonics = Vec::new();
     let mut sidebands = Vec::new();
     for &(h, b) in &teeth {

@@ -1,4 +1,4 @@
-//! Grade of each fault family from its evidence (steps 4–5 of the module docs of
+//! Grade of each fault family from its evidence (steps 6–7 of the module docs of
 //! [`super`]): shared lines, corroboration, grade.
 
 use core::fmt;

@@ -6,6 +6,9 @@
 //! envelope spectrum (SES), search for the fault families — with an explicit,
 //! reproducible rule in place of visual inspection:
 //!
+//! 0. **Pre-whitening** (optional, [`Prewhitening`]; default none): cepstrum
+//!    pre-whitening `x_w = Re IFFT(X/|X|)` ([`crate::whiten`]) replaces the signal in
+//!    the steps below (the indicators stay those of the raw signal).
 //! 1. **Band** ([`crate::band`]). [`BandSelection::Kurtogram`]: the fast kurtogram
 //!    ([`crate::kurtogram`]) down to `kurtogram_levels`, restricted to bands at
 //!    least `min_bandwidth_hz` wide (default `(harmonics + 1) × max(BPFO, BPFI,
@@ -19,12 +22,19 @@
 //! 2. **Spectrum** ([`crate::demodulation`]). Order-`filter_order` (default 4) Butterworth band-pass,
 //!    zero-phase ([`crate::filter::sosfiltfilt`]), then the squared envelope spectrum
 //!    (default; or the envelope spectrum), rectangular window, mean removed.
-//! 3. **Deterministic lines** ([`crate::discount`]). Shaft harmonics `k f_r` and, if
+//! 3. **Speed** ([`SpeedSource`], [`DiagnosisSpeed`]). By default the given shaft speed is
+//!    refined from the shaft harmonics `k f_r`, `k ≤ 10`, of this spectrum within
+//!    ±1 % ([`crate::speed`], a comb fit of lines placed between the bins; if this
+//!    spectrum gives no usable estimate, the raw signal's Hann spectrum); the estimate
+//!    is used if at least two harmonics stand `detection_db` over their background and
+//!    its `2σ` is within `speed_tolerance`, and [`Diagnosis::speed`] reports it. The
+//!    fault frequencies below are taken at the speed used.
+//! 4. **Deterministic lines** ([`crate::discount`]). Shaft harmonics `k f_r` and, if
 //!    stated ([`DiagnosisConfig::with_mains_hz`]), mains multiples `m f_mains` that
 //!    stand `detection_db` above their local median within `Δf + ε·k f` (`ε` =
 //!    `speed_tolerance`, default 0.2 %, or 0.1 % for the mains) are found, and their
 //!    bins (with their leakage) are masked.
-//! 4. **Evidence per family** ([`crate::lines`], [`crate::background`]; outer: BPFO;
+//! 5. **Evidence per family** ([`crate::lines`], [`crate::background`]; outer: BPFO;
 //!    inner: BPFI with shaft sidebands; ball: BSF, 2×BSF, ... with FTF sidebands and
 //!    the cage line FTF). The fundamental is estimated by a harmonic comb blind to the
 //!    masked bins ([`crate::lines::comb_fundamental_masked`]) over `f0 (1 ± slip)`
@@ -41,7 +51,7 @@
 //!    of 0.1 % per bin. A line is **discounted** ([`Discount`]) when a deterministic
 //!    line masks it, or when a stronger deterministic line lies in its search window
 //!    `nominal (1 ± slip)` (it cannot be told from that line's sidebands).
-//! 5. **Shared lines.** Some harmonics of different families nearly coincide
+//! 6. **Shared lines.** Some harmonics of different families nearly coincide
 //!    (on a 6205: 2×BPFO = 7.17 f_r and 3×BSF = 7.07 f_r; 3×BPFO = 10.75 f_r and
 //!    2×BPFI = 10.83 f_r), and a family with modulation has lines at `m f̂ + s Δ`
 //!    (on a 6205, BPFI − 3 f_r = 2.415 f_r lies in the ball's search band). A harmonic
@@ -50,7 +60,7 @@
 //!    in the evidence, marked `shared_with`); so is every harmonic of a comb whose
 //!    fundamental `f̂` lies at `m f̂' + s Δ'` of such a family (`|s| ≤ 3`, within the
 //!    search tolerances): its harmonics are that family's lines too.
-//! 6. **Corroboration and grade of each family** (in the spirit of Smith & Randall's
+//! 7. **Corroboration and grade of each family** (in the spirit of Smith & Randall's
 //!    categories "clearly diagnosable", "partially diagnosable", "not diagnosable").
 //!    A line is **counted** if it is detected, not shared and not discounted; a
 //!    sideband only around a counted harmonic. The family's [`Support`]:
@@ -65,7 +75,7 @@
 //!    * [`Grade::Probable`]: corroborated (harmonics or modulation);
 //!    * [`Grade::NotDiagnosable`] otherwise — **a lone line, however strong, never
 //!      gives a fault verdict**.
-//! 7. **Findings and verdict.** Every family is returned as a [`Finding`], best first
+//! 8. **Findings and verdict.** Every family is returned as a [`Finding`], best first
 //!    (grade, then score: the sum of the levels in dB of its counted harmonics). The
 //!    verdict is the first; but when a race family and the ball family are both
 //!    probable or better ([`Coexistence`]), the race is named only if its own comb is
@@ -108,13 +118,15 @@ mod config;
 mod evidence;
 mod explain;
 mod grading;
+mod speed;
 mod verdict;
 
 use bearing_kinematics::check;
 
-pub use config::DiagnosisConfig;
+pub use config::{DiagnosisConfig, Prewhitening};
 pub use evidence::{FaultEvidence, HarmonicEvidence, SidebandEvidence};
 pub use grading::{Grade, Support, MODULATION_ORDER};
+pub use speed::{DiagnosisSpeed, SpeedSource, SpeedSpectrum, SPEED_HARMONICS, SPEED_MIN_LINES};
 pub use verdict::{Coexistence, Finding, Verdict, DOMINANCE};
 // Defined in their own modules; re-exported because the settings and the result hold them.
 pub use crate::band::{BandSelection, BandSource, SelectedBand};
@@ -128,18 +140,22 @@ use crate::frequencies::{FaultFrequencies, FaultKind, Geometry};
 use crate::indicators::Indicators;
 use crate::kurtogram::Kurtogram;
 use crate::spectrum::{Spectrum, SpectrumPlanner};
+use crate::whiten::WhitenPlanner;
 
 /// Result of [`diagnose`].
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Diagnosis {
-    /// Fault frequencies in Hz at the given shaft speed.
+    /// Fault frequencies in Hz at the shaft speed used ([`Diagnosis::speed`]).
     pub fault_frequencies: FaultFrequencies,
+    /// The shaft speed: given, estimated from the signal, and the one used
+    /// ([`SpeedSource`]).
+    pub speed: DiagnosisSpeed,
     /// Demodulation band.
     pub band: SelectedBand,
     /// Indicators of the raw signal.
     pub indicators: Indicators,
-    /// Non-excess kurtosis of the band-passed signal.
+    /// Non-excess kurtosis of the band-passed (pre-whitened, if asked) signal.
     pub filtered_kurtosis: f64,
     /// Evidence for outer, inner and ball faults, in this order.
     pub evidence: Vec<FaultEvidence>,
@@ -191,14 +207,28 @@ pub fn diagnose(
 ) -> Result<Diagnosis> {
     check_signal("x", x)?;
     check::positive("fs", fs)?;
-    let freqs = geometry.fault_frequencies_hz(shaft_hz)?;
+    let given = geometry.fault_frequencies_hz(shaft_hz)?;
     let indicators = Indicators::compute(x)?;
+    let whitened = match config.prewhitening() {
+        Prewhitening::None => None,
+        Prewhitening::Cepstrum => Some(WhitenPlanner::new().whiten(x)?),
+    };
+    let raw = x;
+    let x = whitened.as_deref().unwrap_or(x);
     let BandChoice { band, kurtogram } =
-        select_band(x, fs, &config.band(), &config.kurtogram_rule(&freqs)?)?;
+        select_band(x, fs, &config.band(), &config.kurtogram_rule(&given)?)?;
+    let demodulation = config.demodulation();
     let Demodulated { filtered, spectrum } =
-        config
-            .demodulation()
-            .apply(&mut SpectrumPlanner::new(), x, fs, &band)?;
+        demodulation.apply(&mut SpectrumPlanner::new(), x, fs, &band)?;
+    let inputs = speed::SpeedInputs {
+        envelope: (&spectrum, demodulation.window()),
+        signal: (raw, fs),
+        given_shaft_hz: shaft_hz,
+        detection_db: config.detection_db(),
+        tolerance: config.speed_tolerance(),
+    };
+    let speed = speed::shaft_speed(&inputs, config.speed())?;
+    let freqs = geometry.fault_frequencies_hz(speed.shaft_hz)?;
     let filtered_kurtosis = Indicators::compute(&filtered)
         .map(|i| i.kurtosis)
         .unwrap_or(0.0);
@@ -225,6 +255,7 @@ pub fn diagnose(
     } = verdict::decide(&evidence);
     Ok(Diagnosis {
         fault_frequencies: freqs,
+        speed,
         band,
         indicators,
         filtered_kurtosis,

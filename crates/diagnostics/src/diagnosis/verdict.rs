@@ -1,4 +1,4 @@
-//! The findings report and the verdict (step 6 of the module docs of [`super`]).
+//! The findings report and the verdict (step 8 of the module docs of [`super`]).
 
 use core::fmt;
 
@@ -118,7 +118,7 @@ pub(super) struct Decision {
     pub summary: String,
 }
 
-/// Ranks the families (grade, then score) and names the verdict (step 6 of the
+/// Ranks the families (grade, then score) and names the verdict (step 8 of the
 /// module docs of [`super`]).
 pub(super) fn decide(evidence: &[FaultEvidence]) -> Decision {
     let mut findings: Vec<Finding> = evidence
