@@ -1,7 +1,10 @@
 //! Runs the diagnosis over every CWRU record of a folder and prints the confusion table
-//! and the grades. Labels, sample rates and speeds come from the file names
-//! (`1797_OR_at6_7_DE12.npz`: outer race, 12 kHz, 1797 rpm; `1797_Normal.npz`: healthy,
-//! 48 kHz). The drive-end channel `DE` and the SKF 6205 geometry are used.
+//! and the grades: a thin use of the batch table of `diagnose --table`
+//! (`bearing_vibration::batch`, through `study::cwru_validation`). Labels, sample rates
+//! and speeds come from the file names (`1797_OR_at6_7_DE12.npz`: outer race, 12 kHz,
+//! 1797 rpm; `1797_Normal.npz`: healthy, 48 kHz). The drive-end channel `DE` and the SKF
+//! 6205 geometry are used, and for fan-end records (`*_FE`) the `FE` channel and the
+//! SKF 6203.
 //!
 //! ```text
 //! cargo run --release --example cwru_validation              # ../shared/data/cwru
@@ -21,7 +24,8 @@ struct Args {
     /// Folder holding the CWRU .npz records
     #[arg(default_value = "../shared/data/cwru")]
     dir: PathBuf,
-    /// Print the rows (file, expected, verdict, grade, band) and the confusion table as JSON
+    /// Print the batch table as JSON (rows with file, expected, verdict, grade, correct,
+    /// band_hz, rpm_estimated, ...; the confusion table), as `diagnose --table-json` writes it
     #[arg(long)]
     json: bool,
     /// Also print the outer-race records at 6:00, 3:00 and 12:00 analysed like the paper
@@ -106,30 +110,10 @@ fn main() -> ExitCode {
         _ => None,
     };
     if args.json {
-        let rows: Vec<serde_json::Value> = v
-            .rows
-            .iter()
-            .map(|r| {
-                serde_json::json!({
-                    "file": r.record.name,
-                    "expected": r.record.expected.name(),
-                    "verdict": r.diagnosis.verdict.name(),
-                    "grade": r.diagnosis.grade.name(),
-                    "correct": r.correct,
-                    "band_hz": [r.diagnosis.band.low_hz, r.diagnosis.band.high_hz],
-                    "summary": r.diagnosis.summary,
-                })
-            })
-            .collect();
-        let out = serde_json::json!({
-            "rows": rows,
-            "confusion_order": ["outer", "inner", "ball", "none"],
-            "confusion": v.confusion,
-            "correct": v.correct(),
-            "total": v.rows.len(),
-            "positions": positions,
-            "model_positions": model,
-        });
+        // The batch table of `diagnose --table-json`, with the position study.
+        let mut out = v.table.to_json();
+        out["positions"] = serde_json::json!(positions);
+        out["model_positions"] = serde_json::json!(model);
         match serde_json::to_string_pretty(&out) {
             Ok(s) => println!("{s}"),
             Err(e) => {

@@ -10,7 +10,16 @@
 //! cargo run --release --example diagnose -- baseline_1.mat --key bearing.gs     # MFPT: fs and rpm from the file
 //! cargo run --release --example diagnose -- ../shared/data/cwru/1797_OR_at6_7_DE12.npz --plot docs/figures
 //! cargo run --release --example diagnose -- ../shared/data/cwru --report target/cwru_report.html
+//! cargo run --release --example diagnose -- ../shared/data/cwru ../shared/data/cwru-extra --table target/cwru.csv --table-json target/cwru.json
 //! ```
+//!
+//! `--table FILE.csv` and `--table-json FILE.json` write one table of every record
+//! (verdict, grade, band, estimated speed, ...; `bearing_vibration::batch`) and, where
+//! the labels can be read from CWRU-style names, the confusion table. A CWRU fan-end name
+//! (`*_FE`) selects the `FE` channel and the 6203 unless `--key`/`--bearing` say
+//! otherwise. The shaft speed is refined from the shaft harmonics (`speed` in the JSON,
+//! `shaft speed estimated` in the text). A `.npz` holding a `shaft_angle` array (as
+//! `simulate` writes) is order-tracked: its figures show the envelope order spectrum.
 //!
 //! Where `--fs` or `--rpm` is not given and the file states the value (a `.wav` header,
 //! a `.mat` file's `sr`/`rate`/`X097RPM`), the file's value is used, else the value a
@@ -22,11 +31,13 @@ use std::fmt::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use bearing_vibration::batch::{BatchRow, BatchTable};
 use bearing_vibration::bearing_kinematics::{catalogue, Geometry};
 use bearing_vibration::diagnostics::diagnosis::{BandSelection, DiagnosisConfig};
+use bearing_vibration::diagnostics::order::ShaftAngle;
 use bearing_vibration::io;
 use bearing_vibration::report::{self, DiagnosedRecord, FigureOptions, Recording, Report};
-use bearing_vibration::study::CwruRecord;
+use bearing_vibration::study::{self, CwruRecord};
 use bearing_vibration::sweep::par_map;
 use bearing_vibration::Error;
 use clap::{Parser, ValueEnum};
@@ -68,10 +79,11 @@ struct Args {
     /// MFPT's bearing.rate)
     #[arg(long)]
     rpm: Option<f64>,
-    /// Bearing preset (ignored when the geometry flags are given)
-    #[arg(long, value_enum, default_value_t = Preset::Cwru6205,
+    /// Bearing preset (default: cwru-6203 for a CWRU-style fan-end name such as
+    /// 1797_OR_at12_7_FE.npz, else cwru-6205; not with the geometry flags)
+    #[arg(long, value_enum,
           conflicts_with_all = ["balls", "ball_diameter", "pitch_diameter"])]
-    bearing: Preset,
+    bearing: Option<Preset>,
     /// Custom geometry: number of balls
     #[arg(long, requires_all = ["ball_diameter", "pitch_diameter"])]
     balls: Option<usize>,
@@ -107,6 +119,14 @@ struct Args {
     /// CWRU-style names, each record's figures)
     #[arg(long, value_name = "FILE.html")]
     report: Option<PathBuf>,
+    /// Write one CSV table of every record (file, expected, channel, bearing, verdict, grade,
+    /// correct, band, band source, rpm given/estimated/used, summary); with labels read from
+    /// CWRU-style names also the confusion table to <stem>_confusion.csv
+    #[arg(long, value_name = "FILE.csv")]
+    table: Option<PathBuf>,
+    /// Write the same table as JSON (rows, confusion table, number correct)
+    #[arg(long, value_name = "FILE.json")]
+    table_json: Option<PathBuf>,
     /// Unit of the samples, shown on the figures' axes (CWRU's and MFPT's records are in g)
     #[arg(long, default_value = "g")]
     unit: String,
@@ -173,16 +193,23 @@ impl Setting {
     }
 }
 
-fn run(args: Args) -> Result<(), Error> {
-    let geometry = match (args.balls, args.ball_diameter, args.pitch_diameter) {
-        (Some(z), Some(d), Some(dm)) => {
-            Geometry::new(z, d, dm)?.with_contact_angle_deg(args.contact_angle)?
-        }
-        _ => catalogue::lookup(match args.bearing {
-            Preset::Cwru6205 => "6205-2RS JEM",
-            Preset::Cwru6203 => "6203-2RS JEM",
-        })?,
+/// The bearing of a record: the geometry flags, else `--bearing`, else the bearing a
+/// CWRU-style name states (fan end: 6203), else the 6205; with its name for the table.
+fn bearing_of(args: &Args, named: Option<&CwruRecord>) -> Result<(Geometry, String), Error> {
+    if let (Some(z), Some(d), Some(dm)) = (args.balls, args.ball_diameter, args.pitch_diameter) {
+        let g = Geometry::new(z, d, dm)?.with_contact_angle_deg(args.contact_angle)?;
+        return Ok((g, format!("{z} balls, d = {d}, D = {dm}")));
+    }
+    let name = match (args.bearing, named) {
+        (Some(Preset::Cwru6205), _) => study::DRIVE_END,
+        (Some(Preset::Cwru6203), _) => study::FAN_END,
+        (None, Some(n)) => n.bearing.as_str(),
+        (None, None) => study::DRIVE_END,
     };
+    Ok((catalogue::lookup(name)?, name.to_owned()))
+}
+
+fn run(args: Args) -> Result<(), Error> {
     let mut config = DiagnosisConfig::default();
     if let Some((lo, hi)) = args.band {
         config = config.with_band(BandSelection::fixed(lo, hi)?)?;
@@ -200,7 +227,7 @@ fn run(args: Args) -> Result<(), Error> {
     }
     // Diagnosed in parallel, printed in the order given.
     let results = par_map(&files, |file| {
-        let (r, out) = diagnose_file(&args, file, &geometry, &config)?;
+        let (r, row, out) = diagnose_file(&args, file, &config)?;
         if let Some(dir) = &args.plot {
             let stem = file
                 .file_stem()
@@ -210,17 +237,28 @@ fn run(args: Args) -> Result<(), Error> {
                 eprintln!("figure written to {}", p.display());
             }
         }
-        Ok::<_, Error>((args.report.is_some().then_some(r), out))
+        Ok::<_, Error>((args.report.is_some().then_some(r), row, out))
     });
     let mut json = Vec::new();
     let mut diagnosed = Vec::new();
+    let mut table = BatchTable::default();
     for result in results {
-        let (r, out) = result?;
+        let (r, row, out) = result?;
         match out {
             Output::Text(t) => print!("{t}"),
             Output::Json(v) => json.push(v),
         }
         diagnosed.extend(r);
+        table.rows.push(row);
+    }
+    if let Some(path) = &args.table {
+        for p in table.write_csv(path)? {
+            eprintln!("table written to {}", p.display());
+        }
+    }
+    if let Some(path) = &args.table_json {
+        table.write_json(path)?;
+        eprintln!("table written to {}", path.display());
     }
     if args.json {
         let out = match <[serde_json::Value; 1]>::try_from(json) {
@@ -247,15 +285,21 @@ enum Output {
     Json(serde_json::Value),
 }
 
-/// Reads and diagnoses one record; returns it with its text or JSON output.
+/// Reads and diagnoses one record; returns it with its table row and its text or JSON
+/// output.
 fn diagnose_file(
     args: &Args,
     file: &std::path::Path,
-    geometry: &Geometry,
     config: &DiagnosisConfig,
-) -> Result<(DiagnosedRecord, Output), Error> {
+) -> Result<(DiagnosedRecord, BatchRow, Output), Error> {
     let named = CwruRecord::parse(file).ok();
-    let record = io::read_signal(file, args.key.as_deref())?;
+    let (geometry, bearing) = bearing_of(args, named.as_ref())?;
+    // A CWRU fan-end name analyses its FE channel unless --key says otherwise.
+    let key = args
+        .key
+        .as_deref()
+        .or_else(|| named.as_ref().map(|n| n.channel.as_str()));
+    let record = io::read_signal(file, key)?;
     let fs = Setting::resolve(
         args.fs,
         record.sample_rate_hz(),
@@ -280,7 +324,11 @@ fn diagnose_file(
     if let Some(n) = &named {
         recording = recording.with_label(n.expected);
     }
-    let r = DiagnosedRecord::new(recording, geometry, config)?;
+    if let Some(angle) = shaft_angle(file, fs.value)? {
+        recording = recording.with_shaft_angle(angle)?;
+    }
+    let r = DiagnosedRecord::new(recording, &geometry, config)?;
+    let row = BatchRow::new(&r, &file.display().to_string(), &key, &bearing);
     let d = r.diagnosis();
     if let Some(p) = &args.spectrum_out {
         let f = d.spectrum.frequencies();
@@ -298,7 +346,7 @@ fn diagnose_file(
         v["sample_rate_source"] = fs.source.into();
         v["rpm"] = rpm.value.into();
         v["rpm_source"] = rpm.source.into();
-        return Ok((r, Output::Json(v)));
+        return Ok((r, row, Output::Json(v)));
     }
     let f = &d.fault_frequencies;
     let mut t = String::new();
@@ -315,6 +363,16 @@ fn diagnose_file(
             let _ = writeln!(t, "{what} from the {} ({flag} not given)", s.source);
         }
     }
+    let _ = match &d.speed.estimate {
+        Some(e) => writeln!(
+            t,
+            "shaft speed estimated {:.2} rpm from {} shaft harmonics (given {})",
+            e.shaft_rpm(),
+            e.comb.harmonics_used,
+            rpm.value
+        ),
+        None => writeln!(t, "shaft speed as given, {} rpm (no estimate)", rpm.value),
+    };
     let _ = writeln!(
         t,
         "fault frequencies (Hz): shaft {:.2}, FTF {:.2}, BPFO {:.2}, BPFI {:.2}, BSF {:.2}",
@@ -350,8 +408,27 @@ fn diagnose_file(
     }
     let _ = writeln!(t, "verdict: {} ({})", d.verdict.name(), d.grade.name());
     let _ = writeln!(t, "{}", d.summary);
-    Ok((r, Output::Text(t)))
+    Ok((r, row, Output::Text(t)))
 }
+
+/// The shaft angle of a `.npz` record that holds one (the `shaft_angle` array the
+/// `simulate` example writes, rad per sample), for order tracking.
+fn shaft_angle(file: &std::path::Path, fs: f64) -> Result<Option<ShaftAngle>, Error> {
+    let is_npz = file
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("npz"));
+    if !is_npz {
+        return Ok(None);
+    }
+    match io::read_npz(file, SHAFT_ANGLE_KEY) {
+        Ok(a) => Ok(Some(ShaftAngle::from_angle_rad(&a, fs)?)),
+        Err(_) => Ok(None),
+    }
+}
+
+/// The array of a `.npz` that holds the shaft angle.
+const SHAFT_ANGLE_KEY: &str = "shaft_angle";
 
 fn main() -> ExitCode {
     cli::exit_code(run(Args::parse()))

@@ -15,7 +15,9 @@
 //! 3. the lines ([`diagnostics::lines::line_evidence`]): the harmonics `k·f₀` of the
 //!    family, then FTF and the shaft line `f_r`; for each the largest bin within
 //!    `f (1 ± slip)` (default slip 1 %) and the **median** of the spectrum over
-//!    `f ± max(f₀/4, 10 bins)` as its background ([`diagnostics::background`]).
+//!    `f ± max(f₀/4, 10 bins)` as its background ([`diagnostics::background`]), and the
+//!    line's frequency between the bins (`line_hz`, the interpolated peak of
+//!    [`diagnostics::peak`] for the demodulation's window).
 
 use diagnostics::background::BackgroundWindow;
 use diagnostics::band::{select_band, BandSelection, EdgeMargin, Fallback, KurtogramRule};
@@ -227,7 +229,8 @@ impl EnvelopeAnalysis {
                     key,
                     PeakSearch::Slip(self.slip),
                     &background,
-                )?;
+                )?
+                .with_window(&spectrum, self.demodulation.window());
                 Ok((key, e))
             })
             .collect::<Result<Vec<_>, Error>>()?;

@@ -10,6 +10,7 @@
 //! |---|---|
 //! | [`scenario`] | the high-level path: [`Scenario`] (bearing, speed, load, defects, duration, sample rate, integrator) → [`Signal`] → [`ScenarioResult`] with the envelope analysis |
 //! | [`analysis`] | band-pass → envelope → envelope spectrum → fault-line amplitudes with a local background ([`EnvelopeAnalysis`]) |
+//! | [`batch`] | one table of a batch of diagnosed records (CSV, JSON) and the confusion table of the labelled ones |
 //! | [`sweep`] | parallel, deterministic sweeps of defect angle, speed or load |
 //! | [`study`] | the paper's study (`paper_reproduction`) and the CWRU validation as functions returning result structs |
 //! | [`io`] | read `.npy`/`.npz`/`.wav`/`.csv`/`.mat` (one [`io::read_signal`] by extension), write `.npy`/`.csv`/`.wav` |
@@ -26,7 +27,7 @@
 //!     .with_shaft_rpm(1797.0)?                        // rpm
 //!     .with_load_n(1000.0)?                           // N, towards 270° (down)
 //!     .with_paper_defect_deg(270.0)?                  // outer-race spall at 6:00 (Table I)
-//!     .with_duration_s(0.15)?                         // s (first 0.1 s discarded)
+//!     .with_duration_s(1.1)?                          // s (first 0.1 s discarded: 1 s analysed, 1 Hz bins)
 //!     .with_sample_rate_hz(20_000.0)?                 // Hz, output rate
 //!     .with_integrator(ode::DormandPrince54::new().with_rtol(1e-6)?.with_atol(1e-12)?)
 //!     .run()?;
@@ -34,10 +35,11 @@
 //! assert_eq!(t.len(), ax.len());
 //! assert_eq!(t.len(), ay.len());
 //! let bpfo = result.analysis.line(Line::Bpfo).unwrap();
-//! println!(
+//! println!(                                           // line_hz: between the bins
 //!     "band {:?} Hz, BPFO expected {:.2} Hz, detected {:.2} Hz, amplitude {:.3e} m/s²",
-//!     result.analysis.band_hz, bpfo.expected_hz, bpfo.detected_hz, bpfo.amplitude
+//!     result.analysis.band_hz, bpfo.expected_hz, bpfo.line_hz, bpfo.amplitude
 //! );
+//! assert!((bpfo.line_hz - bpfo.expected_hz).abs() < 0.01 * bpfo.expected_hz);
 //! # Ok(())
 //! # }
 //! ```
@@ -68,6 +70,7 @@ pub use num_complex;
 pub use ode;
 
 pub mod analysis;
+pub mod batch;
 pub mod dataset;
 pub mod error;
 pub mod io;

@@ -432,6 +432,30 @@ pub fn spectrum_panels(
     }
 }
 
+/// Stacked order spectra, orders on the x axis (`order (cycles per revolution)`), e.g.
+/// the envelope order spectrum of an order-tracked record with its fault orders marked;
+/// the y label is `"<quantity> (<unit>)"`.
+///
+/// # Errors
+/// As [`time_panels`].
+pub fn order_panels(
+    title: &str,
+    quantity: &str,
+    unit: &str,
+    panels: &[Panel<'_>],
+) -> Result<String, Error> {
+    stacked(
+        title,
+        ORDER_AXIS,
+        &format!("{quantity} ({unit})"),
+        panels,
+        YRange::Signal,
+    )
+}
+
+/// The x-axis title of [`order_panels`].
+pub const ORDER_AXIS: &str = "order (cycles per revolution)";
+
 /// `20 log10(a / reference)`, floored at [`DB_RANGE`] below the largest value.
 pub(crate) fn to_db(y: &[f64], reference: f64) -> Vec<f64> {
     let db: Vec<f64> = y.iter().map(|a| 20.0 * (a / reference).log10()).collect();

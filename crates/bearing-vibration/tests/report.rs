@@ -696,3 +696,114 @@ fn cwru_report_renders_in_chromium_with_every_row_and_figure() {
     assert!(bytes.len() > 100_000, "{} bytes", bytes.len());
     eprintln!("screenshot: {}", png.display());
 }
+
+// ---------------------------------------------------------------------------------
+// Estimated speed and order tracking (issue 14)
+// ---------------------------------------------------------------------------------
+
+/// 4 s of 3 kHz bursts at BPFO of the 6205, amplitude-modulated at the shaft rate and
+/// twice it (so that the envelope spectrum holds shaft harmonics), in white noise, the
+/// shaft turning at `true_rpm`; with the sample times' shaft angle.
+fn modulated_outer(true_rpm: f64) -> (Vec<f64>, Vec<f64>, f64) {
+    let fs = 12_000.0;
+    let fr = true_rpm / 60.0;
+    let bpfo = study::cwru_drive_end()
+        .unwrap()
+        .fault_frequencies_hz(fr)
+        .unwrap()
+        .bpfo;
+    let two_pi = 2.0 * std::f64::consts::PI;
+    // White noise from a 64-bit xorshift (no lines of its own, unlike a short-period
+    // pseudo-noise).
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut noise = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let x = (0..48_000)
+        .map(|i| {
+            let t = i as f64 / fs;
+            let tau = t % (1.0 / bpfo);
+            let m = 1.0 + 0.4 * (two_pi * fr * t).cos() + 0.3 * (2.0 * two_pi * fr * t).cos();
+            m * (-600.0 * tau).exp() * (two_pi * 3000.0 * tau).sin() + 0.1 * noise()
+        })
+        .collect();
+    let angle = (0..48_000).map(|i| two_pi * fr * i as f64 / fs).collect();
+    (x, angle, fs)
+}
+
+/// The report's speed column shows the speed estimated from the signal (the shaft
+/// turns at 1790 rpm, 1797 rpm was given), not the given one.
+#[test]
+fn report_shows_the_estimated_speed() {
+    let (x, _, fs) = modulated_outer(1790.0);
+    let r = diagnosed(Recording::new("modulated", x, fs, 1797.0).unwrap());
+    let est = r.diagnosis().speed.estimated_rpm().expect("an estimate");
+    // Nearer the truth than the given speed (the accuracy on measured records is
+    // checked in diagnostics' tests/cwru.rs).
+    assert!((est - 1790.0).abs() < 3.5, "estimated {est} rpm");
+    let html = Report::new("speed").with_record(r).to_html().unwrap();
+    let cell = html
+        .split("<td class=\"speed\">")
+        .nth(1)
+        .and_then(|s| s.split("</td>").next())
+        .expect("speed cell");
+    assert!(!cell.ends_with("(given)"), "{cell}");
+    let shown: f64 = cell.split_whitespace().next().unwrap().parse().unwrap();
+    assert!((shown - est).abs() <= 0.05, "{cell}, estimate {est}");
+    assert!(cell.contains("given 1797"), "{cell}");
+}
+
+/// An order-tracked record (one given its shaft angle) shows the envelope order
+/// spectrum in place of the envelope spectra, with orders on its x axis and the fault
+/// orders marked; the same record without the angle keeps the envelope spectra.
+#[test]
+fn order_tracked_record_draws_the_order_spectrum() {
+    let (x, angle, fs) = modulated_outer(1797.0);
+    let plain = diagnosed(Recording::new("plain", x.clone(), fs, 1797.0).unwrap());
+    let names = |r: &DiagnosedRecord| -> Vec<String> {
+        let f = r.figures(&FigureOptions::default()).unwrap();
+        f.named().iter().map(|(n, _)| n.to_string()).collect()
+    };
+    assert!(names(&plain).contains(&"envelope_spectrum".to_string()));
+    let tracked = Recording::new("tracked", x, fs, 1797.0)
+        .unwrap()
+        .with_shaft_angle(
+            bearing_vibration::diagnostics::order::ShaftAngle::from_angle_rad(&angle, fs).unwrap(),
+        )
+        .unwrap();
+    let r = diagnosed(tracked);
+    let n = names(&r);
+    assert!(n.contains(&"order_spectrum".to_string()), "{n:?}");
+    assert!(
+        !n.iter().any(|n| n.starts_with("envelope_spectrum")),
+        "{n:?}"
+    );
+    let figs = r.figures(&FigureOptions::default()).unwrap();
+    let svg = figs.order_spectrum.as_deref().unwrap();
+    let t = texts(svg);
+    assert!(
+        t.iter().any(|s| s == bearing_vibration::plot::ORDER_AXIS),
+        "{t:?}"
+    );
+    assert!(t.iter().any(|s| s == "BPFO"), "{t:?}");
+    // A recording at another rate is a typed error.
+    let a =
+        bearing_vibration::diagnostics::order::ShaftAngle::from_angle_rad(&angle, 1000.0).unwrap();
+    let e = Recording::new("bad", vec![1.0; 10], fs, 1797.0)
+        .unwrap()
+        .with_shaft_angle(a)
+        .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::InvalidParameter {
+                name: "shaft_angle",
+                ..
+            }
+        ),
+        "{e}"
+    );
+}

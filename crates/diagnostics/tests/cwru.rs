@@ -26,6 +26,11 @@ const SHAFT_HZ: f64 = 1797.0 / 60.0;
 /// Diagnoses `file` of `dir` with the default settings (channel, bearing and rate
 /// from its name), prints the explanation and checks it against the rule.
 fn diagnose_record(dir: &Path, file: &str) -> Diagnosis {
+    diagnose_with(dir, file, &DiagnosisConfig::default())
+}
+
+/// As [`diagnose_record`] with `config`.
+fn diagnose_with(dir: &Path, file: &str, config: &DiagnosisConfig) -> Diagnosis {
     let fan_end = file.contains("_FE");
     let x = read_npz(&dir.join(file), if fan_end { "FE" } else { "DE" });
     let fs = if file.contains("Normal") {
@@ -43,7 +48,7 @@ fn diagnose_record(dir: &Path, file: &str) -> Diagnosis {
         fs,
         SHAFT_HZ,
         &catalogue::lookup(bearing).unwrap(),
-        &DiagnosisConfig::default(),
+        config,
     )
     .unwrap();
     println!(
@@ -237,5 +242,76 @@ fn speed_estimates_match_the_names() {
             assert_eq!(d.speed.shaft_hz, e.shaft_hz);
             assert_eq!(d.fault_frequencies.shaft, e.shaft_hz, "{f}");
         }
+    }
+}
+
+/// The label in a CWRU file name.
+fn label(file: &str) -> Verdict {
+    if file.contains("_OR_") {
+        Verdict::Outer
+    } else if file.contains("_IR_") {
+        Verdict::Inner
+    } else if file.contains("_B_") {
+        Verdict::Ball
+    } else {
+        Verdict::None
+    }
+}
+
+/// The `.npz` records of `dir`, sorted.
+fn records(dir: &Path) -> Vec<String> {
+    let mut files: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|f| f.ends_with(".npz"))
+        .collect();
+    files.sort();
+    files
+}
+
+/// Pre-whitening is an option, not the default, because it does not help on the
+/// shared records: with it the diagnosis gets no more records right, and calls no
+/// fewer records another fault (a race fault on a ball record, or a wrong race), than
+/// without it. Prints the table of verdicts with and without (docs/diagnostics.md).
+#[test]
+fn prewhitening_is_not_the_default_because_it_does_not_help() {
+    use diagnostics::diagnosis::Prewhitening;
+    let whitened = DiagnosisConfig::default()
+        .with_prewhitening(Prewhitening::Cepstrum)
+        .unwrap();
+    assert_eq!(
+        DiagnosisConfig::default().prewhitening(),
+        Prewhitening::None
+    );
+    let (mut right, mut wrong) = ([0usize; 2], [0usize; 2]);
+    let folders = [cwru_dir(), cwru_extra_dir()];
+    println!("| record | label | default | pre-whitened |\n|---|---|---|---|");
+    for dir in folders.iter().flatten() {
+        for f in records(dir) {
+            let want = label(&f);
+            let mut cells = Vec::new();
+            for (i, c) in [DiagnosisConfig::default(), whitened].iter().enumerate() {
+                let d = diagnose_with(dir, &f, c);
+                right[i] += usize::from(d.verdict == want);
+                wrong[i] += usize::from(d.verdict != want && d.verdict != Verdict::None);
+                cells.push(format!("{} ({})", d.verdict, d.grade));
+            }
+            println!(
+                "| {} | {want} | {} | {} |",
+                f.trim_end_matches(".npz"),
+                cells[0],
+                cells[1]
+            );
+        }
+    }
+    println!(
+        "right: default {}, pre-whitened {}; another fault: default {}, pre-whitened {}",
+        right[0], right[1], wrong[0], wrong[1]
+    );
+    if folders.iter().all(Option::is_some) {
+        assert!(
+            right[1] <= right[0] || wrong[1] > wrong[0],
+            "pre-whitening helps ({right:?} right, {wrong:?} wrong): make it the default"
+        );
     }
 }

@@ -15,7 +15,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::record::DiagnosedRecord;
-use super::{envelope, kurtogram_map, time_signal};
+use super::{envelope, kurtogram_map, order_spectrum, time_signal};
 use crate::plot::{self, plot_err};
 use crate::Error;
 
@@ -257,6 +257,10 @@ pub struct Figures {
     /// The raw and the band-passed signal with the impact period of the verdict's
     /// family marked.
     pub time_signal: String,
+    /// For an order-tracked record ([`super::Recording::with_shaft_angle`]): the
+    /// envelope order spectrum with the fault orders marked, shown in place of the
+    /// envelope spectra.
+    pub order_spectrum: Option<String>,
 }
 
 impl Figures {
@@ -270,16 +274,25 @@ impl Figures {
             envelope_spectrum_db: envelope::figure(record, options, envelope::Scale::Decibel)?,
             kurtogram: kurtogram_map::figure(record)?,
             time_signal: time_signal::figure(record, options)?,
+            order_spectrum: record
+                .recording()
+                .shaft_angle()
+                .map(|a| order_spectrum::figure(record, a))
+                .transpose()?,
         })
     }
 
-    /// The figures with their names: `envelope_spectrum`, `envelope_spectrum_db`,
-    /// `kurtogram` (when there is one), `time_signal`.
+    /// The figures with their names: `envelope_spectrum`, `envelope_spectrum_db` (for an
+    /// order-tracked record `order_spectrum` instead), `kurtogram` (when there is one),
+    /// `time_signal`.
     pub fn named(&self) -> Vec<(&'static str, &str)> {
-        let mut v = vec![
-            ("envelope_spectrum", self.envelope_spectrum.as_str()),
-            ("envelope_spectrum_db", self.envelope_spectrum_db.as_str()),
-        ];
+        let mut v = match &self.order_spectrum {
+            Some(o) => vec![("order_spectrum", o.as_str())],
+            None => vec![
+                ("envelope_spectrum", self.envelope_spectrum.as_str()),
+                ("envelope_spectrum_db", self.envelope_spectrum_db.as_str()),
+            ],
+        };
         if let Some(k) = &self.kurtogram {
             v.push(("kurtogram", k.as_str()));
         }

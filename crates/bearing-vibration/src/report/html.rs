@@ -8,7 +8,7 @@ use diagnostics::diagnosis::{BandSource, Diagnosis, FaultEvidence, Grade};
 use super::figures::{verdict_family, verdict_text, FigureOptions, Figures};
 use super::overlay::escape;
 use super::record::DiagnosedRecord;
-use crate::study::{confusion_table, VERDICTS};
+use crate::batch::{confusion_table, VERDICTS};
 use crate::sweep::par_map;
 use crate::Error;
 
@@ -76,7 +76,7 @@ impl Report {
     }
 
     /// `confusion[label][verdict]` over the labelled records (indices in the order of
-    /// [`crate::study::VERDICTS`]), `None` if no record is labelled.
+    /// [`crate::batch::VERDICTS`]), `None` if no record is labelled.
     pub fn confusion(&self) -> Option<[[usize; 4]; 4]> {
         let pairs: Vec<_> = self
             .records()
@@ -187,7 +187,7 @@ impl Report {
         }
         h.push_str(
             "<th>verdict</th><th>grade</th><th>band (Hz)</th><th>band from</th>\
-             <th>speed (rpm)</th><th>top evidence</th></tr></thead>\n<tbody>\n",
+             <th>estimated speed (rpm)</th><th>top evidence</th></tr></thead>\n<tbody>\n",
         );
         for (i, r) in self.records().enumerate() {
             let d = r.diagnosis();
@@ -209,12 +209,12 @@ impl Report {
             let _ = writeln!(
                 h,
                 "<td class=\"verdict\">{}</td><td class=\"grade-{g}\">{g}</td><td class=\"band\">{:.0}–{:.0}</td><td>{}</td>\
-                 <td>{} (given)</td><td>{}</td></tr>",
+                 <td class=\"speed\">{}</td><td>{}</td></tr>",
                 d.verdict.name(),
                 d.band.low_hz,
                 d.band.high_hz,
                 escape(&band_source(&d.band.source)),
-                rec.rpm(),
+                speed_cell(d, rec.rpm()),
                 escape(&top_evidence(d)),
                 g = d.grade.name(),
             );
@@ -270,6 +270,15 @@ fn summary(r: &DiagnosedRecord) -> String {
         escape(r.recording().name()),
         verdict_text(d.verdict, d.grade)
     )
+}
+
+/// `1796.4 (given 1797)`: the speed estimated from the signal and the one given, rpm;
+/// `1797 (given)` when the diagnosis used the given speed.
+fn speed_cell(d: &Diagnosis, given_rpm: f64) -> String {
+    match d.speed.estimated_rpm() {
+        Some(rpm) => format!("{rpm:.1} (given {given_rpm})"),
+        None => format!("{given_rpm} (given)"),
+    }
 }
 
 fn band_source(s: &BandSource) -> String {

@@ -5,7 +5,9 @@
 //!   [`DiagnosedRecord`]: a recording with its [`diagnostics::diagnosis::Diagnosis`].
 //! * [`Figures`] (SVG, drawn by [`DiagnosedRecord::figures`] with [`FigureOptions`]):
 //!   the annotated envelope spectrum, linear and in dB; the fast kurtogram map; the time
-//!   signal, raw and band-passed, with the impact period marked.
+//!   signal, raw and band-passed, with the impact period marked; for an order-tracked
+//!   recording ([`Recording::with_shaft_angle`]) the envelope order spectrum in place of
+//!   the envelope spectra.
 //! * [`Report`]: one HTML file with a table of the records, the confusion table when
 //!   they are labelled, and each record's figures in a collapsible section; records can
 //!   be put side by side with the same axes (a simulation beside a measurement).
@@ -34,6 +36,7 @@ mod envelope;
 mod figures;
 mod html;
 mod kurtogram_map;
+mod order_spectrum;
 mod overlay;
 mod record;
 mod time_signal;

@@ -3,6 +3,7 @@
 use bearing_kinematics::check;
 use diagnostics::diagnosis::{Diagnosis, DiagnosisConfig, Verdict};
 use diagnostics::frequencies::Geometry;
+use diagnostics::order::ShaftAngle;
 
 use super::figures::{FigureOptions, Figures};
 use crate::scenario::ScenarioResult;
@@ -22,6 +23,7 @@ pub struct Recording {
     rpm: f64,
     unit: String,
     label: Option<Verdict>,
+    shaft_angle: Option<ShaftAngle>,
 }
 
 impl Recording {
@@ -60,6 +62,7 @@ impl Recording {
             rpm,
             unit: "g".into(),
             label: None,
+            shaft_angle: None,
         })
     }
 
@@ -93,8 +96,9 @@ impl Recording {
         .with_unit("m/s²")
     }
 
-    /// The drive-end channel (`DE`, in g) of a CWRU record, named by its file stem and
-    /// labelled with the fault its name states, at its name's sample rate and speed.
+    /// The faulty bearing's channel (in g; `DE`, or `FE` for fan-end records,
+    /// [`CwruRecord::channel`]) of a CWRU record, named by its file stem and labelled
+    /// with the fault its name states, at its name's sample rate and speed.
     ///
     /// # Errors
     /// [`Error::Io`] / [`Error::Format`] if the file cannot be read; as [`Recording::new`].
@@ -102,7 +106,7 @@ impl Recording {
         let name = record.name.strip_suffix(".npz").unwrap_or(&record.name);
         Ok(Self::new(
             name,
-            io::read_npz(&record.path, "DE")?,
+            io::read_npz(&record.path, &record.channel)?,
             record.sample_rate_hz,
             record.rpm,
         )?
@@ -145,6 +149,32 @@ impl Recording {
     pub fn with_label(mut self, label: Verdict) -> Self {
         self.label = Some(label);
         self
+    }
+
+    /// Order-tracks the recording by `angle`, the shaft angle of its samples (an angle
+    /// array such as the simulation's `shaft_angle`, a tacho or a speed profile): its
+    /// figures show the envelope order spectrum instead of the envelope spectrum.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] if the angle's sample rate is not the recording's.
+    pub fn with_shaft_angle(mut self, angle: ShaftAngle) -> Result<Self, Error> {
+        if angle.fs() != self.sample_rate_hz {
+            return Err(Error::InvalidParameter {
+                name: "shaft_angle",
+                value: format!("sampled at {} Hz", angle.fs()),
+                reason: format!(
+                    "must be sampled at the recording's rate, {} Hz",
+                    self.sample_rate_hz
+                ),
+            });
+        }
+        self.shaft_angle = Some(angle);
+        Ok(self)
+    }
+
+    /// The shaft angle, for an order-tracked recording.
+    pub fn shaft_angle(&self) -> Option<&ShaftAngle> {
+        self.shaft_angle.as_ref()
     }
 
     /// The name shown in the report and the figures' titles.

@@ -4,6 +4,9 @@
 use std::path::{Path, PathBuf};
 
 use diagnostics::diagnosis::{diagnose, Diagnosis, DiagnosisConfig, Verdict};
+
+use crate::batch::{BatchRow, BatchTable};
+use crate::report::{DiagnosedRecord, Recording};
 use diagnostics::frequencies::{Geometry, Line};
 
 use super::paper::{paper_scenario, AngleRow, PaperStudyConfig};
@@ -22,8 +25,15 @@ pub struct CwruRecord {
     /// The fault label: `outer` (`_OR_`), `inner` (`_IR_`), `ball` (`_B_`), `none`
     /// (`Normal`).
     pub expected: Verdict,
-    /// Sample rate: 12 kHz for `*_DE12`/`*_FE12`, 48 kHz for `*_DE48` and `*_Normal`.
+    /// Sample rate: 12 kHz for `*_DE12`/`*_FE12`/`*_FE`, 48 kHz for `*_DE48` and
+    /// `*_Normal`.
     pub sample_rate_hz: f64,
+    /// The channel that holds the faulty bearing: `FE` for fan-end records (`*_FE`,
+    /// `*_FE12`), else `DE`.
+    pub channel: String,
+    /// The faulty bearing: `6203-2RS JEM` (fan end) for `FE` records, else
+    /// `6205-2RS JEM` (drive end), as catalogue designations.
+    pub bearing: String,
     /// Shaft speed from the leading number of the name (e.g. `1797_...` → 1797 rpm).
     pub rpm: f64,
     /// Outer-race fault position, `"6:00"`, `"3:00"` or `"12:00"` (`_OR_at6_` etc.).
@@ -66,13 +76,14 @@ impl CwruRecord {
             return Err(bad("no fault label (OR, IR, B or Normal) in the name"));
         };
         let last = parts.last().copied().unwrap_or_default();
-        let sample_rate_hz = if last.ends_with("12") {
+        let fan_end = last.starts_with("FE");
+        let sample_rate_hz = if last.ends_with("12") || last == "FE" {
             12_000.0
         } else if last.ends_with("48") || last == "Normal" {
             48_000.0
         } else {
             return Err(bad(
-                "cannot tell the sample rate (expected *_DE12, *_DE48 or *_Normal)",
+                "cannot tell the sample rate (expected *_DE12, *_DE48, *_FE, *_FE12 or *_Normal)",
             ));
         };
         let position = parts
@@ -84,6 +95,8 @@ impl CwruRecord {
             name,
             expected,
             sample_rate_hz,
+            channel: if fan_end { "FE" } else { "DE" }.to_owned(),
+            bearing: if fan_end { FAN_END } else { DRIVE_END }.to_owned(),
             rpm,
             position,
         })
@@ -114,12 +127,27 @@ pub fn cwru_records(dir: &Path) -> Result<Vec<CwruRecord>, Error> {
     Ok(out)
 }
 
+/// The drive-end bearing of the CWRU rig (catalogue designation).
+pub const DRIVE_END: &str = "6205-2RS JEM";
+/// The fan-end bearing of the CWRU rig (catalogue designation).
+pub const FAN_END: &str = "6203-2RS JEM";
+
 /// The drive-end bearing of the CWRU rig, SKF 6205-2RS JEM, from the catalogue.
 ///
 /// # Errors
 /// Never in practice (the catalogue entry exists; a test checks it).
 pub fn cwru_drive_end() -> Result<Geometry, Error> {
-    Ok(bearing_kinematics::catalogue::lookup("6205-2RS JEM")?)
+    Ok(bearing_kinematics::catalogue::lookup(DRIVE_END)?)
+}
+
+impl CwruRecord {
+    /// The geometry of the record's faulty bearing ([`CwruRecord::bearing`]).
+    ///
+    /// # Errors
+    /// Never in practice (both catalogue entries exist).
+    pub fn geometry(&self) -> Result<Geometry, Error> {
+        Ok(bearing_kinematics::catalogue::lookup(&self.bearing)?)
+    }
 }
 
 /// Diagnoses a signal with [`diagnostics::diagnosis::diagnose`] at `rpm` for `geometry`.
@@ -154,26 +182,11 @@ pub struct CwruValidation {
     pub rows: Vec<CwruRow>,
     /// `confusion[expected][verdict]`, indices in the order of [`VERDICTS`].
     pub confusion: [[usize; 4]; 4],
+    /// The batch table of the records ([`crate::batch`]), as `diagnose --table` writes it.
+    pub table: BatchTable,
 }
 
-/// Order of the rows and columns of [`CwruValidation::confusion`].
-pub const VERDICTS: [Verdict; 4] = [Verdict::Outer, Verdict::Inner, Verdict::Ball, Verdict::None];
-
-fn verdict_index(v: Verdict) -> usize {
-    VERDICTS.iter().position(|x| *x == v).unwrap_or(3)
-}
-
-/// `confusion[expected][verdict]` of `(expected, verdict)` pairs, indices in the order of
-/// [`VERDICTS`].
-pub(crate) fn confusion_table(
-    pairs: impl IntoIterator<Item = (Verdict, Verdict)>,
-) -> [[usize; 4]; 4] {
-    let mut confusion = [[0usize; 4]; 4];
-    for (expected, verdict) in pairs {
-        confusion[verdict_index(expected)][verdict_index(verdict)] += 1;
-    }
-    confusion
-}
+pub use crate::batch::VERDICTS;
 
 impl CwruValidation {
     /// Number of records whose verdict matches the label.
@@ -182,8 +195,10 @@ impl CwruValidation {
     }
 }
 
-/// Diagnoses every record of `dir` (drive-end channel `DE`, CWRU 6205 geometry, default
-/// [`DiagnosisConfig`]) in parallel. `progress` receives one line per record.
+/// Diagnoses every record of `dir` ([`Recording::from_cwru`]: the faulty bearing's
+/// channel and geometry, `DE`/6205 or, for `*_FE` records, `FE`/6203) with the default
+/// [`DiagnosisConfig`] in parallel, and tabulates them ([`crate::batch`]). `progress`
+/// receives one line per record.
 ///
 /// # Errors
 /// [`Error::Io`] if the folder cannot be read, [`Error::InvalidParameter`] if it holds no
@@ -200,30 +215,42 @@ pub fn cwru_validation(
             reason: "holds no CWRU .npz record (e.g. 1797_OR_at6_7_DE12.npz)".into(),
         });
     }
-    let geometry = cwru_drive_end()?;
     let config = DiagnosisConfig::default();
-    let rows = par_map(&records, |rec| {
-        let x = io::read_npz(&rec.path, "DE")?;
-        let d = diagnose_signal(&x, rec.sample_rate_hz, rec.rpm, &geometry, &config)?;
+    let diagnosed = par_map(&records, |rec| {
+        let r = DiagnosedRecord::new(Recording::from_cwru(rec)?, &rec.geometry()?, &config)?;
+        let d = r.diagnosis();
         progress(&format!(
             "{}: {} ({})",
             rec.name,
             d.verdict.name(),
             d.grade.name()
         ));
-        Ok(CwruRow {
-            correct: d.verdict == rec.expected,
-            record: rec.clone(),
-            diagnosis: d,
-        })
+        Ok(r)
     })
     .into_iter()
-    .collect::<Result<Vec<CwruRow>, Error>>()?;
-    let confusion = confusion_table(
-        rows.iter()
-            .map(|r| (r.record.expected, r.diagnosis.verdict)),
+    .collect::<Result<Vec<DiagnosedRecord>, Error>>()?;
+    let table = BatchTable::new(
+        records
+            .iter()
+            .zip(&diagnosed)
+            .map(|(rec, r)| BatchRow::new(r, &rec.name, &rec.channel, &rec.bearing))
+            .collect(),
     );
-    Ok(CwruValidation { rows, confusion })
+    let rows: Vec<CwruRow> = records
+        .into_iter()
+        .zip(diagnosed)
+        .map(|(record, r)| CwruRow {
+            correct: r.is_correct() == Some(true),
+            record,
+            diagnosis: r.diagnosis().clone(),
+        })
+        .collect();
+    let confusion = table.confusion().unwrap_or_default();
+    Ok(CwruValidation {
+        rows,
+        confusion,
+        table,
+    })
 }
 
 /// A measured outer-race record at one clock position, analysed like the paper study.
@@ -255,8 +282,8 @@ pub fn clock_to_paper_deg(position: &str) -> Option<f64> {
     Some((90.0 - (h % 12.0) * 30.0).rem_euclid(360.0))
 }
 
-/// Analyses the outer-race records of `dir` that carry a clock position (0.007-in defects
-/// only, so that positions are compared at equal size) with the fixed-band envelope
+/// Analyses the drive-end outer-race records of `dir` that carry a clock position
+/// (0.007-in defects only, so that positions are compared at equal size) with the fixed-band envelope
 /// analysis of the paper study (`[4·BPFO, 0.45·fs]`, slip 2 %), sorted 6:00, 3:00, 12:00.
 ///
 /// # Errors
@@ -268,7 +295,7 @@ pub fn cwru_positions(dir: &Path) -> Result<Vec<PositionRow>, Error> {
         let Some(pos) = rec.position.clone() else {
             continue;
         };
-        if !rec.name.contains("_7_") {
+        if !rec.name.contains("_7_") || rec.channel != "DE" {
             continue;
         }
         let x = io::read_npz(&rec.path, "DE")?;
@@ -360,6 +387,17 @@ mod tests {
                 .unwrap()
                 .expected,
             Verdict::Ball
+        );
+        let fe = CwruRecord::parse(Path::new("1797_OR_at12_7_FE.npz")).unwrap();
+        assert_eq!(
+            (fe.channel.as_str(), fe.bearing.as_str(), fe.sample_rate_hz),
+            ("FE", FAN_END, 12_000.0)
+        );
+        assert_eq!(fe.position.as_deref(), Some("12:00"));
+        let de = CwruRecord::parse(Path::new("1797_IR_7_DE12.npz")).unwrap();
+        assert_eq!(
+            (de.channel.as_str(), de.bearing.as_str()),
+            ("DE", DRIVE_END)
         );
         assert!(CwruRecord::parse(Path::new("foo.npz")).is_err());
         assert!(CwruRecord::parse(Path::new("1797_IR_7_DE12.mat")).is_err());

@@ -32,14 +32,13 @@
 //! fixed-band envelope analysis as the paper study, for comparison with the model.
 
 mod cwru;
-pub(crate) use self::cwru::confusion_table;
 mod paper;
 mod report;
 
 pub use self::cwru::{
     clock_to_paper_deg, cwru_drive_end, cwru_positions, cwru_records, cwru_validation,
     default_cwru_dir, diagnose_signal, model_positions, CwruRecord, CwruRow, CwruValidation,
-    PositionRow, VERDICTS,
+    PositionRow, DRIVE_END, FAN_END, VERDICTS,
 };
 pub use self::paper::{paper_scenario, paper_study, AngleRow, PaperStudyConfig, PresetStudy};
 pub use self::report::{
