@@ -135,7 +135,9 @@ impl LineEstimator {
     pub fn kernel(&self, nu: f64) -> f64 {
         let c = &self.terms;
         let mut w = c[0] * sinc(nu);
-        for (m, cm) in c.iter().enumerate().skip(1) {
+        // Terms with c_m = 0 add exactly zero: skipped (the rectangular window needs
+        // one sinc, Hann three).
+        for (m, cm) in c.iter().enumerate().skip(1).filter(|(_, cm)| **cm != 0.0) {
             let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
             let m = m as f64;
             w += sign * 0.5 * cm * (sinc(nu - m) + sinc(nu + m));

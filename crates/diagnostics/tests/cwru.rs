@@ -220,13 +220,7 @@ fn envelope_spectrum_peaks_at_bpfo() {
 fn speed_estimates_match_the_names() {
     let folders = [cwru_dir(), cwru_extra_dir()];
     for dir in folders.iter().flatten() {
-        let mut files: Vec<String> = std::fs::read_dir(dir)
-            .unwrap()
-            .filter_map(|e| e.ok()?.file_name().into_string().ok())
-            .filter(|f| f.ends_with(".npz"))
-            .collect();
-        files.sort();
-        for f in files {
+        for f in records(dir) {
             let d = diagnose_record(dir, &f);
             let rpm: f64 = f.split('_').next().unwrap().parse().unwrap();
             let e = d.speed.estimate.as_ref().unwrap_or_else(|| {
