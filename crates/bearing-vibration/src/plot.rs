@@ -7,7 +7,8 @@
 //! engineering notation (`300e-6`, `1.5e6`) only for steps below 0.001 or magnitudes of a
 //! million and more; spectra can be drawn in dB ([`SpectrumScale::Decibel`]); fault lines
 //! are marked with their standard names by [`fault_markers`] (`f_r` for the shaft, as `fs`
-//! means the sample rate).
+//! means the sample rate). [`signal_and_spectrum`] puts a time signal above its spectrum in
+//! one figure.
 //!
 //! Figures are drawn with plotters' SVG backend and *no* font library: text is written as
 //! SVG `<text>` elements (sans-serif) and laid out by the browser, so nothing depends on
@@ -398,14 +399,77 @@ pub fn spectrum_panels(
     scale: &SpectrumScale,
     panels: &[Panel<'_>],
 ) -> Result<String, Error> {
+    let (y_label, y_range) = spectrum_axis(quantity, unit, scale)?;
+    let scaled: Vec<Vec<f64>> = panels.iter().map(|p| scale.apply(p.y)).collect();
+    let scaled_panels: Vec<Panel<'_>> = panels
+        .iter()
+        .zip(&scaled)
+        .map(|(p, y)| Panel { y, ..p.clone() })
+        .collect();
+    stacked(title, "frequency (Hz)", &y_label, &scaled_panels, y_range)
+}
+
+/// A time signal above its spectrum in one figure, e.g. a simulated acceleration and its
+/// envelope spectrum with the expected fault lines marked. The upper panel's x axis is
+/// `time (s)` and its y label `signal_label` (quantity and unit, e.g. `"ÿ (m/s²)"`); the
+/// lower panel is drawn as by [`spectrum_panels`] (`frequency (Hz)`, `"<quantity>
+/// (<unit>)"` or in dB).
+///
+/// # Errors
+/// As [`spectrum_panels`].
+pub fn signal_and_spectrum(
+    title: &str,
+    signal_label: &str,
+    signal: &Panel<'_>,
+    quantity: &str,
+    unit: &str,
+    scale: &SpectrumScale,
+    spectrum: &Panel<'_>,
+) -> Result<String, Error> {
+    let (y_label, y_range) = spectrum_axis(quantity, unit, scale)?;
+    let scaled = scale.apply(spectrum.y);
+    let spectrum = Panel {
+        y: &scaled,
+        ..spectrum.clone()
+    };
+    draw_rows(
+        title,
+        &[
+            Row {
+                panel: signal,
+                x_label: "time (s)",
+                y_label: signal_label,
+                y_range: YRange::Signal,
+            },
+            Row {
+                panel: &spectrum,
+                x_label: "frequency (Hz)",
+                y_label: &y_label,
+                y_range,
+            },
+        ],
+    )
+}
+
+impl SpectrumScale {
+    /// The amplitudes `y` as drawn: unchanged, or in dB floored at [`DB_RANGE`] below the
+    /// largest.
+    fn apply(&self, y: &[f64]) -> Vec<f64> {
+        match *self {
+            SpectrumScale::Linear => y.to_vec(),
+            SpectrumScale::Decibel { reference } => to_db(y, reference),
+        }
+    }
+}
+
+/// The y label and y-range rule of a spectrum drawn on `scale`.
+fn spectrum_axis(
+    quantity: &str,
+    unit: &str,
+    scale: &SpectrumScale,
+) -> Result<(String, YRange), Error> {
     match *scale {
-        SpectrumScale::Linear => stacked(
-            title,
-            "frequency (Hz)",
-            &format!("{quantity} ({unit})"),
-            panels,
-            YRange::Signal,
-        ),
+        SpectrumScale::Linear => Ok((format!("{quantity} ({unit})"), YRange::Signal)),
         SpectrumScale::Decibel { reference } => {
             if !(reference.is_finite() && reference > 0.0) {
                 return Err(Error::InvalidParameter {
@@ -414,20 +478,11 @@ pub fn spectrum_panels(
                     reason: "the 0 dB amplitude must be finite and > 0".into(),
                 });
             }
-            let db: Vec<Vec<f64>> = panels.iter().map(|p| to_db(p.y, reference)).collect();
-            let db_panels: Vec<Panel<'_>> = panels
-                .iter()
-                .zip(&db)
-                .map(|(p, y)| Panel { y, ..p.clone() })
-                .collect();
             let reference = Ticks::for_step(reference, reference, vec![]).label(reference);
-            stacked(
-                title,
-                "frequency (Hz)",
-                &format!("{quantity} (dB re {reference} {unit})"),
-                &db_panels,
+            Ok((
+                format!("{quantity} (dB re {reference} {unit})"),
                 YRange::Data,
-            )
+            ))
         }
     }
 }
@@ -466,21 +521,44 @@ fn stacked(
     panels: &[Panel<'_>],
     y_range: YRange,
 ) -> Result<String, Error> {
-    for p in panels {
-        check_panel(p.x, p.y)?;
+    let rows: Vec<Row<'_, '_>> = panels
+        .iter()
+        .map(|panel| Row {
+            panel,
+            x_label,
+            y_label,
+            y_range,
+        })
+        .collect();
+    draw_rows(title, &rows)
+}
+
+/// One row of a stacked figure: a panel with its axis titles and y-range rule.
+struct Row<'p, 'a> {
+    panel: &'p Panel<'a>,
+    x_label: &'p str,
+    y_label: &'p str,
+    y_range: YRange,
+}
+
+/// The rows one above the other, 900 px wide and 210 px per row, under `title`.
+fn draw_rows(title: &str, rows: &[Row<'_, '_>]) -> Result<String, Error> {
+    for r in rows {
+        check_panel(r.panel.x, r.panel.y)?;
     }
-    let rows = panels.len().max(1) as u32;
-    let (w, h) = (900u32, 60 + 210 * rows);
+    let n = rows.len().max(1) as u32;
+    let (w, h) = (900u32, 60 + 210 * n);
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
         let root = root.titled(title, ("sans-serif", 22)).map_err(plot_err)?;
-        let areas = root.split_evenly((rows as usize, 1));
-        for (i, (p, area)) in panels.iter().zip(areas.iter()).enumerate() {
+        let areas = root.split_evenly((n as usize, 1));
+        for (i, (row, area)) in rows.iter().zip(areas.iter()).enumerate() {
+            let p = row.panel;
             let (x0, x1) = range(p.x);
             let (mut y0, mut y1) = range(p.y);
-            if y_range == YRange::Signal {
+            if row.y_range == YRange::Signal {
                 if y0 < 0.0 && y1 > 0.0 {
                     let m = y0.abs().max(y1);
                     (y0, y1) = (-m, m);
@@ -489,7 +567,7 @@ fn stacked(
                 }
             }
             let pad = 0.05 * (y1 - y0);
-            let bottom = if y0 < 0.0 || y_range == YRange::Data {
+            let bottom = if y0 < 0.0 || row.y_range == YRange::Data {
                 y0 - pad
             } else {
                 y0
@@ -507,8 +585,8 @@ fn stacked(
                 .map_err(plot_err)?;
             chart
                 .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(y_label)
+                .x_desc(row.x_label)
+                .y_desc(row.y_label)
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
                 .map_err(plot_err)?;
@@ -747,6 +825,57 @@ mod tests {
                 ..
             })
         ));
+    }
+
+    #[test]
+    fn signal_above_spectrum_has_both_axes_with_units() {
+        let t: Vec<f64> = (0..500).map(|i| f64::from(i) * 1e-4).collect();
+        let y: Vec<f64> = t.iter().map(|t| (600.0 * t).sin()).collect();
+        let hz: Vec<f64> = (0..400).map(f64::from).collect();
+        let a: Vec<f64> = hz
+            .iter()
+            .map(|h| 1.0 / (1.0 + (h - 162.0).powi(2)))
+            .collect();
+        let signal = Panel {
+            title: "signal".into(),
+            x: &t,
+            y: &y,
+            markers: vec![],
+        };
+        let spectrum = Panel {
+            title: "spectrum".into(),
+            x: &hz,
+            y: &a,
+            markers: vec![(162.0, "BPFI".into())],
+        };
+        for (scale, unit) in [
+            (SpectrumScale::Linear, "env (m/s²)"),
+            (
+                SpectrumScale::Decibel { reference: 1.0 },
+                "env (dB re 1 m/s²)",
+            ),
+        ] {
+            let svg =
+                signal_and_spectrum("T", "ÿ (m/s²)", &signal, "env", "m/s²", &scale, &spectrum)
+                    .unwrap();
+            let t = texts(&svg);
+            for label in [
+                "time (s)",
+                "ÿ (m/s²)",
+                "frequency (Hz)",
+                unit,
+                "BPFI",
+                "0.02",
+            ] {
+                assert!(t.contains(&label), "{label} missing in {t:?}");
+            }
+        }
+        let short = Panel {
+            y: &a[..3],
+            ..spectrum.clone()
+        };
+        let bad = signal_and_spectrum("T", "y", &signal, "e", "m", &SpectrumScale::Linear, &short);
+        assert!(matches!(bad, Err(Error::InvalidParameter { .. })));
     }
 
     #[test]
