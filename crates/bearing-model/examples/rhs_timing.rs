@@ -88,7 +88,7 @@ fn main() {
     }
     for (name, defects) in fault_types()
         .into_iter()
-        .filter(|(n, _)| only.as_deref().map_or(true, |o| o == *n))
+        .filter(|(n, _)| only.as_deref().is_none_or(|o| o == *n))
     {
         let t = best_ns(&cwru_with_defects(&defects), batches);
         println!("cwru_6205, fault {name}: {t:6.1} ns per evaluation");

@@ -101,7 +101,7 @@ impl EnvelopePlanner {
             *c = Complex64::new(c.im * scale, -c.re * scale);
         }
         half[0] = Complex64::default();
-        if n % 2 == 0 {
+        if n.is_multiple_of(2) {
             half[n / 2] = Complex64::default();
         }
         self.plans.inverse_real(n)

@@ -42,7 +42,7 @@ fn largest_prime_factor(mut n: usize) -> (usize, u32) {
     let mut d = 2;
     while d * d <= n {
         let mut k = 0;
-        while n % d == 0 {
+        while n.is_multiple_of(d) {
             n /= d;
             k += 1;
         }
@@ -260,7 +260,7 @@ impl Work {
     fn forward_real_into(&mut self, x: &[f64], out: &mut Vec<Complex64>) -> Result<()> {
         let n = x.len();
         out.resize(n / 2 + 1, Complex64::default());
-        if n % 2 == 0 {
+        if n.is_multiple_of(2) {
             let mut input = core::mem::take(&mut self.input);
             input.clear();
             input.extend_from_slice(x);
@@ -373,7 +373,7 @@ impl Work {
             });
         }
         half[0].im = 0.0;
-        if n % 2 == 0 {
+        if n.is_multiple_of(2) {
             half[n / 2].im = 0.0;
             let plan = match &self.c2r {
                 Some(p) if p.len() == n => Arc::clone(p),

@@ -395,7 +395,7 @@ fn idx_worst(p: &[Complex64], candidates: impl Iterator<Item = usize>) -> Option
     let mut best: Option<(usize, f64)> = None;
     for i in candidates {
         let d = (1.0 - np_abs(p[i])).abs();
-        if best.map_or(true, |(_, bd)| d < bd) {
+        if best.is_none_or(|(_, bd)| d < bd) {
             best = Some((i, d));
         }
     }

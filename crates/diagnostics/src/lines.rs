@@ -222,7 +222,7 @@ pub(crate) fn peak_near_where(
     let hi = (c + tol).min(s.len() - 1);
     let mut best = keep(c).then(|| (c, s.values[c]));
     for k in (lo..=hi).filter(|&k| keep(k)) {
-        if best.map_or(true, |(_, v)| s.values[k] > v) {
+        if best.is_none_or(|(_, v)| s.values[k] > v) {
             best = Some((k, s.values[k]));
         }
     }

@@ -266,7 +266,7 @@ impl SpectrumPlanner {
             .map(|c| 2.0 * magnitude(c.re, c.im) / sum)
             .collect();
         values[0] /= 2.0;
-        if n % 2 == 0 {
+        if n.is_multiple_of(2) {
             values[n / 2] /= 2.0;
         }
         Ok(Spectrum {
@@ -378,7 +378,7 @@ impl SpectrumPlanner {
         let scale = 1.0 / (fs * sum2 * count as f64);
         let last = acc.len() - 1;
         for (k, a) in acc.iter_mut().enumerate() {
-            let double = k > 0 && !(nseg % 2 == 0 && k == last);
+            let double = k > 0 && !(nseg.is_multiple_of(2) && k == last);
             *a *= if double { 2.0 * scale } else { scale };
         }
         let sum: f64 = w.iter().sum();

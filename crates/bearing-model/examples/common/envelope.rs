@@ -12,7 +12,7 @@ pub fn envelope_line(x: &[f64], fs: f64, f: f64) -> f64 {
     let mut planner = FftPlanner::new();
     planner.plan_fft_forward(n).process(&mut buf);
     for (k, c) in buf.iter_mut().enumerate() {
-        if k == 0 || (n % 2 == 0 && k == n / 2) {
+        if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
         } else if k < n.div_ceil(2) {
             *c *= 2.0;
         } else {
