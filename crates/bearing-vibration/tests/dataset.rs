@@ -67,7 +67,7 @@ fn records_follow_the_grid_order_and_are_pure() {
         "/../../examples/specs/cwru_like.toml"
     ))
     .unwrap();
-    assert_eq!(spec.n_records(), 4 * 27 + 4 * 3 * 3 * 3);
+    assert_eq!(spec.n_records(), 4 * 27 + 4 * 3 * 3 * 3 + 2 * 4 * 3 * 9);
     assert_eq!(spec.n_shards(), spec.n_records().div_ceil(32));
     // Group 1 (outer): nested loops rpm → position → size → repeat, the last fastest.
     let mut id = 4 * 27;
@@ -87,6 +87,22 @@ fn records_follow_the_grid_order_and_are_pure() {
                     );
                     assert!((800.0..1200.0).contains(&r.load_n));
                     assert_eq!(spec.record(id).unwrap(), r, "pure function of (spec, id)");
+                    id += 1;
+                }
+            }
+        }
+    }
+    // Groups 2 and 3 (inner, ball): rpm → size → repeat, the position drawn per record.
+    for (label, fault) in [("inner", FaultType::Inner), ("ball", FaultType::Ball)] {
+        for rpm in [1797.0, 1772.0, 1750.0, 1730.0] {
+            for len in [1.778e-4, 3.556e-4, 5.334e-4] {
+                for _ in 0..9 {
+                    let r = spec.record(id).unwrap();
+                    let f = r.fault.unwrap();
+                    assert_eq!((r.label.as_str(), r.fault_type, r.rpm), (label, fault, rpm));
+                    assert_eq!(f.race().name(), label);
+                    assert_eq!((f.defect_length_m(), f.defect_depth_m()), (len, 2.794e-4));
+                    assert!((0.0..360.0).contains(&f.defect_deg()));
                     id += 1;
                 }
             }
@@ -256,7 +272,7 @@ fn spec_errors_name_the_field_and_value() {
     let cases = [
         ("dtype_check = 0", "unknown field `dtype_check`"),
         ("defect_deg = [0, 270, 90]", "defect_deg"), // removed: an outer group without position
-        ("fault = \"outer\"", "inner"),
+        ("fault = \"outer\"", "unknown variant `cage`"),
         ("rpm = { uniform = [1500, 1800] }", "low < high"),
         ("load_n = { choice = [500, 1000] }", "log_uniform"),
         ("repeats = 2", "repeats"),
@@ -266,7 +282,7 @@ fn spec_errors_name_the_field_and_value() {
     let replacement = [
         "dtype_check = 0",
         "",
-        "fault = \"inner\"",
+        "fault = \"cage\"",
         "rpm = { uniform = [1800, 1500] }",
         "load_n = { gamma = [1, 2] }",
         "repeats = 0",
@@ -311,4 +327,56 @@ fn a_value_the_model_rejects_names_the_record() {
         e.starts_with("record 0: ") && e.contains("shaft_rpm"),
         "{e}"
     );
+}
+
+#[test]
+fn inner_and_ball_groups_simulate_the_models_defects() {
+    // Each group's record against the same defect built directly on the model's race.
+    use bearing_vibration::bearing_model::{EdgeRadius, Race};
+    use bearing_vibration::{Bearing, Scenario};
+    for (fault, race) in [
+        ("outer", Race::Outer),
+        ("inner", Race::Inner),
+        ("ball", Race::Ball { ball: 0 }),
+    ] {
+        let text = TINY
+            .replace("fault = \"outer\"", &format!("fault = \"{fault}\""))
+            .replace(
+                "defect_deg = [0, 270, 90]",
+                "defect_deg = { uniform = [0, 360] }\nedge_radius_m = 5e-5\n\
+                 defect_length_m = 1.778e-4\ndefect_depth_m = 2.794e-4",
+            )
+            .replace("dtype_check = 0\n", "");
+        let spec = Spec::from_toml_str(&text).unwrap();
+        let r = spec.record(spec.n_records() - 1).unwrap();
+        let f = r.fault.unwrap();
+        assert_eq!((r.fault_type.name(), f.race().name()), (fault, fault));
+        let s = spec.signal();
+        let healthy = Scenario::new(Bearing::Cwru6205)
+            .unwrap()
+            .with_shaft_rpm(r.rpm)
+            .unwrap()
+            .with_load_n(r.load_n)
+            .unwrap()
+            .with_duration_s(s.settle_s() + s.duration_s())
+            .unwrap()
+            .with_sample_rate_hz(s.sample_rate_hz())
+            .unwrap();
+        let direct = healthy
+            .clone()
+            .with_defect(
+                race,
+                f.defect_deg(),
+                EdgeRadius::new(1.778e-4, 2.794e-4, 5e-5).unwrap(),
+            )
+            .unwrap()
+            .simulate()
+            .unwrap();
+        let rows = r.simulate(s).unwrap();
+        let from = s.first_sample();
+        assert_eq!(rows[1], direct.ay[from..from + s.samples()], "{fault}");
+        // and the defect changes the signal
+        let healthy = healthy.simulate().unwrap();
+        assert_ne!(rows[1], healthy.ay[from..from + s.samples()], "{fault}");
+    }
 }

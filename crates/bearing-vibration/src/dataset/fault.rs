@@ -16,28 +16,35 @@ const PAPER_LENGTH_M: f64 = 4e-3;
 const PAPER_DEPTH_M: f64 = 0.4e-3;
 const PAPER_EDGE_RADIUS_M: f64 = 0.5e-3;
 
-/// The race a defect sits on. Only the outer race is modelled today; `inner` and `ball`
-/// become variants when the model supports them (issue 9), and spec files that name
-/// them are rejected until then with a message saying so.
+/// The race a defect sits on, as the file formats name it (`outer`, `inner`, `ball`); the
+/// ball's index is a separate field of a [`Fault`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Race {
     /// A defect fixed on the outer race.
     Outer,
+    /// A defect on the inner race, turning with the shaft.
+    Inner,
+    /// A defect on the surface of one rolling element.
+    Ball,
 }
 
 impl Race {
-    /// The label written to the metadata table (`outer`).
+    /// The label written to the metadata table (`outer`, `inner`, `ball`).
     pub fn name(self) -> &'static str {
         match self {
             Race::Outer => "outer",
+            Race::Inner => "inner",
+            Race::Ball => "ball",
         }
     }
 
-    /// The model's race.
-    pub fn model(self) -> bearing_model::Race {
+    /// The model's race; `ball` is the ball's index (used for [`Race::Ball`] only).
+    pub fn model(self, ball: usize) -> bearing_model::Race {
         match self {
             Race::Outer => bearing_model::Race::Outer,
+            Race::Inner => bearing_model::Race::Inner,
+            Race::Ball => bearing_model::Race::Ball { ball },
         }
     }
 }
@@ -76,16 +83,23 @@ fn paper_edge_radius() -> f64 {
     PAPER_EDGE_RADIUS_M
 }
 
-/// One defect: race, angular position, shape and size (SI units). Missing size fields
-/// default to the paper's Table I spall, the shape to `edge_radius`.
+/// One defect: race (and the ball's index for a ball defect, default 0), angular position,
+/// shape and size (SI units). Missing size fields default to the paper's Table I spall,
+/// the shape to `edge_radius`. The position `defect_deg` means, per race (0° = +x, 90° =
+/// top, 270° = bottom, the load zone): the fixed centre on the outer race; the centre at
+/// `t = 0` on the inner race, which turns with the shaft; on a ball, the direction the
+/// defect faces at `t = 0` relative to the ball's radial direction (0° faces the outer
+/// race, 180° the inner race), see [`bearing_model::Defect::new`].
 ///
 /// As JSON (the Python API's `faults=[...]` entries):
 /// `{"race": "outer", "defect_deg": 270, "shape": "rectangular", "defect_length_m": 1.778e-4,
-/// "defect_depth_m": 2.794e-4}`.
+/// "defect_depth_m": 2.794e-4}`, `{"race": "ball", "ball": 3, "defect_deg": 0}`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Fault {
     race: Race,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ball: Option<usize>,
     defect_deg: f64,
     #[serde(default)]
     shape: Shape,
@@ -101,8 +115,15 @@ impl Fault {
     /// The paper's Table I spall on the outer race at `defect_deg` (0° = +x, 90° = top,
     /// 270° = bottom, the load zone).
     pub fn outer(defect_deg: f64) -> Self {
+        Self::paper(Race::Outer, defect_deg)
+    }
+
+    /// The paper's Table I spall (sizes as [`Fault::outer`]) on `race` at `defect_deg`
+    /// (on ball 0 for [`Race::Ball`]).
+    pub fn paper(race: Race, defect_deg: f64) -> Self {
         Self {
-            race: Race::Outer,
+            race,
+            ball: None,
             defect_deg,
             shape: Shape::EdgeRadius,
             defect_length_m: PAPER_LENGTH_M,
@@ -112,7 +133,7 @@ impl Fault {
     }
 
     /// A fault from its resolved values (the dataset engine's records); validated by
-    /// [`Fault::defect_spec`].
+    /// [`Fault::add_to`].
     pub(crate) fn new(
         race: Race,
         defect_deg: f64,
@@ -123,6 +144,7 @@ impl Fault {
     ) -> Self {
         Self {
             race,
+            ball: None,
             defect_deg,
             shape,
             defect_length_m,
@@ -134,6 +156,11 @@ impl Fault {
     /// The race.
     pub fn race(&self) -> Race {
         self.race
+    }
+
+    /// The ball's index for a ball defect (0 unless set); `None` for the races.
+    pub fn ball(&self) -> Option<usize> {
+        (self.race == Race::Ball).then_some(self.ball.unwrap_or(0))
     }
 
     /// Angular position, degrees.
@@ -165,9 +192,22 @@ impl Fault {
     ///
     /// # Errors
     /// [`Error::Model`] for an invalid size (non-positive length or depth, ...),
-    /// [`Error::Parameter`] for a non-finite position.
+    /// [`Error::Parameter`] for a non-finite position, [`Error::InvalidParameter`]
+    /// (`ball`) for a ball index given with a race defect (a ball index beyond the
+    /// bearing's balls is reported when the model is built).
     pub fn add_to<I: Integrator>(&self, scenario: Scenario<I>) -> Result<Scenario<I>, Error> {
-        let (race, deg) = (self.race.model(), self.defect_deg);
+        if let Some(b) = self.ball.filter(|_| self.race != Race::Ball) {
+            return Err(Error::InvalidParameter {
+                name: "ball",
+                value: b.to_string(),
+                reason: format!(
+                    "a ball index belongs to a ball defect, not to race `{}`",
+                    self.race.name()
+                ),
+            });
+        }
+        let race = self.race.model(self.ball.unwrap_or(0));
+        let deg = self.defect_deg;
         let (length, depth) = (self.defect_length_m, self.defect_depth_m);
         match self.shape {
             Shape::EdgeRadius => scenario.with_defect(

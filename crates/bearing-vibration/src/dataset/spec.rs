@@ -335,16 +335,30 @@ pub enum FaultType {
     /// A healthy bearing.
     #[default]
     None,
-    /// An outer-race defect (`inner` and `ball` join with issue 9).
+    /// An outer-race defect.
     Outer,
+    /// An inner-race defect (turning with the shaft).
+    Inner,
+    /// A defect on ball 0.
+    Ball,
 }
 
 impl FaultType {
-    /// The label written to the metadata table (`none`, `outer`).
+    /// The label written to the metadata table (`none`, `outer`, `inner`, `ball`).
     pub fn name(self) -> &'static str {
+        match self.race() {
+            None => "none",
+            Some(r) => r.name(),
+        }
+    }
+
+    /// The race of the defect (`None` for a healthy bearing).
+    pub fn race(self) -> Option<Race> {
         match self {
-            FaultType::None => "none",
-            FaultType::Outer => "outer",
+            FaultType::None => None,
+            FaultType::Outer => Some(Race::Outer),
+            FaultType::Inner => Some(Race::Inner),
+            FaultType::Ball => Some(Race::Ball),
         }
     }
 }
@@ -528,8 +542,8 @@ impl Spec {
                     p.validate(&field(name))?;
                 }
             }
-            match g.fault {
-                FaultType::None => {
+            match g.fault.race() {
+                None => {
                     if let Some(name) = AXES[2..]
                         .iter()
                         .zip(&g.params()[2..])
@@ -542,7 +556,7 @@ impl Spec {
                         ));
                     }
                 }
-                FaultType::Outer => {
+                Some(_) => {
                     if g.defect_deg.is_none() {
                         return Err(DatasetError::invalid(
                             field("defect_deg"),
@@ -638,20 +652,17 @@ impl Spec {
                 .map_or(default, |p| p.value(index[i], seed, AXES[i]))
         };
         let (rpm0, load0) = self.preset_defaults[gi];
-        let fault = match g.fault {
-            FaultType::None => None,
-            FaultType::Outer => {
-                let paper = Fault::outer(0.0);
-                Some(Fault::new(
-                    Race::Outer,
-                    value(2, f64::NAN),
-                    g.shape,
-                    value(3, paper.defect_length_m()),
-                    value(4, paper.defect_depth_m()),
-                    value(5, paper.edge_radius_m().unwrap_or(f64::NAN)),
-                ))
-            }
-        };
+        let fault = g.fault.race().map(|race| {
+            let paper = Fault::paper(race, 0.0);
+            Fault::new(
+                race,
+                value(2, f64::NAN),
+                g.shape,
+                value(3, paper.defect_length_m()),
+                value(4, paper.defect_depth_m()),
+                value(5, paper.edge_radius_m().unwrap_or(f64::NAN)),
+            )
+        });
         Ok(Record {
             id,
             seed,

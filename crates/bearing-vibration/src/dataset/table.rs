@@ -3,7 +3,7 @@
 //! Arrow), uncompressed, one row group.
 //!
 //! Columns: `id`, `shard`, `row` (position in the shard file), `seed`, `group`, `label`,
-//! `fault` (`none`, `outer`), `preset`, `rpm`, `shaft_hz`, `load_n`, `defect_deg`,
+//! `fault` (`none`, `outer`, `inner`, `ball`), `preset`, `rpm`, `shaft_hz`, `load_n`, `defect_deg`,
 //! `shape`, `defect_length_m`, `defect_depth_m`, `edge_radius_m` (null where a record has
 //! no defect, or `edge_radius_m` for a shape without one), the kinematic `ftf_hz`,
 //! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, and `sample_rate_hz`, `duration_s`, `settle_s`.
