@@ -11,7 +11,8 @@ with the message of the Rust error, which names the parameter and the value.
 
 Functions:
 
-* :func:`simulate` – one simulated run (time, accelerations, and its ``meta`` JSON).
+* :func:`simulate` – one simulated run (time, accelerations, shaft angle and its ``meta``
+  JSON).
 * :func:`diagnose` – the graded diagnosis of a record (as ``examples/diagnose.rs --json``).
 * :func:`envelope_spectrum` – band-pass, Hilbert envelope, amplitude spectrum.
 * :func:`fault_frequencies` – FTF, BPFO, BPFI, BSF of a bearing at a speed.
@@ -122,7 +123,9 @@ def simulate(
     bearing: str = "6205",
     faults: Sequence[Mapping[str, Any]] = (),
     rpm: Optional[float] = None,
+    rpm_end: Optional[float] = None,
     load_n: Optional[float] = None,
+    slip_percent: float = 0.0,
     duration_s: float = 1.0,
     fs: float = 20_000.0,
     seed: int = 0,
@@ -135,34 +138,48 @@ def simulate(
     Args:
         bearing: model preset, ``"6205"`` (``"cwru_6205"``: SKF 6205-2RS, Hertz contacts)
             or ``"paper_table_i"``.
-        faults: defects, each a dict ``{"race": "outer", "defect_deg": 270,
-            "shape": "edge_radius" | "rectangular" | "half_sine",
-            "defect_length_m": 4e-3, "defect_depth_m": 0.4e-3, "edge_radius_m": 0.5e-3}``;
-            only ``race`` and ``defect_deg`` are required (the sizes default to the
-            paper's Table I spall). Angles: 0° = +x, 90° = top, 270° = bottom (load zone).
-            Empty: a healthy bearing.
-        rpm: shaft speed in rpm (default: the preset's, 1797).
+        faults: defects, any number, each a dict ``{"race": "outer" | "inner" | "ball",
+            "defect_deg": 270, "shape": "edge_radius" | "rectangular" | "half_sine",
+            "defect_length_m": 4e-3, "defect_depth_m": 0.4e-3, "edge_radius_m": 0.5e-3}``
+            (and ``"ball": i``, the 0-based index of the ball, for a ball defect; default
+            0); only ``race`` and ``defect_deg`` are required (the sizes default to the
+            paper's Table I spall). ``defect_deg`` (0° = +x, 90° = top, 270° = bottom,
+            the load zone) is the fixed position on the outer race, the position at
+            ``t = 0`` on the inner race (which turns with the shaft), and on a ball the
+            direction the defect faces at ``t = 0`` (0° = towards the outer race, 180° =
+            towards the inner race). Empty: a healthy bearing.
+        rpm: shaft speed in rpm (default: the preset's, 1797); the start speed with
+            ``rpm_end``.
+        rpm_end: speed in rpm at the end of the run: a linear ramp from ``rpm`` at
+            ``t = 0`` to ``rpm_end`` at ``duration_s``. ``None``: constant speed.
         load_n: radial load in N, acting downwards (default: the preset's).
+        slip_percent: random slip of the rolling elements, rms in percent of the cage
+            speed, in [0, 10] (the literature's 1-2 % typical; 0 = none).
         duration_s: simulated time in s, from rest in static equilibrium.
         fs: output sample rate in Hz.
-        seed: recorded in ``meta``; the model has no random part yet (slip and noise
-            will draw from it).
+        seed: seed of the slip (same seed, same record to the last bit).
         oversampling: the model is sampled at ``oversampling * fs`` and anti-alias
             decimated to ``fs``; ``None`` = the smallest factor reaching 160 kHz.
         rtol, atol: tolerances of the Dormand-Prince 5(4) integrator (state in m, m/s, rad).
 
     Returns:
-        ``{"t": s, "ax": m/s², "ay": m/s², "meta": JSON str}`` – time and the inner race's
-        horizontal and vertical (positive up) acceleration, float64 arrays of equal
-        length; ``meta`` holds every parameter, the fault label and the version.
+        ``{"t": s, "ax": m/s², "ay": m/s², "shaft_angle": rad, "meta": JSON str}`` – time,
+        the inner race's horizontal and vertical (positive up) acceleration and the
+        shaft angle (unwrapped, 0 at ``t = 0``), float64 arrays of equal length: the
+        arrays of ``cargo run --example simulate -- --out x.npz``. ``meta`` holds every
+        parameter, the fault label (``none``, ``outer``, ``inner``, ``ball``, or the
+        races joined by ``+`` for several defects), the version, and under ``scenario``
+        the same description of the run as the ``.npz``'s ``meta["scenario"]``.
     """
     faults_json = json.dumps(list(faults), default=_json_default)
     q = None if oversampling is None else _count(oversampling, "oversampling", 1)
-    t, ax, ay, meta = _native.simulate(
+    t, ax, ay, shaft_angle, meta = _native.simulate(
         bearing,
         faults_json,
         rpm,
+        rpm_end,
         load_n,
+        slip_percent,
         duration_s,
         fs,
         _count(seed, "seed"),
@@ -170,7 +187,7 @@ def simulate(
         rtol,
         atol,
     )
-    return {"t": t, "ax": ax, "ay": ay, "meta": meta}
+    return {"t": t, "ax": ax, "ay": ay, "shaft_angle": shaft_angle, "meta": meta}
 
 
 def diagnose(

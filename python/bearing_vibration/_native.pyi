@@ -36,14 +36,16 @@ def simulate(
     bearing: str,
     faults_json: str,
     rpm: Optional[float],
+    rpm_end: Optional[float],
     load_n: Optional[float],
+    slip_percent: float,
     duration_s: float,
     fs: float,
     seed: int,
     oversampling: Optional[int],
     rtol: float,
     atol: float,
-) -> Tuple[_F64, _F64, _F64, str]: ...
+) -> Tuple[_F64, _F64, _F64, _F64, str]: ...
 def read_record(path: str, key: Optional[str] = None) -> _F64: ...
 def dataset_info(source: str, kind: str) -> str: ...
 def dataset_generate(

@@ -1,9 +1,11 @@
 //! `simulate`: one run of the facade's `Scenario`, returned as arrays plus a `meta` JSON
-//! string that says what the record is (every parameter, the fault label, the version).
+//! string that says what the record is (every parameter, the fault labels, the version):
+//! the content of the `simulate` example's `.npz` (`t`, `ax`, `ay`, `shaft_angle`, `meta`,
+//! whose `scenario` entry is [`Scenario::metadata`] in both).
 
 use bearing_vibration::dataset::Fault;
 use bearing_vibration::ode::DormandPrince54;
-use bearing_vibration::{Bearing, Error, Scenario};
+use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 
@@ -19,28 +21,42 @@ fn preset(name: &str) -> Result<Bearing, Error> {
 }
 
 /// What [`simulate`] returns: time (s), horizontal and vertical inner-race acceleration
-/// (m/s²) and the `meta` JSON.
+/// (m/s²), shaft angle (rad) and the `meta` JSON.
 type Simulated<'py> = (
+    Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     String,
 );
 
-/// Simulates `bearing` at `rpm` under `load_n` N with the outer-race `faults` (a JSON
-/// list of fault objects) for `duration_s` s, output at `fs` Hz (anti-alias decimated from
-/// `oversampling · fs`, automatic when `None`), Dormand-Prince 5(4) at `rtol`/`atol`.
-/// `seed` is recorded in `meta` (the model has no random part yet: slip and noise will use
-/// it). Returns `(t, ax, ay, meta)`.
+/// The fault label of a record: `none`, the race (`outer`, `inner`, `ball`) of a single
+/// defect, or the races joined by `+` (`inner+ball`) for several.
+fn label(faults: &[Fault]) -> String {
+    if faults.is_empty() {
+        return "none".into();
+    }
+    let names: Vec<&str> = faults.iter().map(|f| f.race().name()).collect();
+    names.join("+")
+}
+
+/// Simulates `bearing` at `rpm` (or a linear ramp from `rpm` at `t = 0` to `rpm_end` at
+/// the end of the run) under `load_n` N with the `faults` (a JSON list of fault objects:
+/// outer, inner or ball defects, any number) for `duration_s` s, output at `fs` Hz
+/// (anti-alias decimated from `oversampling · fs`, automatic when `None`), with a random
+/// slip of `slip_percent` % rms of the cage speed drawn from `seed`, Dormand-Prince 5(4) at
+/// `rtol`/`atol`. Returns `(t, ax, ay, shaft_angle, meta)`.
 #[pyfunction]
-#[pyo3(signature = (bearing, faults_json, rpm, load_n, duration_s, fs, seed, oversampling, rtol, atol))]
+#[pyo3(signature = (bearing, faults_json, rpm, rpm_end, load_n, slip_percent, duration_s, fs, seed, oversampling, rtol, atol))]
 #[allow(clippy::too_many_arguments)] // mirrors the keyword arguments of the Python function
 pub fn simulate<'py>(
     py: Python<'py>,
     bearing: &str,
     faults_json: &str,
     rpm: Option<f64>,
+    rpm_end: Option<f64>,
     load_n: Option<f64>,
+    slip_percent: f64,
     duration_s: f64,
     fs: f64,
     seed: u64,
@@ -50,7 +66,7 @@ pub fn simulate<'py>(
 ) -> PyResult<Simulated<'py>> {
     let faults: Vec<Fault> =
         serde_json::from_str(faults_json).map_err(|e| py_err(Error::Json(e)))?;
-    let run = || -> Result<_, Error> {
+    let run = || -> Result<(Signal, String), Error> {
         let mut s = Scenario::new(preset(bearing)?)?
             .with_duration_s(duration_s)?
             .with_sample_rate_hz(fs)?
@@ -58,6 +74,11 @@ pub fn simulate<'py>(
         if let Some(rpm) = rpm {
             s = s.with_shaft_rpm(rpm)?;
         }
+        let rpm_start = s.shaft_rpm();
+        if let Some(end) = rpm_end {
+            s = s.with_rpm_ramp(rpm_start, end, duration_s)?;
+        }
+        s = s.with_slip_percent(slip_percent)?.with_seed(seed)?;
         if let Some(load) = load_n {
             s = s.with_load_n(load)?;
         }
@@ -68,24 +89,24 @@ pub fn simulate<'py>(
             s = f.add_to(s)?;
         }
         let signal = s.simulate()?;
-        let label = match faults.first() {
-            None => "none",
-            Some(f) => f.race().name(),
-        };
         let meta = serde_json::json!({
             "bearing": s.bearing().name(),
-            "rpm": s.shaft_rpm(),
+            "rpm": rpm_start,
+            "rpm_end": rpm_end,
             "load_n": s.load_n(),
+            "slip_percent": slip_percent,
             "duration_s": s.duration_s(),
             "sample_rate_hz": fs,
             "oversampling": signal.oversampling,
             "seed": seed,
-            "fault": label,
+            "fault": label(&faults),
             "faults": faults,
             "solver": {"method": "dormand_prince54", "rtol": rtol, "atol": atol},
             "channels": {"t": "s", "ax": "m/s^2, inner race, horizontal",
-                         "ay": "m/s^2, inner race, vertical (positive up)"},
+                         "ay": "m/s^2, inner race, vertical (positive up)",
+                         "shaft_angle": "rad, unwrapped, 0 at t = 0"},
             "generator": concat!("bearing-vibration ", env!("CARGO_PKG_VERSION")),
+            "scenario": s.metadata(),
         });
         Ok((signal, meta.to_string()))
     };
@@ -94,6 +115,7 @@ pub fn simulate<'py>(
         signal.t.into_pyarray(py),
         signal.ax.into_pyarray(py),
         signal.ay.into_pyarray(py),
+        signal.shaft_angle.into_pyarray(py),
         meta,
     ))
 }

@@ -122,8 +122,16 @@ def test_simulate_outer_race_shows_bpfo_and_meta():
 def test_simulate_rejects_bad_arguments():
     with pytest.raises(ValueError, match="shaft_rpm"):
         bv.simulate(rpm=-1.0, duration_s=0.05)
-    with pytest.raises(ValueError, match="inner"):
-        bv.simulate(faults=[{"race": "inner", "defect_deg": 0.0}], duration_s=0.05)
+    with pytest.raises(ValueError, match="unknown variant `cage`"):
+        bv.simulate(faults=[{"race": "cage", "defect_deg": 0.0}], duration_s=0.05)
+    with pytest.raises(ValueError, match="`ball` = 2"):
+        bv.simulate(faults=[{"race": "inner", "ball": 2, "defect_deg": 0.0}], duration_s=0.05)
+    with pytest.raises(ValueError, match="ball"):  # the 6205 has 9 balls, 0..8
+        bv.simulate(faults=[{"race": "ball", "ball": 9, "defect_deg": 0.0}], duration_s=0.05)
+    with pytest.raises(ValueError, match="slip_percent"):
+        bv.simulate(slip_percent=20.0, duration_s=0.05)
+    with pytest.raises(ValueError, match="ramp_end_rad_s` = NaN"):
+        bv.simulate(rpm_end=float("nan"), duration_s=0.05)
     with pytest.raises(ValueError, match="unknown field `angle`"):
         bv.simulate(faults=[{"race": "outer", "angle": 0.0}], duration_s=0.05)
     with pytest.raises(ValueError, match="known presets"):
@@ -134,3 +142,61 @@ def test_simulate_rejects_bad_arguments():
         bv.simulate(seed=-1, duration_s=0.05)
     with pytest.raises(TypeError):
         bv.simulate(fs="fast", duration_s=0.05)
+
+
+def test_simulate_shaft_angle_is_the_integral_of_the_speed():
+    # Constant speed: theta = 2 pi rpm/60 t; linear ramp w0 -> w1 over T:
+    # theta = w0 t + (w1 - w0) t^2 / (2 T).
+    fs, T = 12_000.0, 0.2
+    const = bv.simulate(rpm=1797.0, duration_s=T, fs=fs)
+    t = const["t"]
+    assert const["shaft_angle"].shape == t.shape
+    np.testing.assert_allclose(const["shaft_angle"], 2 * np.pi * 1797.0 / 60.0 * t, rtol=1e-9, atol=1e-9)
+    ramp = bv.simulate(rpm=1500.0, rpm_end=1800.0, duration_s=T, fs=fs)
+    w0, w1 = 2 * np.pi * 1500.0 / 60.0, 2 * np.pi * 1800.0 / 60.0
+    np.testing.assert_allclose(ramp["shaft_angle"], w0 * t + (w1 - w0) * t**2 / (2 * T), rtol=1e-9, atol=1e-9)
+    meta = json.loads(ramp["meta"])
+    assert (meta["rpm"], meta["rpm_end"]) == (1500.0, 1800.0)
+    assert meta["scenario"]["speed_profile_rad_s"] is not None
+    assert json.loads(const["meta"])["rpm_end"] is None
+
+
+def test_simulate_inner_race_shows_bpfi():
+    fs, rpm = 12_000.0, 1797.0
+    sim = bv.simulate(faults=[{"race": "inner", "defect_deg": 270.0}], rpm=rpm, duration_s=1.1, fs=fs)
+    meta = json.loads(sim["meta"])
+    assert meta["fault"] == "inner" and meta["scenario"]["faults"] == ["inner"]
+    # Kinematic BPFI: CWRU's multiple 5.4152 x shaft (162.2 Hz). An inner-race spall turns
+    # through the load zone once per revolution, so its envelope line comes with sidebands
+    # at BPFI + k shaft (Randall & Antoni, MSSP 25 (2011), sec. 2): the strongest line
+    # between 100 and 400 Hz is on that comb (|k| <= 3), and BPFI itself is the largest
+    # line within +-10 Hz of it.
+    f, a = bv.envelope_spectrum(sim["ay"][1200:], fs, band=(1000.0, 5000.0))
+    shaft, bpfi = rpm / 60.0, 5.4152 * rpm / 60.0
+    win = (f > 100.0) & (f < 400.0)
+    peak = f[win][np.argmax(a[win])]
+    assert min(abs(peak - (bpfi + k * shaft)) for k in range(-3, 4)) <= 1.0 + 0.01 * peak
+    near = np.abs(f - bpfi) <= 10.0
+    assert abs(f[near][np.argmax(a[near])] - bpfi) <= 1.0 + 0.01 * bpfi
+
+
+def test_simulate_several_faults_slip_and_seed():
+    base = dict(rpm=1797.0, duration_s=0.15, fs=12_000.0)
+    faults = [{"race": "inner", "defect_deg": 0.0}, {"race": "ball", "ball": 3, "defect_deg": 180.0}]
+    two = bv.simulate(faults=faults, **base)
+    meta = json.loads(two["meta"])
+    assert meta["fault"] == "inner+ball"
+    assert [d["race"] for d in meta["scenario"]["defects"]] == ["inner", "ball"]
+    assert meta["scenario"]["defects"][1]["ball"] == 3 and meta["faults"][1]["ball"] == 3
+    healthy = bv.simulate(**base)
+    assert not np.array_equal(two["ay"], healthy["ay"])
+    # No slip: the seed changes nothing. With slip: the same seed gives the same bits,
+    # another seed another record.
+    assert np.array_equal(bv.simulate(seed=1, **base)["ay"], bv.simulate(seed=2, **base)["ay"])
+    a = bv.simulate(slip_percent=1.0, seed=1, faults=faults, **base)
+    b = bv.simulate(slip_percent=1.0, seed=1, faults=faults, **base)
+    c = bv.simulate(slip_percent=1.0, seed=2, faults=faults, **base)
+    assert np.array_equal(a["ay"], b["ay"]) and a["meta"] == b["meta"]
+    assert not np.array_equal(a["ay"], c["ay"])
+    m = json.loads(a["meta"])
+    assert (m["slip_percent"], m["seed"], m["scenario"]["slip_percent"]) == (1.0, 1, 1.0)

@@ -156,8 +156,8 @@ def test_a_killed_run_resumes_to_the_same_bytes(tmp_path, reference):
 def test_errors_are_clean(tmp_path):
     with pytest.raises(ValueError, match="unknown field `slip_percent`"):
         dataset.generate(dict(SPEC, slip_percent=1.0), tmp_path / "a", progress=False)
-    with pytest.raises(ValueError, match="inner"):
-        bad = dict(SPEC, group=[dict(SPEC["group"][1], fault="inner")])
+    with pytest.raises(ValueError, match="unknown variant `cage`"):
+        bad = dict(SPEC, group=[dict(SPEC["group"][1], fault="cage")])
         dataset.generate(bad, tmp_path / "b", progress=False)
     with pytest.raises(ValueError, match="shard"):
         dataset.generate(SPEC, tmp_path / "c", shard="2/2")
@@ -172,4 +172,4 @@ def test_errors_are_clean(tmp_path):
 
 def test_the_shipped_spec_parses():
     info = dataset.info(REPO / "examples" / "specs" / "cwru_like.toml")
-    assert info["n_records"] == 216 and info["samples_per_record"] == 12_000
+    assert info["n_records"] == 432 and info["samples_per_record"] == 12_000
