@@ -12,8 +12,10 @@
 //! | [`analysis`] | band-pass → envelope → envelope spectrum → fault-line amplitudes with a local background ([`EnvelopeAnalysis`]) |
 //! | [`sweep`] | parallel, deterministic sweeps of defect angle, speed or load |
 //! | [`study`] | the paper's study (`paper_reproduction`) and the CWRU validation as functions returning result structs |
+//! | [`measurement`] | the measurement chain: sensor band limit, a healthy background recording, seeded noise at an SNR or density |
 //! | [`io`] | read `.npy`/`.npz`/`.wav`/`.csv`/`.mat` (one [`io::read_signal`] by extension), write `.npy`/`.csv`/`.wav` |
 //! | [`plot`] | SVG figures (time panels, spectra linear or in dB with named fault-line markers, curves), plain tick labels |
+//! | [`rig`] | test rigs: the `cwru_rig` preset (CWRU drive end at 0 HP with its identified transmission path and noise) and the identification procedure |
 //! | [`report`] | pictures of every diagnosis (annotated envelope spectrum, kurtogram map, time signal) and a self-contained HTML report of a batch |
 //! | [`error`] | [`Error`], every error of the workspace in one enum |
 //!
@@ -71,8 +73,10 @@ pub mod analysis;
 pub mod dataset;
 pub mod error;
 pub mod io;
+pub mod measurement;
 pub mod plot;
 pub mod report;
+pub mod rig;
 pub mod scenario;
 pub mod study;
 pub mod sweep;

@@ -181,6 +181,9 @@ pub fn write_npy_columns(path: impl AsRef<Path>, columns: &[&[f64]]) -> Result<(
 pub enum NpzArray<'a> {
     /// A 1-D float64 array, shape `(n,)`.
     F64(&'a [f64]),
+    /// A float64 column, shape `(n, 1)`: the layout of the CWRU records' `DE`, `FE` and
+    /// `BA` arrays.
+    F64Column(&'a [f64]),
     /// A text, stored as NumPy stores a Python `str`: a 0-d array of dtype `<U{n}` (`n`
     /// code points, UTF-32 little-endian); `str(numpy.load(path)[name])` gives it back.
     Text(&'a str),
@@ -199,11 +202,16 @@ pub fn write_npz_to<W: Write + Seek>(
     let options = npyz::zip::write::FileOptions::default();
     for (name, array) in arrays {
         match array {
-            NpzArray::F64(x) => {
+            NpzArray::F64(x) | NpzArray::F64Column(x) => {
+                let n = x.len() as u64;
+                let shape: &[u64] = match array {
+                    NpzArray::F64Column(_) => &[n, 1],
+                    _ => &[n],
+                };
                 let mut w = npz
                     .array::<f64>(name, options)?
                     .default_dtype()
-                    .shape(&[x.len() as u64])
+                    .shape(shape)
                     .begin_nd()?;
                 w.extend(x.iter().copied())?;
                 w.finish()?;

@@ -255,6 +255,23 @@ pub fn clock_to_paper_deg(position: &str) -> Option<f64> {
     Some((90.0 - (h % 12.0) * 30.0).rem_euclid(360.0))
 }
 
+/// The fixed-band envelope analysis of the position study: band `[4·BPFO, 0.45·fs]`,
+/// lines searched within 2 % (the rig's speed drifts), of record `x` at `fs` Hz with the
+/// fault frequencies `f`.
+///
+/// # Errors
+/// As [`EnvelopeAnalysis::run`].
+pub fn position_analysis(
+    x: &[f64],
+    fs: f64,
+    f: &diagnostics::frequencies::FaultFrequencies,
+) -> Result<crate::analysis::EnvelopeResult, Error> {
+    EnvelopeAnalysis::new()
+        .with_band(4.0 * f.bpfo, 0.45 * fs)?
+        .with_slip(0.02)?
+        .run(x, fs, f)
+}
+
 /// Analyses the outer-race records of `dir` that carry a clock position (0.007-in defects
 /// only, so that positions are compared at equal size) with the fixed-band envelope
 /// analysis of the paper study (`[4·BPFO, 0.45·fs]`, slip 2 %), sorted 6:00, 3:00, 12:00.
@@ -273,10 +290,7 @@ pub fn cwru_positions(dir: &Path) -> Result<Vec<PositionRow>, Error> {
         }
         let x = io::read_npz(&rec.path, "DE")?;
         let f = geometry.fault_frequencies_hz(rec.rpm / 60.0)?;
-        let a = EnvelopeAnalysis::new()
-            .with_band(4.0 * f.bpfo, 0.45 * rec.sample_rate_hz)?
-            .with_slip(0.02)?
-            .run(&x, rec.sample_rate_hz, &f)?;
+        let a = position_analysis(&x, rec.sample_rate_hz, &f)?;
         let b = a
             .line(Line::Bpfo)
             .copied()

@@ -38,8 +38,8 @@ mod report;
 
 pub use self::cwru::{
     clock_to_paper_deg, cwru_drive_end, cwru_positions, cwru_records, cwru_validation,
-    default_cwru_dir, diagnose_signal, model_positions, CwruRecord, CwruRow, CwruValidation,
-    PositionRow, VERDICTS,
+    default_cwru_dir, diagnose_signal, model_positions, position_analysis, CwruRecord, CwruRow,
+    CwruValidation, PositionRow, VERDICTS,
 };
 pub use self::paper::{paper_scenario, paper_study, AngleRow, PaperStudyConfig, PresetStudy};
 pub use self::report::{

@@ -1,0 +1,19 @@
+//! Test rigs: simulated records that a detector should not tell from a measurement.
+//!
+//! | file | what it holds |
+//! |---|---|
+//! | `rig/cwru.rs` | the `cwru_rig` preset ([`CwruRig`]): the CWRU drive end at 0 HP, 1797 rpm, 12 kHz, with its identified transmission path, noise and EDM-pit defects |
+//! | `rig/compare.rs` | the same figures of a simulated and a measured record ([`compare::RecordMetrics`]) |
+//! | `rig/detectability.rs` | detection rates of the diagnosis against the SNR ([`detection_rates`]) |
+//! | `rig/identify.rs` | the identification of a rig from one healthy and one faulty record ([`identify`]) |
+
+pub mod compare;
+mod cwru;
+mod detectability;
+pub mod identify;
+
+pub use cwru::{
+    edm_pit, CwruFault, CwruRig, RigRecord, CWRU_DEPTH_M, CWRU_SIZES_IN, INCH_M, RIG_LOAD_N,
+    RIG_RPM, RIG_SAMPLE_RATE_HZ,
+};
+pub use detectability::{detection_rates, DetectionRow};

@@ -1,0 +1,232 @@
+//! The `cwru_rig` preset and the measurement chain: the diagnosis of simulated records
+//! (healthy → none, outer-race pit at 6:00 → outer, inner-race pit → inner, with the
+//! preset's default noise), determinism of the noise, typed errors of every new
+//! parameter, and the preset's identified numbers against the shared records.
+//!
+//! The diagnosis tests check physics, not tuned numbers: the verdict of the project's
+//! rule (thresholds set by noise statistics, `docs/diagnostics.md`) on a 1 s record.
+
+use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
+use bearing_vibration::measurement::{Background, MeasurementChain, NoiseLevel, SensorBand};
+use bearing_vibration::rig::{edm_pit, identify, CwruFault, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
+use bearing_vibration::{io, study, Error};
+
+fn verdict(fault: CwruFault) -> (Verdict, String) {
+    let rec = CwruRig::new()
+        .with_fault(fault)
+        .unwrap()
+        .simulate()
+        .unwrap();
+    let g = study::cwru_drive_end().unwrap();
+    let d = study::diagnose_signal(
+        &rec.sensor_g,
+        RIG_SAMPLE_RATE_HZ,
+        RIG_RPM,
+        &g,
+        &DiagnosisConfig::default(),
+    )
+    .unwrap();
+    (d.verdict, d.summary)
+}
+
+#[test]
+fn healthy_rig_is_diagnosed_none() {
+    let (v, why) = verdict(CwruFault::None);
+    assert_eq!(v, Verdict::None, "{why}");
+}
+
+#[test]
+fn outer_race_pit_in_the_load_zone_is_diagnosed_outer() {
+    let (v, why) = verdict(CwruFault::Outer {
+        position_deg: 270.0,
+        size_in: 0.007,
+    });
+    assert_eq!(v, Verdict::Outer, "{why}");
+}
+
+#[test]
+fn inner_race_pit_is_diagnosed_inner() {
+    let (v, why) = verdict(CwruFault::Inner { size_in: 0.007 });
+    assert_eq!(v, Verdict::Inner, "{why}");
+}
+
+#[test]
+fn same_seed_same_record_other_seed_other_noise() {
+    let rig = CwruRig::new()
+        .with_fault(CwruFault::Outer {
+            position_deg: 270.0,
+            size_in: 0.007,
+        })
+        .unwrap()
+        .with_duration_s(0.3)
+        .unwrap();
+    let a = rig.clone().with_seed(1).simulate().unwrap();
+    let b = rig.clone().with_seed(1).simulate().unwrap();
+    let c = rig.clone().with_seed(2).simulate().unwrap();
+    let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&a.sensor_g), bits(&b.sensor_g));
+    assert_eq!(
+        a.signal, c.signal,
+        "the simulation does not depend on the noise seed"
+    );
+    let differ = a
+        .sensor_g
+        .iter()
+        .zip(&c.sensor_g)
+        .filter(|(x, y)| x != y)
+        .count();
+    assert_eq!(differ, a.sensor_g.len(), "every sample gets other noise");
+    // the noise is the difference; its σ is the preset's density × √(fs/2), in g
+    let d: Vec<f64> = a
+        .sensor_g
+        .iter()
+        .zip(&c.sensor_g)
+        .map(|(x, y)| x - y)
+        .collect();
+    let rms = (d.iter().map(|v| v * v).sum::<f64>() / d.len() as f64).sqrt();
+    let sigma_g = CwruRig::NOISE_DENSITY_M_S2 * (RIG_SAMPLE_RATE_HZ / 2.0).sqrt() / 9.80665;
+    // difference of two independent noises: σ√2; 2 400 samples → 1.5 % standard error
+    assert!(
+        (rms / (sigma_g * 2f64.sqrt()) - 1.0).abs() < 0.1,
+        "{rms} vs {sigma_g}"
+    );
+}
+
+fn name_of(e: Error) -> &'static str {
+    match e {
+        Error::InvalidParameter { name, .. } => name,
+        Error::Parameter(p) => p.name,
+        Error::Model(bearing_vibration::bearing_model::ModelError::Parameter(p)) => p.name,
+        other => panic!("not a parameter error: {other}"),
+    }
+}
+
+#[test]
+fn bad_parameters_give_typed_errors_naming_them() {
+    assert_eq!(
+        name_of(NoiseLevel::snr_db(f64::NAN).unwrap_err()),
+        "noise_snr_db"
+    );
+    assert_eq!(
+        name_of(NoiseLevel::density(-1.0).unwrap_err()),
+        "noise_density"
+    );
+    assert_eq!(
+        name_of(SensorBand::lowpass(0.0).unwrap_err()),
+        "sensor_high_hz"
+    );
+    assert_eq!(
+        name_of(SensorBand::bandpass(-5.0, 10.0).unwrap_err()),
+        "sensor_low_hz"
+    );
+    assert_eq!(
+        name_of(
+            SensorBand::lowpass(100.0)
+                .unwrap()
+                .with_order(9)
+                .unwrap_err()
+        ),
+        "sensor_order"
+    );
+    assert_eq!(name_of(edm_pit(0.0).unwrap_err()), "size_in");
+    assert_eq!(name_of(edm_pit(f64::INFINITY).unwrap_err()), "size_in");
+    let rig = CwruRig::new();
+    assert_eq!(
+        name_of(rig.clone().with_duration_s(-1.0).unwrap_err()),
+        "duration_s"
+    );
+    assert_eq!(
+        name_of(rig.clone().with_duration_s(0.15).unwrap_err()),
+        "duration_s"
+    );
+    let bad_size = CwruFault::Inner { size_in: -0.007 };
+    assert_eq!(
+        name_of(rig.clone().with_fault(bad_size).unwrap_err()),
+        "size_in"
+    );
+    let bad_pos = CwruFault::Outer {
+        position_deg: f64::NAN,
+        size_in: 0.007,
+    };
+    assert_eq!(
+        name_of(rig.clone().with_fault(bad_pos).unwrap_err()),
+        "position_deg"
+    );
+    // SNR of a zero signal has no reference
+    let chain = MeasurementChain::new().with_noise(NoiseLevel::snr_db(10.0).unwrap());
+    assert_eq!(
+        name_of(chain.apply(&[0.0; 100], 1000.0).unwrap_err()),
+        "noise_snr_db"
+    );
+    assert_eq!(name_of(chain.apply(&[], 1000.0).unwrap_err()), "signal");
+    assert_eq!(
+        name_of(chain.apply(&[1.0; 10], -1.0).unwrap_err()),
+        "sample_rate_hz"
+    );
+    // background: rate not an integer multiple, too short, unreadable scale
+    let b = Background::from_samples(vec![0.0; 100], 44_100.0, "test").unwrap();
+    let chain = MeasurementChain::new().with_background(b);
+    assert_eq!(
+        name_of(chain.apply(&[1.0; 10], 12_000.0).unwrap_err()),
+        "background"
+    );
+    assert_eq!(
+        name_of(Background::read("x.npz", None, 12_000.0, 0.0).unwrap_err()),
+        "background_scale"
+    );
+    // and the measured record never holds NaN for valid input
+    let ok = MeasurementChain::new()
+        .with_noise(NoiseLevel::snr_db(-15.0).unwrap())
+        .apply(&[1.0, -1.0, 0.5], 1000.0)
+        .unwrap();
+    assert!(ok.samples.iter().all(|v| v.is_finite()));
+}
+
+fn cwru_dir() -> Option<std::path::PathBuf> {
+    let dir = study::default_cwru_dir();
+    if dir.join("1797_Normal.npz").exists() {
+        return Some(dir);
+    }
+    assert!(
+        std::env::var("CI").as_deref() != Ok("true"),
+        "CWRU data not found at {} (required when CI=true; set CWRU_DATA_DIR)",
+        dir.display()
+    );
+    eprintln!("skipping: CWRU data not found at {}", dir.display());
+    None
+}
+
+/// The preset's noise density is the one `1797_Normal` gives by the documented
+/// identification (white noise with its RMS after decimation to 12 kHz).
+#[test]
+fn preset_noise_density_is_identified_from_the_healthy_record() {
+    let Some(dir) = cwru_dir() else { return };
+    let x = io::read_npz(dir.join("1797_Normal.npz"), "DE").unwrap();
+    let x = bearing_vibration::diagnostics::resample::decimate(&x, 4).unwrap();
+    let rho_g = identify::noise_density(&x, RIG_SAMPLE_RATE_HZ).unwrap();
+    let rho = rho_g * 9.80665;
+    assert!(
+        (CwruRig::NOISE_DENSITY_M_S2 / rho - 1.0).abs() < 0.01,
+        "preset {} vs identified {rho} (m/s²)/√Hz",
+        CwruRig::NOISE_DENSITY_M_S2
+    );
+}
+
+/// A background recording at 48 kHz is decimated to 12 kHz and added sample for sample.
+#[test]
+fn background_recording_is_resampled_and_added() {
+    let Some(dir) = cwru_dir() else { return };
+    let path = dir.join("1797_Normal.npz");
+    let b = Background::read_cwru_spec(&format!("{}:DE", path.display()), 12_000.0).unwrap();
+    assert_eq!(b.sample_rate_hz(), 48_000.0);
+    let n = 6000;
+    let chain = MeasurementChain::new().with_background(b.clone());
+    let zero = vec![0.0; n];
+    let y = chain.apply(&zero, 12_000.0).unwrap().samples;
+    let x = io::read_npz(&path, "DE").unwrap();
+    let want = bearing_vibration::diagnostics::resample::decimate(&x, 4).unwrap();
+    // away from the end of the decimated segment the samples agree with decimating all
+    for k in 0..n - 100 {
+        assert!((y[k] / 9.80665 - want[k]).abs() < 1e-9, "sample {k}");
+    }
+}
