@@ -1,10 +1,13 @@
 //! Criterion benches of the bearing model: one right-hand-side evaluation (9 balls, and
-//! growth with 7..20 balls) and simulated seconds per wall-clock second for `cwru_6205`
-//! at 1797 rpm with Dormand-Prince 5(4), rtol 1e-6, output at 48 kHz.
+//! growth with 7..20 balls; rigid housing, and a moving housing with two resonances) and
+//! simulated seconds per wall-clock second for `cwru_6205` at 1797 rpm with
+//! Dormand-Prince 5(4), rtol 1e-6, output at 48 kHz (rigid housing, and the housing with
+//! one and with two resonances).
 //!
 //! `cargo bench -p bearing-model --bench model_rhs`
 use bearing_model::{
-    presets, simulate, BearingModel, ContactStiffness, Geometry, Material, SimulationSettings,
+    presets, simulate, BearingModel, ContactStiffness, Geometry, Housing, Material, Resonance,
+    SimulationSettings,
 };
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
@@ -14,6 +17,26 @@ fn cwru_with_defect() -> BearingModel {
     presets::cwru_6205_builder()
         .unwrap()
         .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
+        .unwrap()
+        .build()
+        .unwrap()
+}
+
+/// The spalled `cwru_6205` in a 5 kg housing on 2e8 N/m (≈ 1 kHz), with the first
+/// `n_resonances` of a 3 kHz (0.05 kg, ζ 3 %) and an 8 kHz (0.01 kg, ζ 5 %) resonance.
+fn cwru_in_housing(n_resonances: usize) -> BearingModel {
+    let mut h = Housing::new(5.0, 2e8, 2e3).unwrap();
+    for r in [(0.05, 3000.0, 0.03), (0.01, 8000.0, 0.05)]
+        .iter()
+        .take(n_resonances)
+    {
+        h = h
+            .with_resonance(Resonance::new(r.0, r.1, r.2).unwrap())
+            .unwrap();
+    }
+    cwru_with_defect()
+        .to_builder()
+        .with_housing(h)
         .unwrap()
         .build()
         .unwrap()
@@ -36,6 +59,12 @@ fn bench_rhs(c: &mut Criterion) {
     let mut dy = vec![0.0; y.len()];
     c.bench_function("rhs_cwru_6205_9_balls", |b| {
         b.iter(|| m.derivatives(0.0, black_box(&y), black_box(&mut dy)))
+    });
+    let mh = cwru_in_housing(2);
+    let yh = loaded_state(&mh);
+    let mut dyh = vec![0.0; yh.len()];
+    c.bench_function("rhs_cwru_6205_9_balls_housing_2_resonances", |b| {
+        b.iter(|| mh.derivatives(0.0, black_box(&yh), black_box(&mut dyh)))
     });
     let mut g = c.benchmark_group("rhs_vs_balls");
     for z in [7usize, 9, 12, 15, 20] {
@@ -73,6 +102,12 @@ fn bench_simulate(c: &mut Criterion) {
     g.bench_function("0.1_s_simulated", |b| {
         b.iter(|| simulate(black_box(&m), &settings).unwrap())
     });
+    for n_res in [1usize, 2] {
+        let mh = cwru_in_housing(n_res);
+        g.bench_function(format!("0.1_s_simulated_housing_{n_res}_resonances"), |b| {
+            b.iter(|| simulate(black_box(&mh), &settings).unwrap())
+        });
+    }
     g.finish();
 }
 

@@ -3,11 +3,16 @@
 //! load), for the `cwru_6205` preset and for 7-20 balls on a 60 mm pitch circle, each with
 //! the Table I spall at 270°.
 //!
-//! `cargo run --release -p bearing-model --example rhs_timing [-- batches]`
+//! `cargo run --release -p bearing-model --example rhs_timing [-- batches [housing]]`
+//!
+//! With `housing`, only the `cwru_6205` in a moving housing with two resonances
+//! (`docs/model.md` §14) is timed (so that a callgrind run counts that path alone).
 //!
 //! A small batch count (e.g. `-- 10`) makes a quick, repeatable workload for
 //! `valgrind --tool=callgrind` (instructions per evaluation).
-use bearing_model::{presets, BearingModel, ContactStiffness, Geometry, Material};
+use bearing_model::{
+    presets, BearingModel, ContactStiffness, Geometry, Housing, Material, Resonance,
+};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -42,6 +47,24 @@ fn main() {
         .unwrap()
         .build()
         .unwrap();
+    if std::env::args().any(|a| a == "housing") {
+        // in a moving housing with two resonances (docs/model.md §14)
+        let housing = Housing::new(5.0, 2e8, 2e3)
+            .and_then(|h| h.with_resonance(Resonance::new(0.05, 3000.0, 0.03)?))
+            .and_then(|h| h.with_resonance(Resonance::new(0.01, 8000.0, 0.05)?))
+            .unwrap();
+        let mh = m
+            .to_builder()
+            .with_housing(housing)
+            .unwrap()
+            .build()
+            .unwrap();
+        println!(
+            "cwru_6205 (9 balls) in a housing with 2 resonances: {:.1} ns per evaluation",
+            best_ns(&mh, batches)
+        );
+        return;
+    }
     println!(
         "cwru_6205 (9 balls): {:.1} ns per evaluation",
         best_ns(&m, batches)

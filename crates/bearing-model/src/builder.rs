@@ -36,6 +36,7 @@ use crate::contact::{hertz_point_contact, inner_curvature, outer_curvature, Cont
 use crate::defect::Defect;
 use crate::drops::DefectDrops;
 use crate::error::ModelError;
+use crate::housing::{Housing, HousingModel};
 use crate::kernel::Contacts;
 use crate::model::BearingModel;
 use crate::slip::Slip;
@@ -76,6 +77,7 @@ pub struct ModelBuilder {
     speed_profile: Option<Arc<dyn SpeedProfile>>,
     slip: Option<Slip>,
     defects: Vec<Defect>,
+    housing: Option<Housing>,
 }
 
 impl ModelBuilder {
@@ -203,6 +205,21 @@ impl ModelBuilder {
         self.defects.push(defect);
         Ok(self)
     }
+    /// Puts the outer race in a moving housing with its resonance chain and sensor
+    /// ([`crate::housing`]); replaces a housing set before.
+    ///
+    /// # Errors
+    /// None (the housing is validated by its constructor and setters); the `Result`
+    /// keeps every setter alike.
+    pub fn with_housing(mut self, housing: Housing) -> Result<Self, ModelError> {
+        self.housing = Some(housing);
+        Ok(self)
+    }
+    /// A rigid housing: the outer race fixed (the default; no housing degrees of freedom).
+    pub fn with_rigid_housing(mut self) -> Self {
+        self.housing = None;
+        self
+    }
     /// Removes all defects (healthy bearing).
     pub fn without_defects(mut self) -> Self {
         self.defects.clear();
@@ -240,10 +257,21 @@ impl ModelBuilder {
         };
         let proj = law.radial_projection(geometry.contact_angle_rad());
         let z = geometry.n_balls();
-        let layout = StateLayout::new(
-            u32::try_from(z)
-                .map_err(|_| ParameterError::new("n_balls", z as f64, "at most 2^32 - 1 balls"))?,
-        );
+        let n_balls = u32::try_from(z)
+            .map_err(|_| ParameterError::new("n_balls", z as f64, "at most 2^32 - 1 balls"))?;
+        let layout = match &self.housing {
+            None => StateLayout::new(n_balls),
+            Some(h) => StateLayout::with_housing(
+                n_balls,
+                u32::try_from(h.resonances().len()).map_err(|_| {
+                    ParameterError::new(
+                        "n_resonances",
+                        h.resonances().len() as f64,
+                        "at most 2^32 - 2 resonances",
+                    )
+                })?,
+            ),
+        };
         let pitch = (0..z)
             .map(|i| {
                 let (s, c) = (2.0 * PI * i as f64 / z as f64).sin_cos();
@@ -304,6 +332,7 @@ impl ModelBuilder {
             defects: self.defects,
             drops,
             pitch,
+            housing: self.housing.map(|h| HousingModel::new(h, z, ball_mass)),
         })
     }
 }
@@ -333,6 +362,7 @@ impl BearingModel {
             speed_profile: self.speed_profile().cloned(),
             slip: self.slip().copied(),
             defects: self.defects.clone(),
+            housing: self.housing().cloned(),
         }
     }
 }

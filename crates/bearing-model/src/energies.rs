@@ -31,19 +31,31 @@
 //! for `E = T + U`. [`BearingModel::energies`] returns every term. (The spin energies of
 //! the balls and the ring are functions of time alone: they enter `h` and `∂T/∂t` equally
 //! and cancel.)
+//!
+//! With a moving housing ([`crate::housing`]) `T` gains the housing's and the
+//! resonances' `½ m |ṙ|²` and the balls ride on the housing,
+//! `½ m_b |ṙ_h + q̇_i e_i + q_i ω_c n_i|²`, which adds a part linear in the velocities,
+//! `T₁ = Σ m_b q_i ω_c ṙ_h·n_i` (it drops out of `h`), and to `∂T/∂t` the term
+//! `Σ m_b [(q̇_i ω_c + q_i ω̇_c) ṙ_h·n_i − q_i ω_c² ṙ_h·e_i]`; `U` and `F` gain the links'
+//! `½ k |Δr|²`, `½ c |Δṙ|²`, and the contacts see `r − r_h` (equations in
+//! `docs/model.md` §14).
 
 use crate::error::ModelError;
-use crate::kernel::{BallContact, Dynamic, Needs, WithGap};
+use crate::kernel::{ball_direction, BallContact, Dynamic, Needs, WithGap};
 use crate::model::BearingModel;
 use crate::state::{check_len, StateLayout};
 
 /// Every energy-like quantity of a state (J and W).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Energies {
-    /// `T₂ = ½ M |ṙ|² + Σ ½ m_b q̇_i²`, J.
+    /// `T₂ = ½ M |ṙ|² + Σ ½ m_b q̇_i²` (with a housing, `docs/model.md` §14, also its
+    /// bodies' and the balls' motion with it), J.
     pub kinetic_quadratic: f64,
     /// `T₀ = Σ ½ m_b q_i² ω_c²` (orbital energy of the balls), J.
     pub kinetic_orbital: f64,
+    /// `T₁ = Σ m_b q_i ω_c ṙ_h·n_i`, the part of `T` linear in the velocities (a moving
+    /// housing; 0 for a rigid one), J.
+    pub kinetic_linear: f64,
     /// Potential energy `U` (support spring + contacts), J.
     pub potential: f64,
     /// Rayleigh function `F` (support damping + contact dampers in contact), W.
@@ -63,7 +75,7 @@ pub struct Energies {
 impl Energies {
     /// Mechanical energy `E = T + U`, J.
     pub fn total(&self) -> f64 {
-        self.kinetic_quadratic + self.kinetic_orbital + self.potential
+        self.kinetic_quadratic + self.kinetic_linear + self.kinetic_orbital + self.potential
     }
     /// Jacobi integral `h = T₂ − T₀ + U`, J.
     pub fn jacobi(&self) -> f64 {
@@ -141,6 +153,7 @@ impl BearingModel {
         let mut e = Energies {
             kinetic_quadratic: 0.5 * self.inner_mass * v2,
             kinetic_orbital: 0.0,
+            kinetic_linear: 0.0,
             potential: 0.5 * self.support_stiffness * (x * x + yy * yy),
             rayleigh: 0.5 * self.support_damping * v2,
             dissipated_power: self.support_damping * v2,
@@ -155,11 +168,29 @@ impl BearingModel {
         let c = self.contacts.damping;
         let (law, k_in, k_out) = (self.contacts.law, self.contacts.k_in, self.contacts.k_out);
         let qds = &y[l.ball_velocities()];
+        // the housing's velocity (zero for a rigid one) and the cage angle's (cos, sin)
+        let vh = if l.has_housing() {
+            let j = l.velocity_index(l.housing_index());
+            [y[j], y[j + 1]]
+        } else {
+            [0.0; 2]
+        };
+        let (sc, cc) = y[l.cage_angle_index()].sin_cos();
+        let mb = self.ball_mass;
         self.for_each_ball::<Dynamic>(sp, y, |i, q, b: &BallContact| {
             let qd = qds[i];
-            e.kinetic_quadratic += 0.5 * self.ball_mass * qd * qd;
-            e.kinetic_orbital += 0.5 * self.ball_mass * q * q * w * w;
-            e.kinetic_explicit_rate += self.ball_mass * q * q * w * w_dot;
+            e.kinetic_quadratic += 0.5 * mb * qd * qd;
+            e.kinetic_orbital += 0.5 * mb * q * q * w * w;
+            e.kinetic_explicit_rate += mb * q * q * w * w_dot;
+            if l.has_housing() {
+                // the ball carried by the housing: ½ m_b |ṙ_h + q̇ e + q ω n|²
+                let (c, s) = ball_direction(self.pitch[i], cc, sc);
+                let (ve, vn) = (vh[0] * c + vh[1] * s, -vh[0] * s + vh[1] * c);
+                e.kinetic_quadratic += 0.5 * mb * (vh[0] * vh[0] + vh[1] * vh[1]) + mb * qd * ve;
+                e.kinetic_linear += mb * q * w * vn;
+                // ∂/∂t at fixed q, q̇ through θ_i(t) and ω_c(t)
+                e.kinetic_explicit_rate += mb * ((qd * w + q * w_dot) * vn - q * w * w * ve);
+            }
             e.potential += law.energy(k_in, b.delta_in) + law.energy(k_out, b.delta_out);
             // the full rates: relative, rolling over the displaced ring, moving drops
             let explicit_in = b.dx_dtheta * w + b.drop_rate_in;
@@ -177,10 +208,23 @@ impl BearingModel {
             e.potential_explicit_rate -=
                 b.elastic_in * explicit_in + b.elastic_out * b.drop_rate_out;
         });
+        if let Some(h) = &self.housing {
+            for (k, body) in h.bodies.iter().enumerate() {
+                let j = l.velocity_index(l.body_index(k));
+                e.kinetic_quadratic += 0.5 * body.mass * (y[j] * y[j] + y[j + 1] * y[j + 1]);
+                for axis in 0..2 {
+                    let (dp, dv) = self.link_stretch(k, axis, y);
+                    e.potential += 0.5 * body.stiffness * dp * dp;
+                    e.rayleigh += 0.5 * body.damping * dv * dv;
+                    e.dissipated_power += body.damping * dv * dv;
+                }
+            }
+        }
         Ok(e)
     }
 
-    /// Generalised forces of state `y` at time `t_s` (s) on `(x, y, q_1 … q_z)`:
+    /// Generalised forces of state `y` at time `t_s` (s) on `(x, y, q_1 … q_z)` (and the
+    /// housing's bodies, if it moves):
     /// `conservative = −∂U/∂q`,
     /// `dissipative` = force of the support damper and of the contact dampers (equal to
     /// `−∂F/∂q̇` while no contact force is clamped). The load `−W` on `y` is not included.
@@ -204,6 +248,8 @@ impl BearingModel {
         dissipative[rx] = -self.support_damping * y[l.velocity_index(rx)];
         dissipative[ry] = -self.support_damping * y[l.velocity_index(ry)];
         let sp = self.speeds(t_s, y[l.shaft_angle_index()]);
+        // the inner contacts pull the housing as they push the ring (they see r − r_h)
+        let mut on_housing = [0.0; 4];
         self.for_each_ball::<Dynamic>(sp, y, |i, _, b| {
             let d_in = b.force_in - b.elastic_in;
             let d_out = b.force_out - b.elastic_out;
@@ -214,13 +260,42 @@ impl BearingModel {
             dissipative[rx] -= d_in * b.ux;
             dissipative[ry] -= d_in * b.uy;
             dissipative[j] = d_in * b.dx_dq - d_out;
+            on_housing[0] += b.elastic_in * b.ux;
+            on_housing[1] += b.elastic_in * b.uy;
+            on_housing[2] += d_in * b.ux;
+            on_housing[3] += d_in * b.uy;
         });
+        if let Some(h) = &self.housing {
+            let hi = l.housing_index();
+            conservative[hi..hi + 2].copy_from_slice(&on_housing[..2]);
+            dissipative[hi..hi + 2].copy_from_slice(&on_housing[2..]);
+            // each link acts on its body and, reversed, on the body below
+            for (k, body) in h.bodies.iter().enumerate() {
+                for axis in 0..2 {
+                    let (dp, dv) = self.link_stretch(k, axis, y);
+                    let j = l.body_index(k) + axis;
+                    if k > 0 {
+                        conservative[j] = 0.0;
+                        dissipative[j] = 0.0;
+                    }
+                    conservative[j] -= body.stiffness * dp;
+                    dissipative[j] -= body.damping * dv;
+                    if k > 0 {
+                        conservative[j - 2] += body.stiffness * dp;
+                        dissipative[j - 2] += body.damping * dv;
+                    }
+                }
+            }
+        }
         Ok(())
     }
 
     /// Lagrangian residual `r_j = d/dt ∂T/∂q̇_j − ∂T/∂q_j + ∂F/∂q̇_j + ∂U/∂q_j − Q_j` for the
-    /// state `y` at time `t_s` (s) and generalised accelerations `qdd` (length `2 + z`),
-    /// written into `out`. Zero for the accelerations of the equations of motion.
+    /// state `y` at time `t_s` (s) and generalised accelerations `qdd` (length
+    /// [`StateLayout::n_dof`]), written into `out`. Zero for the accelerations of the
+    /// equations of motion. `d/dt ∂T/∂q̇ − ∂T/∂q` is formed from `T` as written (with a
+    /// housing its mass matrix couples the housing and the balls), independently of the
+    /// right-hand side's elimination.
     ///
     /// # Errors
     /// [`ModelError::StateLength`] if a slice has the wrong length.
@@ -235,22 +310,57 @@ impl BearingModel {
         check_len(qdd.len(), l.n_dof())?;
         let mut diss = vec![0.0; l.n_dof()];
         self.generalized_forces(t_s, y, out, &mut diss)?;
-        let w = self.speeds(t_s, y[l.shaft_angle_index()]).cage;
+        let shaft = y[l.shaft_angle_index()];
+        let w = self.speeds(t_s, shaft).cage;
         let w2 = w * w;
         let balls = l.ball_positions();
+        // d/dt ∂T/∂q̇_j − ∂T/∂q_j, from T as written (docs/model.md §4, §14)
+        let mut inertia = vec![0.0; l.n_dof()];
         for j in l.positions() {
-            let (mass, dt_dq) = if balls.contains(&j) {
-                (self.ball_mass, self.ball_mass * (self.q_ref + y[j]) * w2)
+            inertia[j] = if balls.contains(&j) {
+                self.ball_mass * qdd[j] - self.ball_mass * (self.q_ref + y[j]) * w2
+            } else if j < balls.start {
+                self.inner_mass * qdd[j]
             } else {
-                (self.inner_mass, 0.0)
+                0.0
             };
+        }
+        if let Some(h) = &self.housing {
+            let w_dot = self.cage_acceleration(t_s, shaft);
+            let hi = l.housing_index();
+            let a_h = [qdd[hi], qdd[hi + 1]];
+            let (sc, cc) = y[l.cage_angle_index()].sin_cos();
+            let mb = self.ball_mass;
+            let mut hf = [0.0; 2];
+            for (i, j) in balls.clone().enumerate() {
+                let (c, s) = ball_direction(self.pitch[i], cc, sc);
+                // ball: m_b (q̈_i + r̈_h·e_i − q_i ω_c²)
+                inertia[j] += mb * (a_h[0] * c + a_h[1] * s);
+                // housing: m_b [q̈_i e_i + (2 q̇_i ω_c + q_i ω̇_c) n_i − q_i ω_c² e_i]
+                let q = self.q_ref + y[j];
+                let tang = 2.0 * y[l.velocity_index(j)] * w + q * w_dot;
+                let rad = qdd[j] - q * w2;
+                hf[0] += mb * (rad * c - tang * s);
+                hf[1] += mb * (rad * s + tang * c);
+            }
+            let m_total = h.bodies[0].mass + l.n_balls() as f64 * mb;
+            for axis in 0..2 {
+                inertia[hi + axis] = m_total * a_h[axis] + hf[axis];
+            }
+            for (k, body) in h.bodies.iter().enumerate().skip(1) {
+                let j = l.body_index(k);
+                inertia[j] = body.mass * qdd[j];
+                inertia[j + 1] = body.mass * qdd[j + 1];
+            }
+        }
+        for j in l.positions() {
             let load = if j == StateLayout::RING_Y {
                 -self.load
             } else {
                 0.0
             };
-            // r = M q̈ − ∂T/∂q − (−∂U/∂q) − Q_diss − Q_load
-            out[j] = mass * qdd[j] - dt_dq - out[j] - diss[j] - load;
+            // r = d/dt ∂T/∂q̇ − ∂T/∂q − (−∂U/∂q) − Q_diss − Q_load
+            out[j] = inertia[j] - out[j] - diss[j] - load;
         }
         Ok(())
     }

@@ -148,10 +148,17 @@ impl BearingModel {
         self.ring_residual(r, &sites, &mut qs);
         let l = &self.layout;
         let mut q = vec![0.0; l.n_dof()];
-        q[StateLayout::RING_X] = r[0];
-        q[StateLayout::RING_Y] = r[1];
+        // with a housing, `r` is the ring relative to it; the housing and every resonance
+        // (unstretched links at rest) sit at r_h
+        let r_h = self.housing_offset(r, &sites, &qs);
+        q[StateLayout::RING_X] = r[0] + r_h[0];
+        q[StateLayout::RING_Y] = r[1] + r_h[1];
         for (i, &qi) in qs.iter().enumerate() {
             q[l.ball_index(i)] = qi - self.q_ref;
+        }
+        for k in 0..l.n_bodies() {
+            q[l.body_index(k)] = r_h[0];
+            q[l.body_index(k) + 1] = r_h[1];
         }
         let state = l.state_at_rest(&q, cage_angle, 0.0)?;
         Ok(Equilibrium {
@@ -161,8 +168,8 @@ impl BearingModel {
         })
     }
 
-    /// Solves every ball for inner-race position `r` (into `qs`) and returns the net force
-    /// on the inner race.
+    /// Solves every ball for inner-race position `r` (relative to the housing if it
+    /// moves; into `qs`) and returns the net force on the inner race.
     fn ring_residual(&self, r: Vector2<f64>, sites: &[BallSite], qs: &mut [f64]) -> Vector2<f64> {
         let mut f = Vector2::new(
             -self.support_stiffness * r[0],
@@ -174,7 +181,33 @@ impl BearingModel {
             f[0] -= b.elastic_in * b.ux;
             f[1] -= b.elastic_in * b.uy;
         }
+        if self.housing.is_some() {
+            // the support spring sees the ring's absolute position r + r_h
+            let r_h = self.housing_offset(r, sites, qs);
+            f[0] -= self.support_stiffness * r_h[0];
+            f[1] -= self.support_stiffness * r_h[1];
+        }
         f
+    }
+
+    /// The housing's static displacement `r_h = (Σ E_i,i u_i + Σ m_b q_i ω_c² e_i) / k_h`
+    /// (m) for the ring at `r` relative to it and the balls at `qs`: the housing's
+    /// equation at rest (the balls' inner-contact pull and centrifugal force on the outer
+    /// race against the support spring). Zero for a rigid housing.
+    fn housing_offset(&self, r: Vector2<f64>, sites: &[BallSite], qs: &[f64]) -> [f64; 2] {
+        let Some(h) = &self.housing else {
+            return [0.0; 2];
+        };
+        let w = self.speeds(0.0, 0.0).cage;
+        let mut g = [0.0; 2];
+        for (site, &q) in sites.iter().zip(qs) {
+            let b = self.ball_static(r, site, q);
+            let centrifugal = self.ball_mass * q * w * w;
+            g[0] += b.elastic_in * b.ux + centrifugal * site.c;
+            g[1] += b.elastic_in * b.uy + centrifugal * site.s;
+        }
+        let k = h.bodies[0].stiffness;
+        [g[0] / k, g[1] / k]
     }
 
     /// The contacts of a ball at radius `q` (m) at `site`, the inner race at rest at `r`:

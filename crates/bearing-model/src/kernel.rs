@@ -37,8 +37,21 @@
 //! the balls on a defect before the loop (`crate::drops`), copies the velocities in the
 //! same loop and skips the outer contacts when only the ring's force is asked for (the
 //! outer contact acts on the ball alone).
+//!
+//! # With a moving housing
+//!
+//! ([`crate::housing`], `docs/model.md` §14.) The contacts see the ring relative to the
+//! housing, `s = r − r_h` (m), in place of `r`; the ball loop also sums each ball's force
+//! on the housing, `[N_i (u·n) − m_b (2 q̇ ω_c + q ω̇_c)] n + N_o e` (N, `n` the tangential
+//! direction), and after the loop the bodies' equations give the housing's acceleration
+//! `(m_h I + m_b Σ n nᵀ) r̈_h = g − k_h r_h − c_h ṙ_h + (link to the first resonance)` and
+//! the resonances' `m_k r̈_k` (each its own link and the reaction of the one above); a
+//! second pass over the balls then subtracts `r̈_h·e_i` from their radial accelerations
+//! (the balls' coordinates are measured in the housing). The rigid housing is a separate
+//! instantiation (`HOUSING = false`) with none of this.
 
 use crate::contact::ContactLaw;
+use crate::housing::HousingModel;
 use crate::model::BearingModel;
 use crate::speed::Speeds;
 use crate::state::StateLayout;
@@ -109,6 +122,29 @@ impl Ring {
             y: y[StateLayout::RING_Y],
             xd: y[l.velocity_index(StateLayout::RING_X)],
             yd: y[l.velocity_index(StateLayout::RING_Y)],
+        }
+    }
+
+    /// The housing's centre and velocity in state `y` (a layout with a housing).
+    #[inline(always)]
+    pub(crate) fn of_housing(l: &StateLayout, y: &[f64]) -> Self {
+        let j = l.housing_index();
+        Self {
+            x: y[j],
+            y: y[j + 1],
+            xd: y[l.velocity_index(j)],
+            yd: y[l.velocity_index(j + 1)],
+        }
+    }
+
+    /// This ring relative to the outer race at `o` (positions and velocities).
+    #[inline(always)]
+    pub(crate) fn relative_to(self, o: Ring) -> Self {
+        Self {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            xd: self.xd - o.xd,
+            yd: self.yd - o.yd,
         }
     }
 }
@@ -274,7 +310,7 @@ impl BearingModel {
         let l = &self.layout;
         let dydt = &mut dydt[..l.state_dim()];
         let speeds = self.speeds(t, y[l.shaft_angle_index()]);
-        let (fx, fy) = self.forces_fast::<true>(speeds, y, dydt);
+        let (fx, fy) = self.forces_fast::<true>(t, speeds, y, dydt);
         dydt[l.velocity_index(StateLayout::RING_X)] = fx / self.inner_mass;
         dydt[l.velocity_index(StateLayout::RING_Y)] = fy / self.inner_mass;
         dydt[l.cage_angle_index()] = speeds.cage;
@@ -295,46 +331,111 @@ impl BearingModel {
         Ok(self.inner_race_acceleration_unchecked(t_s, y))
     }
 
+    /// The sensor's reading (m/s²) for state `y` at time `t_s` (s): the absolute
+    /// acceleration of the last body of the housing's chain (the last resonance, or the
+    /// housing itself without resonance) along the sensor's direction
+    /// ([`crate::Housing::with_sensor_direction_rad`]); `None` for a rigid housing.
+    ///
+    /// # Errors
+    /// [`crate::ModelError::StateLength`] for a state of the wrong length.
+    pub fn sensor_acceleration(
+        &self,
+        t_s: f64,
+        y: &[f64],
+    ) -> Result<Option<f64>, crate::ModelError> {
+        self.layout.check_state(y)?;
+        let mut scratch = Vec::new();
+        Ok(self.sensor_acceleration_unchecked(t_s, y, &mut scratch))
+    }
+
+    /// [`Self::sensor_acceleration`] without the length check; `scratch` holds a
+    /// right-hand side when the sensor is on the housing (resized as needed).
+    pub(crate) fn sensor_acceleration_unchecked(
+        &self,
+        t: f64,
+        y: &[f64],
+        scratch: &mut Vec<f64>,
+    ) -> Option<f64> {
+        let h = self.housing.as_ref()?;
+        let l = &self.layout;
+        let [c, s] = h.sensor_axis;
+        let top = h.bodies.len() - 1;
+        let a = if top > 0 {
+            // the last resonance feels its own link only: the right-hand side's arithmetic
+            let inv = h.bodies[top].inv_mass;
+            [
+                self.link_force(h, top, 0, y) * inv,
+                self.link_force(h, top, 1, y) * inv,
+            ]
+        } else {
+            scratch.resize(l.state_dim(), 0.0);
+            self.derivatives(t, y, scratch);
+            let j = l.velocity_index(l.housing_index());
+            [scratch[j], scratch[j + 1]]
+        };
+        Some(a[0] * c + a[1] * s)
+    }
+
     pub(crate) fn inner_race_acceleration_unchecked(&self, t: f64, y: &[f64]) -> [f64; 2] {
         let speeds = self.speeds(t, y[self.layout.shaft_angle_index()]);
-        let (fx, fy) = self.forces_fast::<false>(speeds, y, &mut []);
+        let (fx, fy) = self.forces_fast::<false>(t, speeds, y, &mut []);
         [fx / self.inner_mass, fy / self.inner_mass]
     }
 
     /// Net force on the inner race and, if `RHS`, the rest of the right-hand side in
-    /// `dydt` (velocities and the balls' radial accelerations; `dydt` is unused otherwise),
-    /// dispatched once on whether a defect acts on the inner contacts.
+    /// `dydt` (velocities, the balls' radial accelerations and, with a housing, the
+    /// bodies' derivatives; `dydt` is unused otherwise), dispatched once on whether the
+    /// housing moves and whether a defect acts on the inner contacts.
     #[inline]
-    fn forces_fast<const RHS: bool>(&self, sp: Speeds, y: &[f64], dydt: &mut [f64]) -> (f64, f64) {
-        if self.drops.has_inner() {
-            self.forces_law::<RHS, true>(sp, y, dydt)
-        } else {
-            self.forces_law::<RHS, false>(sp, y, dydt)
+    fn forces_fast<const RHS: bool>(
+        &self,
+        t: f64,
+        sp: Speeds,
+        y: &[f64],
+        dydt: &mut [f64],
+    ) -> (f64, f64) {
+        match (self.housing.is_some(), self.drops.has_inner()) {
+            (false, true) => self.forces_law::<RHS, true, false>(t, sp, y, dydt),
+            (false, false) => self.forces_law::<RHS, false, false>(t, sp, y, dydt),
+            (true, true) => self.forces_law::<RHS, true, true>(t, sp, y, dydt),
+            (true, false) => self.forces_law::<RHS, false, true>(t, sp, y, dydt),
         }
     }
 
     /// [`Self::forces_fast`] dispatched on the contact law.
     #[inline]
-    fn forces_law<const RHS: bool, const INNER: bool>(
+    fn forces_law<const RHS: bool, const INNER: bool, const HOUSING: bool>(
         &self,
+        t: f64,
         sp: Speeds,
         y: &[f64],
         dydt: &mut [f64],
     ) -> (f64, f64) {
         match self.contacts.law {
-            ContactLaw::Linear => self.forces_kernel::<RHS, INNER>(ContactLaw::Linear, sp, y, dydt),
-            ContactLaw::Hertz => self.forces_kernel::<RHS, INNER>(ContactLaw::Hertz, sp, y, dydt),
-            ContactLaw::Line => self.forces_kernel::<RHS, INNER>(ContactLaw::Line, sp, y, dydt),
-            law @ ContactLaw::Power(_) => self.forces_kernel::<RHS, INNER>(law, sp, y, dydt),
+            ContactLaw::Linear => {
+                self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Linear, t, sp, y, dydt)
+            }
+            ContactLaw::Hertz => {
+                self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Hertz, t, sp, y, dydt)
+            }
+            ContactLaw::Line => {
+                self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Line, t, sp, y, dydt)
+            }
+            law @ ContactLaw::Power(_) => {
+                self.forces_kernel::<RHS, INNER, HOUSING>(law, t, sp, y, dydt)
+            }
         }
     }
 
     /// The ball loop of the right-hand side for a contact law fixed by the caller (module
-    /// docs, "The right-hand side"); `INNER`: some defect acts on the inner contacts.
+    /// docs, "The right-hand side"); `INNER`: some defect acts on the inner contacts;
+    /// `HOUSING`: the housing moves (the contacts see the ring relative to it, and the
+    /// bodies' equations follow the ball loop).
     #[inline(always)]
-    fn forces_kernel<const RHS: bool, const INNER: bool>(
+    fn forces_kernel<const RHS: bool, const INNER: bool, const HOUSING: bool>(
         &self,
         law: ContactLaw,
+        t: f64,
         sp: Speeds,
         y: &[f64],
         dydt: &mut [f64],
@@ -342,7 +443,13 @@ impl BearingModel {
         let l = &self.layout;
         let z = l.n_balls();
         let y = &y[..l.state_dim()];
-        let ring = Ring::of_state(l, y);
+        let ring_abs = Ring::of_state(l, y);
+        // the contacts see the inner race relative to the outer race (the housing)
+        let ring = if HOUSING {
+            ring_abs.relative_to(Ring::of_housing(l, y))
+        } else {
+            ring_abs
+        };
         let cage = y[l.cage_angle_index()];
         let (sc, cc) = cage.sin_cos();
         let xs = &y[l.ball_positions()];
@@ -385,8 +492,17 @@ impl BearingModel {
         let w = sp.cage;
         let w2 = w * w;
         let inv_mb = self.inv_ball_mass;
-        let mut fx = -self.support_stiffness * ring.x - self.support_damping * ring.xd;
-        let mut fy = -self.support_stiffness * ring.y - self.support_damping * ring.yd - self.load;
+        let mut fx = -self.support_stiffness * ring_abs.x - self.support_damping * ring_abs.xd;
+        let mut fy =
+            -self.support_stiffness * ring_abs.y - self.support_damping * ring_abs.yd - self.load;
+        // with a housing: the balls' forces on it, and the cage's angular acceleration
+        let (mut hx, mut hy) = (0.0, 0.0);
+        let w_dot = if HOUSING && RHS {
+            self.cage_acceleration(t, y[l.shaft_angle_index()])
+        } else {
+            0.0
+        };
+        let mb = self.ball_mass;
         for i in 0..z {
             let (xi, qd) = (xs[i], qds[i]);
             let (c, s) = ball_direction(pitch[i], cc, sc);
@@ -413,13 +529,109 @@ impl BearingModel {
                 radial -= b.force_out;
                 vel[i] = qd;
                 acc[i] = q * w2 + radial * inv_mb;
+                if HOUSING {
+                    // the ball's pull on the housing: the inner contact's tangential part,
+                    // the outer contact, and the tangential (Coriolis, Euler) inertia of the
+                    // ball carried round in the housing: N_i (u·n) n + N_o e − τ n
+                    let tau = mb * (2.0 * qd * w + q * w_dot);
+                    hx += b.force_in * b.ux - radial * c + tau * s;
+                    hy += b.force_in * b.uy - radial * s - tau * c;
+                }
             }
         }
         if RHS {
-            dydt[StateLayout::RING_X] = ring.xd;
-            dydt[StateLayout::RING_Y] = ring.yd;
+            dydt[StateLayout::RING_X] = ring_abs.xd;
+            dydt[StateLayout::RING_Y] = ring_abs.yd;
+            if HOUSING {
+                if let Some(h) = &self.housing {
+                    let a_h = self.bodies_rhs(h, [hx, hy], [cc, sc], y, dydt);
+                    // the balls' radial accelerations are relative to the accelerating
+                    // housing: q̈_i = (…)/m_b − r̈_h·e_i
+                    let (_, acc) = dydt[..l.velocities().end].split_at_mut(l.n_dof());
+                    let acc = &mut acc[l.ball_positions()];
+                    for i in 0..z {
+                        let (c, s) = ball_direction(pitch[i], cc, sc);
+                        acc[i] -= a_h[0] * c + a_h[1] * s;
+                    }
+                }
+            }
         }
         (fx, fy)
+    }
+
+    /// The bodies' part of the right-hand side (housing and resonances, `crate::housing`):
+    /// their velocities and accelerations into `dydt`, given the balls' force `g` (N) on
+    /// the housing and the cage angle's `(cos, sin)`; returns the housing's acceleration
+    /// `r̈_h` (m/s²).
+    fn bodies_rhs(
+        &self,
+        h: &HousingModel,
+        g: [f64; 2],
+        cage: [f64; 2],
+        y: &[f64],
+        dydt: &mut [f64],
+    ) -> [f64; 2] {
+        let l = &self.layout;
+        for j in l.body_positions() {
+            dydt[j] = y[l.velocity_index(j)];
+        }
+        let mut a_h = [0.0; 2];
+        for (axis, a) in a_h.iter_mut().enumerate() {
+            // from the top of the chain down: body k feels its own link (to the body
+            // below) and the reaction of the link above it
+            let mut above = 0.0;
+            for k in (0..h.bodies.len()).rev() {
+                let f = self.link_force(h, k, axis, y);
+                let net = f - above;
+                if k == 0 {
+                    *a = g[axis] + net;
+                } else {
+                    dydt[l.velocity_index(l.body_index(k) + axis)] = net * h.bodies[k].inv_mass;
+                }
+                above = f;
+            }
+        }
+        let a_h = h.housing_acceleration(a_h, cage);
+        let hi = l.housing_index();
+        dydt[l.velocity_index(hi)] = a_h[0];
+        dydt[l.velocity_index(hi + 1)] = a_h[1];
+        a_h
+    }
+
+    /// Force (N) of link `k` (the spring and damper between body `k` and the body below
+    /// it, the ground for the housing) on body `k` along `axis` (0 = x, 1 = y):
+    /// `−k_k (p_k − p_{k−1}) − c_k (ṗ_k − ṗ_{k−1})`.
+    #[inline]
+    pub(crate) fn link_force(&self, h: &HousingModel, k: usize, axis: usize, y: &[f64]) -> f64 {
+        let (dp, dv) = self.link_stretch(k, axis, y);
+        let b = &h.bodies[k];
+        -b.stiffness * dp - b.damping * dv
+    }
+
+    /// Stretch (m) and stretch rate (m/s) of link `k` along `axis`: `p_k − p_{k−1}` and
+    /// `ṗ_k − ṗ_{k−1}` (`p_{−1}` = the ground, 0).
+    #[inline]
+    pub(crate) fn link_stretch(&self, k: usize, axis: usize, y: &[f64]) -> (f64, f64) {
+        let l = &self.layout;
+        let j = l.body_index(k) + axis;
+        let (mut dp, mut dv) = (y[j], y[l.velocity_index(j)]);
+        if k > 0 {
+            let jb = l.body_index(k - 1) + axis;
+            dp -= y[jb];
+            dv -= y[l.velocity_index(jb)];
+        }
+        (dp, dv)
+    }
+
+    /// The inner race as the contacts see it: relative to the housing if it moves.
+    pub(crate) fn contact_ring(&self, y: &[f64]) -> Ring {
+        let l = &self.layout;
+        let ring = Ring::of_state(l, y);
+        if l.has_housing() {
+            ring.relative_to(Ring::of_housing(l, y))
+        } else {
+            ring
+        }
     }
 
     /// Calls `f(i, q_i, contact)` for every ball of state `y` (unchecked length) with the
@@ -434,7 +646,7 @@ impl BearingModel {
     ) {
         let l = &self.layout;
         let z = l.n_balls();
-        let ring = Ring::of_state(l, y);
+        let ring = self.contact_ring(y);
         let cage = y[l.cage_angle_index()];
         let (sc, cc) = cage.sin_cos();
         let (mut h, mut dh) = (vec![0.0; z], vec![0.0; z]);

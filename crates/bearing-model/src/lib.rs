@@ -5,7 +5,8 @@
 //! Response under Varying Outer Race Defect Positions* (corrected; see `docs/model.md`).
 //!
 //! Degrees of freedom: inner-race centre `(x, y)` and the radial position `q_i` of each of
-//! the `z` balls, which are carried round at the cage speed. Outer race fixed; angles
+//! the `z` balls, which are carried round at the cage speed; optionally a moving housing
+//! and its resonances ([`housing`]). Outer race fixed by default; angles
 //! from +x counter-clockwise, 270° = bottom, where the radial load `W` pushes the inner
 //! race. SI units throughout (m, kg, s, N, rad; speeds in rad/s — users give rpm, the
 //! caller converts once with [`bearing_kinematics::units`]).
@@ -24,6 +25,10 @@
 //! * Speed: trait [`SpeedProfile`] with [`ConstantSpeed`], [`LinearRamp`],
 //!   [`SinusoidalSpeed`], [`PiecewiseLinearSpeed`] ([`ModelBuilder::with_speed_profile`]);
 //!   seeded smooth slip of the cage, [`Slip`] ([`ModelBuilder::with_slip`]).
+//! * Housing: [`Housing`] (mass, support stiffness and damping of the housing the outer
+//!   race sits in, [`ModelBuilder::with_housing`]) with a chain of [`Resonance`]s and the
+//!   sensor on its last body ([`BearingModel::sensor_acceleration`], [`Response::sensor`]);
+//!   rigid by default.
 //! * State: [`StateLayout`] (which index holds what).
 //! * Physics: [`BearingModel::derivatives`] (also `ode::System<S>` for any `ode::State`),
 //!   [`BearingModel::inner_race_acceleration`], [`BearingModel::contact_forces`],
@@ -40,7 +45,7 @@
 //! [`builder`] (validation, derived constants), [`model`] (the model and its accessors),
 //! [`state`] (state layout), [`kernel`] (the one contact function and the right-hand
 //! side), [`energies`] (energies, generalised forces, residual, contact outputs),
-//! [`equilibrium`], [`defect`] (profiles, races, placed defects), `drops` (the balls on
+//! [`equilibrium`], [`housing`] (the housing, its resonances, the sensor), [`defect`] (profiles, races, placed defects), `drops` (the balls on
 //! the defects and their drops), [`speed`] (speed profiles, the drive), [`slip`],
 //! [`contact`] (laws, Hertz stiffness), [`presets`], [`simulate`](mod@simulate),
 //! [`error`].
@@ -64,6 +69,7 @@ mod drops;
 pub mod energies;
 pub mod equilibrium;
 pub mod error;
+pub mod housing;
 pub mod kernel;
 pub mod model;
 pub mod presets;
@@ -79,6 +85,7 @@ pub use defect::{Defect, DefectProfile, EdgeRadius, HalfSine, Race, Rectangular}
 pub use energies::Energies;
 pub use equilibrium::Equilibrium;
 pub use error::ModelError;
+pub use housing::{Housing, Resonance};
 pub use model::BearingModel;
 pub use simulate::{simulate, simulate_with, Response, SimulationSettings};
 pub use slip::Slip;

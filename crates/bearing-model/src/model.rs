@@ -42,6 +42,7 @@ use crate::builder::ModelBuilder;
 use crate::contact::ContactLaw;
 use crate::defect::Defect;
 use crate::drops::DefectDrops;
+use crate::housing::{Housing, HousingModel};
 use crate::kernel::Contacts;
 use crate::slip::Slip;
 use crate::speed::{Drive, SpeedProfile, Speeds};
@@ -78,6 +79,8 @@ pub struct BearingModel {
     pub(crate) drops: DefectDrops,
     /// `(cos, sin)` of the pitch angles `2πi/z`.
     pub(crate) pitch: Vec<[f64; 2]>,
+    /// The moving housing and its resonance chain, `None` for a rigid housing.
+    pub(crate) housing: Option<HousingModel>,
 }
 
 impl BearingModel {
@@ -163,6 +166,11 @@ impl BearingModel {
     /// Ball-pass frequency of the outer race, Hz (negative for clockwise rotation).
     pub fn bpfo_hz(&self) -> f64 {
         self.geometry.fault_multiples().bpfo * self.shaft_frequency_hz()
+    }
+    /// The housing (with its resonances and the sensor's direction), `None` for a rigid
+    /// housing (outer race fixed).
+    pub fn housing(&self) -> Option<&Housing> {
+        self.housing.as_ref().map(|h| &h.spec)
     }
     /// The defects.
     pub fn defects(&self) -> &[Defect] {

@@ -5,7 +5,9 @@
 //! tolerances of [`SimulationSettings`] and samples the dense output on the uniform grid
 //! `t_k = k / f_s`, `k = 0..=floor(T f_s)`. At each sample it returns the inner race's
 //! acceleration `(ẍ, ÿ)` in m/s², computed from the forces of the sampled state (not by
-//! differencing), and the shaft angle (rad, for order analysis of a varying speed). [`simulate_with`] does the same with any [`ode::Integrator`].
+//! differencing), and the shaft angle (rad, for order analysis of a varying speed); with
+//! a moving housing ([`crate::Housing`]) also the sensor's reading in m/s²
+//! ([`Response::sensor`]). [`simulate_with`] does the same with any [`ode::Integrator`].
 //!
 //! ```
 //! use bearing_model::{presets, simulate_with};
@@ -131,6 +133,10 @@ pub struct Response {
     pub ax: Vec<f64>,
     /// Inner-race acceleration along y (vertical, positive up), m/s².
     pub ay: Vec<f64>,
+    /// With a moving housing: the sensor's reading at each sample, m/s² (the absolute
+    /// acceleration of the chain's last body along the sensor direction,
+    /// [`BearingModel::sensor_acceleration`]); `None` for a rigid housing.
+    pub sensor: Option<Vec<f64>>,
     /// If requested: inner-contact normal force of each ball, sample-major
     /// (`inner_forces[k * z + i]`), N.
     pub inner_forces: Vec<f64>,
@@ -185,6 +191,7 @@ pub fn simulate_with<I: Integrator>(
         shaft_angle: Vec::with_capacity(n_samples),
         ax: Vec::with_capacity(n_samples),
         ay: Vec::with_capacity(n_samples),
+        sensor: model.housing().map(|_| Vec::with_capacity(n_samples)),
         inner_forces: Vec::with_capacity(if contact_forces { n_samples * z } else { 0 }),
         outer_forces: Vec::with_capacity(if contact_forces { n_samples * z } else { 0 }),
         stats: ode::Stats::default(),
@@ -192,6 +199,7 @@ pub fn simulate_with<I: Integrator>(
     let mut fi = vec![0.0; z];
     let mut fo = vec![0.0; z];
     let shaft_index = model.state_layout().shaft_angle_index();
+    let mut scratch = Vec::new();
     let stats =
         integrator.sample_uniform(model, 0.0, &y0, duration, sample_rate, |t, y: &[f64]| {
             let a = model.inner_race_acceleration_unchecked(t, y);
@@ -199,6 +207,12 @@ pub fn simulate_with<I: Integrator>(
             out.shaft_angle.push(y[shaft_index]);
             out.ax.push(a[0]);
             out.ay.push(a[1]);
+            if let (Some(v), Some(a)) = (
+                out.sensor.as_mut(),
+                model.sensor_acceleration_unchecked(t, y, &mut scratch),
+            ) {
+                v.push(a);
+            }
             if contact_forces && model.contact_forces(t, y, &mut fi, &mut fo).is_ok() {
                 out.inner_forces.extend_from_slice(&fi);
                 out.outer_forces.extend_from_slice(&fo);

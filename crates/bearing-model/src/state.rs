@@ -9,6 +9,13 @@
 //! positions, their velocities (m/s) in the same order, then the angles (rad): the cage
 //! angle `θ_c` (ball `i` at `θ_c + 2πi/z`) and the shaft angle `θ_s`.
 //!
+//! With a moving housing ([`crate::Housing`], [`StateLayout::with_housing`]) the
+//! positions go on with the bodies of the chain, `(x_h, y_h, x_1, y_1, …, x_R, y_R)` (m,
+//! absolute): `q = (x, y, ξ_1 … ξ_z, x_h, y_h, x_1, y_1, …)`, `n = 2 + z + 2(1 + R)`, and
+//! the velocities in the same order; the ball offsets `ξ_i` are then measured in the
+//! housing (from the outer race's centre, which moves with it). A rigid housing has no
+//! such block: its layout is the one above, index for index.
+//!
 //! Every index the crate uses comes from [`StateLayout`], so a new block — degrees of
 //! freedom of a housing or a sensor (appended to the positions, with their velocities:
 //! a constant or a field counted into `n_dof`, and a range accessor), or a new angle such
@@ -22,6 +29,11 @@
 //! assert_eq!(l.ball_positions(), 2..11);
 //! assert_eq!(l.velocity_index(StateLayout::RING_Y), 12);
 //! assert_eq!((l.cage_angle_index(), l.shaft_angle_index()), (22, 23));
+//! // a housing with two resonances: 3 bodies of 2 DOFs after the balls
+//! let h = StateLayout::with_housing(9, 2);
+//! assert_eq!((h.n_dof(), h.housing_index(), h.sensor_index()), (17, 11, Some(15)));
+//! assert_eq!(h.body_positions(), 11..17);
+//! assert_eq!(l.sensor_index(), None);
 //! ```
 
 use crate::error::ModelError;
@@ -35,6 +47,8 @@ use std::ops::Range;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct StateLayout {
     n_balls: u32,
+    /// Linear bodies after the balls (housing + resonances, 2 DOFs each; 0 = rigid).
+    n_bodies: u32,
 }
 
 impl StateLayout {
@@ -47,9 +61,22 @@ impl StateLayout {
     /// Number of angles after the velocities (`θ_c`, `θ_s`).
     const N_ANGLES: usize = 2;
 
-    /// The layout for `n_balls` balls.
+    /// The layout for `n_balls` balls in a rigid housing.
     pub fn new(n_balls: u32) -> Self {
-        Self { n_balls }
+        Self {
+            n_balls,
+            n_bodies: 0,
+        }
+    }
+
+    /// The layout for `n_balls` balls in a housing with `n_resonances` resonances
+    /// ([`crate::Housing`]): the positions `(x_h, y_h, x_1, y_1, …)` of the housing and
+    /// each resonance follow the balls' (and their velocities the balls' velocities).
+    pub fn with_housing(n_balls: u32, n_resonances: u32) -> Self {
+        Self {
+            n_balls,
+            n_bodies: 1 + n_resonances,
+        }
     }
 
     /// Number of balls `z`.
@@ -57,10 +84,20 @@ impl StateLayout {
     pub fn n_balls(&self) -> usize {
         self.n_balls as usize
     }
-    /// Degrees of freedom `n = 2 + z`.
+    /// Number of linear bodies (housing and resonances; 0 for a rigid housing).
+    #[inline(always)]
+    pub fn n_bodies(&self) -> usize {
+        self.n_bodies as usize
+    }
+    /// Whether the housing moves (has its own degrees of freedom).
+    #[inline(always)]
+    pub fn has_housing(&self) -> bool {
+        self.n_bodies > 0
+    }
+    /// Degrees of freedom `n = 2 + z + 2 B` (`B` bodies: 0 for a rigid housing).
     #[inline(always)]
     pub fn n_dof(&self) -> usize {
-        Self::FIRST_BALL + self.n_balls()
+        Self::FIRST_BALL + self.n_balls() + 2 * self.n_bodies()
     }
     /// Length of the state vector, `2n + 2`.
     #[inline(always)]
@@ -93,6 +130,29 @@ impl StateLayout {
     pub fn ball_velocities(&self) -> Range<usize> {
         let r = self.ball_positions();
         self.n_dof() + r.start..self.n_dof() + r.end
+    }
+    /// The bodies' positions `(x_h, y_h, x_1, y_1, …)` among the coordinates (empty for a
+    /// rigid housing).
+    #[inline(always)]
+    pub fn body_positions(&self) -> Range<usize> {
+        let start = Self::FIRST_BALL + self.n_balls();
+        start..start + 2 * self.n_bodies()
+    }
+    /// Index of body `k`'s `x` (0 = housing, `k` = resonance `k`; its `y` follows).
+    #[inline(always)]
+    pub fn body_index(&self, k: usize) -> usize {
+        Self::FIRST_BALL + self.n_balls() + 2 * k
+    }
+    /// Index of the housing's `x_h` (its `y_h` follows); meaningful with a housing.
+    #[inline(always)]
+    pub fn housing_index(&self) -> usize {
+        self.body_index(0)
+    }
+    /// Index of the sensor body's `x` (the last body of the chain; `y` follows), `None`
+    /// for a rigid housing.
+    pub fn sensor_index(&self) -> Option<usize> {
+        self.has_housing()
+            .then(|| self.body_index(self.n_bodies() - 1))
     }
     /// Index of ball `i`'s (0-based) coordinate `ξ_{i+1}`.
     #[inline(always)]
@@ -200,6 +260,34 @@ mod tests {
                 })
             );
             assert!(l.state_at_rest(&q[1..], 0.0, 0.0).is_err());
+            assert!(l.body_positions().is_empty() && !l.has_housing());
+        }
+    }
+
+    /// With a housing: the bodies follow the balls in the positions and in the
+    /// velocities, the angles come last, the sensor is the last body.
+    #[test]
+    fn housing_layout_round_trips() {
+        for (z, r) in [(2usize, 0usize), (9, 1), (9, 3), (20, 2)] {
+            let l = StateLayout::with_housing(z as u32, r as u32);
+            let n = 2 + z + 2 * (1 + r);
+            assert_eq!(
+                (l.n_dof(), l.state_dim(), l.n_bodies()),
+                (n, 2 * n + 2, 1 + r)
+            );
+            assert_eq!(l.ball_positions(), 2..2 + z);
+            assert_eq!(l.body_positions(), 2 + z..n);
+            assert_eq!(l.housing_index(), 2 + z);
+            for k in 0..=r {
+                assert_eq!(l.body_index(k), 2 + z + 2 * k);
+            }
+            assert_eq!(l.sensor_index(), Some(n - 2));
+            assert_eq!(l.velocity_index(l.housing_index()), n + 2 + z);
+            assert_eq!(l.ball_velocities(), n + 2..n + 2 + z);
+            assert_eq!(
+                (l.cage_angle_index(), l.shaft_angle_index()),
+                (2 * n, 2 * n + 1)
+            );
         }
     }
 }

@@ -8,8 +8,8 @@
 //! so the check is `E(t) − E(0) = ∫ rate dt` to the integrator's accuracy.
 use bearing_kinematics::units;
 use bearing_model::{
-    presets, BearingModel, Defect, EdgeRadius, HalfSine, LinearRamp, ModelBuilder, SinusoidalSpeed,
-    Slip,
+    presets, BearingModel, Defect, EdgeRadius, HalfSine, Housing, LinearRamp, ModelBuilder,
+    Resonance, SinusoidalSpeed, Slip,
 };
 use ode::{DormandPrince54, IntegratorExt};
 
@@ -253,5 +253,131 @@ fn jacobi_integral_balance_with_varying_speed_and_slip() {
     assert!(
         w < 1e-6,
         "Jacobi balance with a fluctuating speed violated: {w}"
+    );
+}
+
+/// A housing (5 kg on 2e8 N/m) with two resonances (3 kHz and 8 kHz), damped.
+fn housing() -> Housing {
+    Housing::new(5.0, 2e8, 2e3)
+        .unwrap()
+        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
+        .unwrap()
+        .with_resonance(Resonance::new(0.01, 8000.0, 0.05).unwrap())
+        .unwrap()
+}
+
+#[test]
+fn conservative_energy_is_constant_with_a_housing() {
+    // an undamped housing (no resonance: a resonance is damped by definition), no contact
+    // damping, no load, no rotation: T + U is a first integral, with the balls' kinetic
+    // energy ½ m_b |ṙ_h + q̇ e|² coupling them to the housing
+    let model = presets::cwru_6205_builder()
+        .unwrap()
+        .with_contact_damping_n_s_per_m(0.0)
+        .unwrap()
+        .with_support_damping_n_s_per_m(0.0)
+        .unwrap()
+        .with_load_n(0.0)
+        .unwrap()
+        .with_shaft_speed_rad_s(0.0)
+        .unwrap()
+        .with_housing(Housing::new(2.0, 5e7, 0.0).unwrap())
+        .unwrap()
+        .build()
+        .unwrap();
+    let l = *model.state_layout();
+    let mut q = vec![0.0; l.n_dof()];
+    q[0] = 3e-6;
+    q[1] = -15e-6; // ring pushed into the bottom balls
+    q[l.housing_index()] = 2e-6; // and the housing off centre, released at rest
+    let y0 = l.state_at_rest(&q, 0.1, 0.0).unwrap();
+    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
+    assert!(e(0.0, &y0).potential > 1e-4, "the run must store energy");
+    let w = worst_mismatch(
+        &model,
+        &y0,
+        0.01,
+        1e-12,
+        |t, y| [e(t, y).total()],
+        |_, _| ([0.0], 0.0),
+    );
+    assert!(w[0] < 1e-7, "relative energy drift {}", w[0]);
+}
+
+#[test]
+fn power_balance_with_a_housing_and_resonances() {
+    // damping and load, no rotation: dE/dt = −2F + Q·q̇ (smooth: contacts stay engaged)
+    let model = presets::cwru_6205_builder()
+        .unwrap()
+        .with_shaft_speed_rad_s(0.0)
+        .unwrap()
+        .with_housing(housing())
+        .unwrap()
+        .build()
+        .unwrap();
+    let l = *model.state_layout();
+    let mut y0 = model.static_equilibrium().unwrap().state;
+    y0[0] += 5e-8;
+    y0[l.velocity_index(1)] = 1e-4;
+    y0[l.velocity_index(l.body_index(2))] = 1e-3; // the 8 kHz resonance moving
+    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
+    let w = worst_mismatch(
+        &model,
+        &y0,
+        0.01,
+        1e-10,
+        |t, y| [e(t, y).total(), e(t, y).total()],
+        |t, y| {
+            let en = e(t, y);
+            (
+                [
+                    -2.0 * en.rayleigh + en.load_power,
+                    -en.dissipated_power + en.load_power,
+                ],
+                2.0 * en.rayleigh + en.load_power.abs(),
+            )
+        },
+    );
+    assert!(w[0] < 1e-7, "dE/dt = -2F + Q.q' violated: {}", w[0]);
+    assert!(w[1] < 1e-7, "dE/dt = -P + Q.q' violated: {}", w[1]);
+}
+
+#[test]
+fn jacobi_integral_balance_with_a_housing() {
+    // rotation, a spall on the load line, clamped contacts and impacts, the housing and
+    // its resonances ringing: dh/dt = ∂U/∂t − ∂T/∂t − P + Q·q̇ with h = T₂ − T₀ + U, T₂
+    // and ∂T/∂t holding the balls carried by the housing (T₁ = Σ m_b q ω_c ṙ_h·n drops
+    // out of h)
+    let model = presets::cwru_6205_builder()
+        .unwrap()
+        .with_defect(presets::paper_defect(1.5 * std::f64::consts::PI).unwrap())
+        .unwrap()
+        .with_housing(housing())
+        .unwrap()
+        .build()
+        .unwrap();
+    let (w, wrong) = jacobi_and_energy_mismatch(&model, 0.025);
+    assert!(w < 1e-6, "Jacobi balance violated: {w}");
+    assert!(wrong > 100.0 * w, "{wrong} vs {w}");
+}
+
+#[test]
+fn jacobi_integral_balance_with_a_housing_varying_speed_and_slip() {
+    // the explicit time derivative of T now also holds the housing-ball coupling
+    // Σ m_b [(q̇ ω_c + q ω̇_c) ṙ_h·n − q ω_c² ṙ_h·e], and ω̇_c ≠ 0 (ramp, slip)
+    let w0 = units::rpm_to_rad_per_s(1797.0);
+    let ramp = all_races()
+        .with_speed_profile(LinearRamp::new(w0, units::rpm_to_rad_per_s(3000.0), 0.02).unwrap())
+        .unwrap()
+        .with_slip(Slip::new(0.02, 3).unwrap())
+        .unwrap()
+        .with_housing(housing())
+        .unwrap()
+        .build()
+        .unwrap();
+    let (w, _) = jacobi_and_energy_mismatch(&ramp, 0.025);
+    assert!(
+        w < 1e-6,
+        "Jacobi balance with a housing, a ramp and slip violated: {w}"
     );
 }

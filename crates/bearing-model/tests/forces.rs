@@ -6,7 +6,8 @@
 //! the force code), and the accelerations of the right-hand side must make the Lagrangian
 //! residual vanish.
 use bearing_model::{
-    presets, BearingModel, ContactLaw, ContactStiffness, Defect, HalfSine, SinusoidalSpeed, Slip,
+    presets, BearingModel, ContactLaw, ContactStiffness, Defect, HalfSine, Housing, Resonance,
+    SinusoidalSpeed, Slip,
 };
 use proptest::prelude::*;
 
@@ -61,8 +62,39 @@ fn models() -> Vec<BearingModel> {
         .unwrap()
         .build()
         .unwrap();
-    vec![hertz, linear, roller_law, all_races]
+    // a moving housing with two resonances (the contacts see the ring relative to it, the
+    // balls' coordinates are measured in it), on the spalled bearing and on the one with
+    // defects on every race and a fluctuating, slipping speed
+    let housing = Housing::new(5.0, 2e8, 2e3)
+        .unwrap()
+        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
+        .unwrap()
+        .with_resonance(Resonance::new(0.01, 8000.0, 0.05).unwrap())
+        .unwrap();
+    let hertz_housing = hertz
+        .to_builder()
+        .with_housing(housing.clone())
+        .unwrap()
+        .build()
+        .unwrap();
+    let all_races_housing = all_races
+        .to_builder()
+        .with_housing(housing)
+        .unwrap()
+        .build()
+        .unwrap();
+    vec![
+        hertz,
+        linear,
+        roller_law,
+        all_races,
+        hertz_housing,
+        all_races_housing,
+    ]
 }
+
+/// Number of models of [`models`].
+const N_MODELS: usize = 6;
 
 /// A loaded state: static equilibrium, perturbed in every position by up to `scale` and
 /// given small velocities.
@@ -93,9 +125,9 @@ proptest! {
     #[test]
     fn forces_are_energy_gradients(
         cage in 0.0f64..7.0,
-        dq in proptest::collection::vec(-1.0f64..1.0, 11),
-        dv in proptest::collection::vec(-1.0f64..1.0, 11),
-        which in 0usize..4,
+        dq in proptest::collection::vec(-1.0f64..1.0, 17),
+        dv in proptest::collection::vec(-1.0f64..1.0, 17),
+        which in 0usize..N_MODELS,
         t in 0.0f64..0.05,
     ) {
         let m = &models()[which];
@@ -132,9 +164,9 @@ proptest! {
     #[test]
     fn residual_vanishes_at_the_equations_accelerations(
         cage in 0.0f64..7.0,
-        dq in proptest::collection::vec(-1.0f64..1.0, 11),
-        dv in proptest::collection::vec(-1.0f64..1.0, 11),
-        which in 0usize..4,
+        dq in proptest::collection::vec(-1.0f64..1.0, 17),
+        dv in proptest::collection::vec(-1.0f64..1.0, 17),
+        which in 0usize..N_MODELS,
         t in 0.0f64..0.05,
     ) {
         let m = &models()[which];

@@ -2,7 +2,9 @@
 //! with reversed rotation, for defects on every race and a varying speed, and the z-fold
 //! rotational symmetry of the healthy bearing).
 use bearing_kinematics::units;
-use bearing_model::{presets, BearingModel, Defect, EdgeRadius, LinearRamp, ModelBuilder};
+use bearing_model::{
+    presets, BearingModel, Defect, EdgeRadius, Housing, LinearRamp, ModelBuilder, Resonance,
+};
 use ode::{IntegratorExt, Rk4};
 use std::f64::consts::PI;
 
@@ -43,6 +45,7 @@ fn mirror_about_the_load_axis() {
 /// fail). Rounding differences (cos(π − a) vs −cos a) are amplified by the impacts, hence
 /// the 1e-6 relative tolerance; the control run differs by > 1e-3.
 fn assert_mirrored(a: &BearingModel, b: &BearingModel, c: &BearingModel) {
+    let l = *a.state_layout();
     let a = run(a, 0.0);
     let b = run(b, PI);
     let x_scale = a.iter().map(|y| y[0].abs()).fold(0.0, f64::max);
@@ -66,6 +69,12 @@ fn assert_mirrored(a: &BearingModel, b: &BearingModel, c: &BearingModel) {
             let j = (z - i) % z;
             assert!((ya[2 + i] - yb[2 + j]).abs() < 1e-6 * y_scale);
         }
+        // the housing and its resonances: x ↦ −x, y ↦ y
+        for k in 0..l.n_bodies() {
+            let j = l.body_index(k);
+            assert!((ya[j] + yb[j]).abs() < 1e-6 * y_scale, "body {k} x");
+            assert!((ya[j + 1] - yb[j + 1]).abs() < 1e-6 * y_scale, "body {k} y");
+        }
     }
     let c = run(c, 0.0);
     let diff = a
@@ -74,6 +83,35 @@ fn assert_mirrored(a: &BearingModel, b: &BearingModel, c: &BearingModel) {
         .map(|(p, q)| (p[0] + q[0]).abs())
         .fold(0.0, f64::max);
     assert!(diff > 1e-3 * x_scale);
+}
+
+#[test]
+fn mirror_about_the_load_axis_with_a_housing() {
+    // the same mirror with a moving housing and two resonances (isotropic supports)
+    let phi = 250f64.to_radians();
+    let housing = Housing::new(5.0, 2e8, 2e3)
+        .unwrap()
+        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
+        .unwrap()
+        .with_resonance(Resonance::new(0.01, 8000.0, 0.05).unwrap())
+        .unwrap();
+    let make = |angle: f64, rpm: f64| {
+        presets::cwru_6205_builder()
+            .unwrap()
+            .with_shaft_speed_rad_s(units::rpm_to_rad_per_s(rpm))
+            .unwrap()
+            .with_defect(presets::paper_defect(angle).unwrap())
+            .unwrap()
+            .with_housing(housing.clone())
+            .unwrap()
+            .build()
+            .unwrap()
+    };
+    assert_mirrored(
+        &make(phi, 1797.0),
+        &make(PI - phi, -1797.0),
+        &make(PI - phi, 1797.0),
+    );
 }
 
 #[test]

@@ -95,7 +95,9 @@ pub mod prelude {
     pub use crate::sweep::{par_map, sweep, Axis};
     pub use crate::Error;
     pub use bearing_kinematics::{catalogue, Geometry};
-    pub use bearing_model::{presets, DefectProfile, EdgeRadius, HalfSine, Race, Rectangular};
+    pub use bearing_model::{
+        presets, DefectProfile, EdgeRadius, HalfSine, Housing, Race, Rectangular, Resonance,
+    };
     pub use diagnostics::frequencies::{FaultFrequencies, FaultKind, Line, LineKey};
     pub use diagnostics::spectrum::Spectrum;
     pub use ode;

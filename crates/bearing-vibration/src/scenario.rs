@@ -62,8 +62,8 @@ use std::sync::Arc;
 
 use bearing_kinematics::{check, units};
 use bearing_model::{
-    BearingModel, Defect, DefectProfile, LinearRamp, ModelBuilder, PiecewiseLinearSpeed, Race,
-    SinusoidalSpeed, Slip, SpeedProfile,
+    BearingModel, Defect, DefectProfile, Housing, LinearRamp, ModelBuilder, PiecewiseLinearSpeed,
+    Race, Resonance, SinusoidalSpeed, Slip, SpeedProfile,
 };
 use diagnostics::frequencies::FaultFrequencies;
 use ode::{DormandPrince54, Integrator};
@@ -196,9 +196,12 @@ pub struct Scenario<I = DormandPrince54> {
     settle_s: f64,
     integrator: I,
     analysis: EnvelopeAnalysis,
+    housing: Option<Housing>,
+    sensor_direction_deg: Option<f64>,
 }
 
-/// A simulated signal: time and inner-race acceleration.
+/// A simulated signal: time, inner-race acceleration and, with a moving housing, the
+/// sensor's channel.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Signal {
     /// Sample times, s (uniform, from 0).
@@ -207,6 +210,13 @@ pub struct Signal {
     pub ax: Vec<f64>,
     /// Vertical acceleration `ÿ` of the inner race, m/s² (positive up).
     pub ay: Vec<f64>,
+    /// With a moving housing ([`Scenario::with_housing`]): the accelerometer's channel,
+    /// m/s² — the absolute acceleration of the last body of the housing's resonance chain
+    /// along the sensor direction ([`Scenario::with_sensor_direction_deg`]), band-limited
+    /// and decimated like `ax`, `ay`. `None` for a rigid housing. In g:
+    /// [`Signal::sensor_g`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensor: Option<Vec<f64>>,
     /// Shaft angle at each sample, rad (unwrapped, 0 at `t = 0`; sampled, not filtered).
     pub shaft_angle: Vec<f64>,
     /// Sample rate, Hz.
@@ -217,6 +227,18 @@ pub struct Signal {
     /// Integrator statistics (accepted/rejected steps, evaluations).
     #[serde(skip)]
     pub stats: ode::Stats,
+}
+
+impl Signal {
+    /// The sensor channel in g (`g = 9.80665 m/s²`,
+    /// [`crate::report::STANDARD_GRAVITY_M_S2`]), `None` for a rigid housing.
+    pub fn sensor_g(&self) -> Option<Vec<f64>> {
+        self.sensor.as_ref().map(|v| {
+            v.iter()
+                .map(|a| a / crate::report::STANDARD_GRAVITY_M_S2)
+                .collect()
+        })
+    }
 }
 
 /// Result of [`Scenario::run`].
@@ -276,6 +298,8 @@ impl Scenario {
             settle_s: 0.1,
             integrator: DormandPrince54::new().with_rtol(1e-6)?.with_atol(1e-12)?,
             analysis: EnvelopeAnalysis::default(),
+            housing: m.housing().cloned(),
+            sensor_direction_deg: None,
         })
     }
 }
@@ -511,7 +535,76 @@ impl<I: Integrator> Scenario<I> {
             settle_s: self.settle_s,
             integrator,
             analysis: self.analysis,
+            housing: self.housing,
+            sensor_direction_deg: self.sensor_direction_deg,
         }
+    }
+
+    /// Puts the outer race in a moving housing ([`bearing_model::housing`]: mass,
+    /// support stiffness and damping, its resonance chain and the sensor on the chain's
+    /// last body); the run then also gives the sensor channel [`Signal::sensor`].
+    /// Replaces the bearing preset's housing. The direction set by
+    /// [`Scenario::with_sensor_direction_deg`], if any, overrides the housing's own.
+    ///
+    /// # Errors
+    /// None (a [`Housing`] is validated when made); the `Result` keeps every setter
+    /// alike.
+    pub fn with_housing(mut self, housing: Housing) -> Result<Self, Error> {
+        self.housing = Some(housing);
+        Ok(self)
+    }
+
+    /// Appends a resonance to the housing's chain (the sensor moves onto it).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] (`resonance`) if the housing is rigid (set one with
+    /// [`Scenario::with_housing`] first).
+    pub fn with_resonance(mut self, resonance: Resonance) -> Result<Self, Error> {
+        let housing = self.housing.take().ok_or_else(|| Error::InvalidParameter {
+            name: "resonance",
+            value: format!("{resonance:?}"),
+            reason: "needs a moving housing: call with_housing first".into(),
+        })?;
+        self.housing = Some(housing.with_resonance(resonance)?);
+        Ok(self)
+    }
+
+    /// A rigid housing (outer race fixed, no sensor channel): the presets' default.
+    pub fn with_rigid_housing(mut self) -> Self {
+        self.housing = None;
+        self
+    }
+
+    /// The sensor's measuring direction, degrees in the model's convention (0° = +x,
+    /// 90° = top, 270° = bottom); converted to radians once, when the model is built.
+    /// Without a moving housing it is kept and takes effect once one is set.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`sensor_direction_deg`) unless finite.
+    pub fn with_sensor_direction_deg(mut self, direction_deg: f64) -> Result<Self, Error> {
+        self.sensor_direction_deg = Some(check::finite("sensor_direction_deg", direction_deg)?);
+        Ok(self)
+    }
+
+    /// The housing as the model gets it (the sensor direction applied), `None` if rigid.
+    pub fn housing(&self) -> Option<Housing> {
+        let h = self.housing.clone()?;
+        Some(match self.sensor_direction_deg {
+            // a finite angle: the setter cannot fail
+            Some(deg) => h
+                .clone()
+                .with_sensor_direction_rad(deg.to_radians())
+                .unwrap_or(h),
+            None => h,
+        })
+    }
+
+    /// The sensor's direction in degrees, `None` for a rigid housing.
+    pub fn sensor_direction_deg(&self) -> Option<f64> {
+        self.housing().map(|h| {
+            self.sensor_direction_deg
+                .unwrap_or(h.sensor_direction_rad().to_degrees())
+        })
     }
 
     /// Sets the envelope analysis.
@@ -615,7 +708,7 @@ impl<I: Integrator> Scenario<I> {
                 })
             })
             .collect();
-        serde_json::json!({
+        let mut meta = serde_json::json!({
             "crate": env!("CARGO_PKG_NAME"),
             "version": env!("CARGO_PKG_VERSION"),
             "bearing": self.bearing.name(),
@@ -631,7 +724,32 @@ impl<I: Integrator> Scenario<I> {
             "oversampling": self.oversampling_factor(),
             "settle_s": self.settle_s,
             "integrator": format!("{:?}", self.integrator),
-        })
+        });
+        // a moving housing only (a rigid housing's metadata stays what it always was)
+        if let (Some(h), serde_json::Value::Object(map)) = (self.housing(), &mut meta) {
+            let resonances: Vec<serde_json::Value> = h
+                .resonances()
+                .iter()
+                .map(|r| {
+                    serde_json::json!({
+                        "mass_kg": r.mass_kg(),
+                        "natural_frequency_hz": r.natural_frequency_hz(),
+                        "damping_ratio": r.damping_ratio(),
+                    })
+                })
+                .collect();
+            map.insert(
+                "housing".into(),
+                serde_json::json!({
+                    "mass_kg": h.mass_kg(),
+                    "stiffness_n_per_m": h.stiffness_n_per_m(),
+                    "damping_n_s_per_m": h.damping_n_s_per_m(),
+                    "resonances": resonances,
+                    "sensor_direction_deg": h.sensor_direction_rad().to_degrees(),
+                }),
+            );
+        }
+        meta
     }
 
     /// The oversampling factor a run uses: the one set, or the smallest integer `q`
@@ -667,6 +785,10 @@ impl<I: Integrator> Scenario<I> {
         for d in &self.defects {
             b = b.with_defect(d.to_defect()?)?;
         }
+        b = match self.housing() {
+            Some(h) => b.with_housing(h)?,
+            None => b.with_rigid_housing(),
+        };
         Ok(b.build()?)
     }
 
@@ -705,9 +827,9 @@ impl<I: Integrator> Scenario<I> {
         };
         // Output grid t_k = k / fs <= duration (the integrator's own grid rule).
         let n_out = (self.duration_s * fs + 1e-9).floor() as usize + 1;
-        let (ax, ay, shaft_angle, stats) = if q == 1 {
+        let (ax, ay, sensor, shaft_angle, stats) = if q == 1 {
             let r = sim(self.duration_s, fs)?;
-            (r.ax, r.ay, r.shaft_angle, r.stats)
+            (r.ax, r.ay, r.sensor, r.shaft_angle, r.stats)
         } else {
             // A zero-phase filter cannot remove what lies at the very end of a record
             // (the odd extension reflects the last sample), so integrate
@@ -718,6 +840,14 @@ impl<I: Integrator> Scenario<I> {
             let mut ay = diagnostics::resample::decimate(&r.ay, q)?;
             ax.truncate(n_out);
             ay.truncate(n_out);
+            let sensor = match &r.sensor {
+                Some(v) => {
+                    let mut v = diagnostics::resample::decimate(v, q)?;
+                    v.truncate(n_out);
+                    Some(v)
+                }
+                None => None,
+            };
             // the angle is smooth: every q-th internal sample is its value at t_k
             let shaft_angle = r
                 .shaft_angle
@@ -726,7 +856,7 @@ impl<I: Integrator> Scenario<I> {
                 .take(ay.len())
                 .copied()
                 .collect();
-            (ax, ay, shaft_angle, r.stats)
+            (ax, ay, sensor, shaft_angle, r.stats)
         };
         let t = (0..ay.len())
             .map(|k| (k as f64 / fs).min(self.duration_s))
@@ -735,6 +865,7 @@ impl<I: Integrator> Scenario<I> {
             t,
             ax,
             ay,
+            sensor,
             shaft_angle,
             sample_rate_hz: fs,
             oversampling: q,

@@ -158,3 +158,69 @@ fn metadata_names_every_parameter_the_faults_and_the_version() {
         assert!(!m[key].is_null(), "{key} missing from {m}");
     }
 }
+
+#[test]
+fn housing_setters_name_the_bad_parameter() {
+    assert_eq!(
+        parameter_name(base().with_sensor_direction_deg(f64::NAN).unwrap_err()),
+        "sensor_direction_deg"
+    );
+    let e = Housing::new(-1.0, 1e8, 0.0).unwrap_err();
+    assert_eq!(parameter_name(Error::Model(e)), "housing_mass_kg");
+    let e = Resonance::new(0.05, 3000.0, 1.5).unwrap_err();
+    assert_eq!(parameter_name(Error::Model(e)), "resonance_damping_ratio");
+    // a resonance needs a moving housing
+    let r = Resonance::new(0.05, 3000.0, 0.05).unwrap();
+    match base().with_resonance(r).unwrap_err() {
+        Error::InvalidParameter { name, .. } => assert_eq!(name, "resonance"),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_housing_gives_the_sensor_channel_in_m_s2_and_g() {
+    // rigid (the preset's default): no sensor channel, no housing in the metadata
+    let spall = base().with_paper_defect_deg(270.0).unwrap();
+    let rigid = spall.simulate().unwrap();
+    assert!(rigid.sensor.is_none() && rigid.sensor_g().is_none());
+    assert!(spall.metadata().get("housing").is_none());
+    assert_eq!(spall.sensor_direction_deg(), None);
+    // with a housing and a 3 kHz resonance, read along 90° (default) and along 0°
+    let h = Housing::new(5.0, 2e8, 2e3).unwrap();
+    let moving = spall
+        .clone()
+        .with_housing(h)
+        .unwrap()
+        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
+        .unwrap();
+    assert_eq!(moving.sensor_direction_deg(), Some(90.0));
+    let s = moving.simulate().unwrap();
+    let v = s.sensor.as_ref().unwrap();
+    assert_eq!(v.len(), s.ay.len());
+    assert!(v.iter().all(|a| a.is_finite()));
+    let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    assert!(rms(v) > 1e-3, "the spall must reach the sensor: {}", rms(v));
+    let g = s.sensor_g().unwrap();
+    for (a, b) in v.iter().zip(&g) {
+        assert_eq!(*b, a / 9.806_65);
+    }
+    // the inner race's acceleration stays available (and differs from the rigid one)
+    assert_eq!(s.ay.len(), rigid.ay.len());
+    assert_ne!(s.ay, rigid.ay);
+    let meta = moving.metadata();
+    assert_eq!(meta["housing"]["mass_kg"], 5.0);
+    assert_eq!(
+        meta["housing"]["resonances"][0]["natural_frequency_hz"],
+        3000.0
+    );
+    assert_eq!(meta["housing"]["sensor_direction_deg"], 90.0);
+    // a horizontal sensor reads a different channel of the same run (same inner race)
+    let horizontal = moving.with_sensor_direction_deg(0.0).unwrap();
+    assert_eq!(horizontal.sensor_direction_deg(), Some(0.0));
+    let sh = horizontal.simulate().unwrap();
+    assert_eq!(sh.ay, s.ay);
+    assert_ne!(sh.sensor, s.sensor);
+    // and back to rigid
+    let back = horizontal.with_rigid_housing().simulate().unwrap();
+    assert_eq!(back, rigid);
+}

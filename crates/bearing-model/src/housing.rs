@@ -1,0 +1,357 @@
+//! The housing (pedestal) the outer race sits in, and the transmission path to the
+//! sensor: a chain of lightly damped resonances (after Sawalhi & Randall 2008, MSSP
+//! 22:1924, who put the bearing in a pedestal with a high-frequency sprung mass).
+//!
+//! # The bodies and their coordinates
+//!
+//! * Housing (with the outer race, which moves with it): centre `r_h = (x_h, y_h)` (m,
+//!   absolute, from its static position without load), mass `m_h` (kg), tied to the
+//!   ground by `k_h` (N/m) and `c_h` (N·s/m) in `x` and in `y`.
+//! * Resonances `k = 1 … R`, a chain: mass `m_k` (kg) at `r_k` (m, absolute) tied to the
+//!   body before it (`r_0 = r_h`) by `k_k = m_k (2π f_k)²` (N/m) and `c_k = 2 ζ_k m_k (2π f_k)`
+//!   (N·s/m), from the natural frequency `f_k` (Hz) and damping ratio `ζ_k` of the mass
+//!   on a rigid base. With `m_k` small against the bodies below it, the chain's modes are
+//!   near the `f_k`; each `(f_k, ζ_k)` is the fixed-base value, not a mode of the coupled
+//!   chain (the coupled modes are the eigenvalues of the whole system).
+//! * The sensor sits on the last body of the chain (the last resonance, or the housing
+//!   without resonance) and reads its absolute acceleration along the direction
+//!   `(cos φ_s, sin φ_s)` (angle `φ_s` from +x counter-clockwise, 90° = top, the
+//!   model's convention), m/s².
+//!
+//! The balls' radial coordinates `ξ_i` are measured from the **outer race's** centre
+//! (the housing): ball `i`'s centre is at `r_h + q_i e_i`. The outer contact then keeps
+//! its form `δ_o = ξ_i − h_o`, the inner contact sees the inner race relative to the
+//! housing, `r − r_h`, and the balls' kinetic energy couples them to the housing. The
+//! equations are derived in `docs/model.md` §14 and in [`crate::kernel`].
+//!
+//! ```
+//! use bearing_model::{Housing, Resonance};
+//! let h = Housing::new(5.0, 2e8, 2e3)?
+//!     .with_resonance(Resonance::new(0.05, 3000.0, 0.02)?)?
+//!     .with_sensor_direction_rad(std::f64::consts::FRAC_PI_2)?;
+//! assert_eq!(h.resonances().len(), 1);
+//! let k = h.resonances()[0].stiffness_n_per_m();
+//! assert!((k / (0.05 * (2.0 * std::f64::consts::PI * 3000.0f64).powi(2)) - 1.0).abs() < 1e-15);
+//! assert!(Resonance::new(0.05, 3000.0, 1.0).is_err()); // ζ must lie in (0, 1)
+//! # Ok::<(), bearing_model::ModelError>(())
+//! ```
+
+use crate::error::ModelError;
+use bearing_kinematics::check;
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::ops::Bound::Excluded;
+
+/// One resonance of the transmission path: a mass on a spring and damper to the body
+/// before it in the chain, set by its fixed-base natural frequency and damping ratio.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Resonance {
+    mass_kg: f64,
+    natural_frequency_hz: f64,
+    damping_ratio: f64,
+}
+
+impl Resonance {
+    /// A resonance of mass `mass_kg` (kg) with natural frequency `natural_frequency_hz`
+    /// (Hz, on a rigid base) and damping ratio `damping_ratio` (of critical).
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`]: `resonance_mass_kg`, `resonance_frequency_hz` unless
+    /// finite and `> 0`; `resonance_damping_ratio` unless in `(0, 1)`.
+    pub fn new(
+        mass_kg: f64,
+        natural_frequency_hz: f64,
+        damping_ratio: f64,
+    ) -> Result<Self, ModelError> {
+        Ok(Self {
+            mass_kg: check::positive("resonance_mass_kg", mass_kg)?,
+            natural_frequency_hz: check::positive("resonance_frequency_hz", natural_frequency_hz)?,
+            damping_ratio: check::in_range(
+                "resonance_damping_ratio",
+                damping_ratio,
+                (Excluded(0.0), Excluded(1.0)),
+                "must lie in (0, 1) (a lightly damped resonance)",
+            )?,
+        })
+    }
+    /// Mass `m_k`, kg.
+    pub fn mass_kg(&self) -> f64 {
+        self.mass_kg
+    }
+    /// Natural frequency `f_k` on a rigid base, Hz.
+    pub fn natural_frequency_hz(&self) -> f64 {
+        self.natural_frequency_hz
+    }
+    /// Damping ratio `ζ_k`.
+    pub fn damping_ratio(&self) -> f64 {
+        self.damping_ratio
+    }
+    /// Stiffness `k_k = m_k (2π f_k)²`, N/m.
+    pub fn stiffness_n_per_m(&self) -> f64 {
+        let w = 2.0 * PI * self.natural_frequency_hz;
+        self.mass_kg * w * w
+    }
+    /// Damping `c_k = 2 ζ_k m_k (2π f_k)`, N·s/m.
+    pub fn damping_n_s_per_m(&self) -> f64 {
+        2.0 * self.damping_ratio * self.mass_kg * 2.0 * PI * self.natural_frequency_hz
+    }
+}
+
+/// The housing the outer race sits in, its resonance chain and the sensor's direction
+/// (module docs). Validated at construction and by each `with_*` setter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Housing {
+    mass_kg: f64,
+    stiffness_n_per_m: f64,
+    damping_n_s_per_m: f64,
+    resonances: Vec<Resonance>,
+    sensor_direction_rad: f64,
+}
+
+impl Housing {
+    /// A housing of mass `mass_kg` (kg, with the outer race) on a support of stiffness
+    /// `stiffness_n_per_m` (N/m) and damping `damping_n_s_per_m` (N·s/m), the same in `x`
+    /// and `y`; no resonance (the sensor on the housing), sensor direction 90° (vertical,
+    /// up).
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`]: `housing_mass_kg`, `housing_stiffness_n_per_m` unless
+    /// finite and `> 0`; `housing_damping_n_s_per_m` unless finite and `>= 0`.
+    pub fn new(
+        mass_kg: f64,
+        stiffness_n_per_m: f64,
+        damping_n_s_per_m: f64,
+    ) -> Result<Self, ModelError> {
+        Ok(Self {
+            mass_kg: check::positive("housing_mass_kg", mass_kg)?,
+            stiffness_n_per_m: check::positive("housing_stiffness_n_per_m", stiffness_n_per_m)?,
+            damping_n_s_per_m: check::non_negative("housing_damping_n_s_per_m", damping_n_s_per_m)?,
+            resonances: Vec::new(),
+            sensor_direction_rad: FRAC_PI_2,
+        })
+    }
+    /// Appends a resonance to the chain (tied to the last body: the housing, or the
+    /// resonance added before); the sensor moves onto it.
+    ///
+    /// # Errors
+    /// None (the resonance is validated by its constructor); the `Result` keeps every
+    /// setter alike.
+    pub fn with_resonance(mut self, resonance: Resonance) -> Result<Self, ModelError> {
+        self.resonances.push(resonance);
+        Ok(self)
+    }
+    /// Removes every resonance (the sensor on the housing).
+    pub fn without_resonances(mut self) -> Self {
+        self.resonances.clear();
+        self
+    }
+    /// The sensor's measuring direction, rad from +x counter-clockwise (90° = up).
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] (`sensor_direction_rad`) unless finite.
+    pub fn with_sensor_direction_rad(mut self, angle_rad: f64) -> Result<Self, ModelError> {
+        self.sensor_direction_rad = check::finite("sensor_direction_rad", angle_rad)?;
+        Ok(self)
+    }
+    /// Housing mass `m_h`, kg.
+    pub fn mass_kg(&self) -> f64 {
+        self.mass_kg
+    }
+    /// Support stiffness `k_h`, N/m.
+    pub fn stiffness_n_per_m(&self) -> f64 {
+        self.stiffness_n_per_m
+    }
+    /// Support damping `c_h`, N·s/m.
+    pub fn damping_n_s_per_m(&self) -> f64 {
+        self.damping_n_s_per_m
+    }
+    /// The resonance chain, from the housing outwards.
+    pub fn resonances(&self) -> &[Resonance] {
+        &self.resonances
+    }
+    /// The sensor's direction, rad.
+    pub fn sensor_direction_rad(&self) -> f64 {
+        self.sensor_direction_rad
+    }
+}
+
+/// One linear body of the model's chain (housing or resonance): mass, the spring and
+/// damper to the body before it (the ground for the housing), derived at build time.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Body {
+    pub mass: f64,
+    pub inv_mass: f64,
+    pub stiffness: f64,
+    pub damping: f64,
+}
+
+/// The housing as the model uses it: the chain of bodies (housing first) and the
+/// constants of the housing's equation.
+#[derive(Debug, Clone)]
+pub(crate) struct HousingModel {
+    pub spec: Housing,
+    /// `[housing, resonance 1, …, resonance R]`.
+    pub bodies: Vec<Body>,
+    /// `m_h + z m_b / 2`: the housing's effective mass (the balls follow it tangentially,
+    /// not radially; for `z >= 3` equally spaced balls `Σ n_i n_iᵀ = (z/2) I`), kg.
+    pub effective_mass: f64,
+    /// With two balls `Σ n_i n_iᵀ = 2 n_0 n_0ᵀ` depends on the cage angle: `m_b`, else 0.
+    pub two_ball_mass: f64,
+    /// `(cos φ_s, sin φ_s)` of the sensor direction.
+    pub sensor_axis: [f64; 2],
+}
+
+impl HousingModel {
+    pub(crate) fn new(spec: Housing, n_balls: usize, ball_mass: f64) -> Self {
+        let mut bodies = vec![Body {
+            mass: spec.mass_kg,
+            inv_mass: 1.0 / spec.mass_kg,
+            stiffness: spec.stiffness_n_per_m,
+            damping: spec.damping_n_s_per_m,
+        }];
+        bodies.extend(spec.resonances.iter().map(|r| Body {
+            mass: r.mass_kg,
+            inv_mass: 1.0 / r.mass_kg,
+            stiffness: r.stiffness_n_per_m(),
+            damping: r.damping_n_s_per_m(),
+        }));
+        let (s, c) = spec.sensor_direction_rad.sin_cos();
+        Self {
+            effective_mass: spec.mass_kg + 0.5 * n_balls as f64 * ball_mass,
+            two_ball_mass: if n_balls == 2 { ball_mass } else { 0.0 },
+            bodies,
+            sensor_axis: [c, s],
+            spec,
+        }
+    }
+
+    /// The housing's acceleration `r̈_h` (m/s²) under the generalised force `f` (N, with
+    /// the balls' radial inertia eliminated): solves `A r̈_h = f` with the housing's mass
+    /// matrix `A = m_h I + m_b Σ n_i n_iᵀ` (`n_i` the balls' tangential directions;
+    /// `docs/model.md` §14) for the cage angle's `(cos, sin)` `cage`. For `z >= 3`,
+    /// `A = (m_h + z m_b/2) I`; for `z = 2`, `A = a I − m_b R(2θ_c)` with `a = m_h + m_b`
+    /// and the reflection `R(φ) = [[cos φ, sin φ], [sin φ, −cos φ]]` (`R² = I`), so
+    /// `A⁻¹ = (a I + m_b R) / (a² − m_b²)`.
+    #[inline]
+    pub(crate) fn housing_acceleration(&self, f: [f64; 2], cage: [f64; 2]) -> [f64; 2] {
+        let a = self.effective_mass;
+        if self.two_ball_mass == 0.0 {
+            return [f[0] / a, f[1] / a];
+        }
+        let m = self.two_ball_mass;
+        let [c, s] = cage;
+        let (c2, s2) = (c * c - s * s, 2.0 * s * c);
+        let det = a * a - m * m;
+        [
+            (a * f[0] + m * (c2 * f[0] + s2 * f[1])) / det,
+            (a * f[1] + m * (s2 * f[0] - c2 * f[1])) / det,
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use bearing_kinematics::ParameterError;
+
+    fn named(e: ModelError) -> (&'static str, f64) {
+        match e {
+            ModelError::Parameter(ParameterError { name, value, .. }) => (name, value),
+            other => panic!("not a parameter error: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn every_parameter_rejects_bad_values_by_name() {
+        let nan = f64::NAN;
+        for (e, name, value) in [
+            (
+                Housing::new(-1.0, 1e8, 0.0).unwrap_err(),
+                "housing_mass_kg",
+                -1.0,
+            ),
+            (
+                Housing::new(0.0, 1e8, 0.0).unwrap_err(),
+                "housing_mass_kg",
+                0.0,
+            ),
+            (
+                Housing::new(1.0, 0.0, 0.0).unwrap_err(),
+                "housing_stiffness_n_per_m",
+                0.0,
+            ),
+            (
+                Housing::new(1.0, f64::INFINITY, 0.0).unwrap_err(),
+                "housing_stiffness_n_per_m",
+                f64::INFINITY,
+            ),
+            (
+                Housing::new(1.0, 1e8, -2.0).unwrap_err(),
+                "housing_damping_n_s_per_m",
+                -2.0,
+            ),
+            (
+                Resonance::new(-0.1, 3e3, 0.05).unwrap_err(),
+                "resonance_mass_kg",
+                -0.1,
+            ),
+            (
+                Resonance::new(0.1, 0.0, 0.05).unwrap_err(),
+                "resonance_frequency_hz",
+                0.0,
+            ),
+            (
+                Resonance::new(0.1, -5.0, 0.05).unwrap_err(),
+                "resonance_frequency_hz",
+                -5.0,
+            ),
+            (
+                Resonance::new(0.1, 3e3, 0.0).unwrap_err(),
+                "resonance_damping_ratio",
+                0.0,
+            ),
+            (
+                Resonance::new(0.1, 3e3, 1.0).unwrap_err(),
+                "resonance_damping_ratio",
+                1.0,
+            ),
+            (
+                Resonance::new(0.1, 3e3, -0.3).unwrap_err(),
+                "resonance_damping_ratio",
+                -0.3,
+            ),
+            (
+                Housing::new(1.0, 1e8, 0.0)
+                    .unwrap()
+                    .with_sensor_direction_rad(f64::INFINITY)
+                    .unwrap_err(),
+                "sensor_direction_rad",
+                f64::INFINITY,
+            ),
+        ] {
+            assert_eq!(named(e), (name, value));
+        }
+        // NaN is named too (NaN != NaN, so compared by name and is_nan)
+        for e in [
+            Housing::new(nan, 1e8, 0.0).unwrap_err(),
+            Housing::new(1.0, nan, 0.0).unwrap_err(),
+            Housing::new(1.0, 1e8, nan).unwrap_err(),
+            Resonance::new(nan, 3e3, 0.05).unwrap_err(),
+            Resonance::new(0.1, nan, 0.05).unwrap_err(),
+            Resonance::new(0.1, 3e3, nan).unwrap_err(),
+        ] {
+            let (name, value) = named(e);
+            assert!(value.is_nan(), "{name}");
+        }
+    }
+
+    #[test]
+    fn resonance_constants_are_the_single_dof_ones() {
+        // k = m ω², c = 2 ζ m ω: the free decay x'' + 2ζω x' + ω² x = 0
+        let r = Resonance::new(0.2, 1000.0, 0.1).unwrap();
+        let w = 2.0 * PI * 1000.0;
+        assert!((r.stiffness_n_per_m() - 0.2 * w * w).abs() <= 1e-9 * r.stiffness_n_per_m());
+        assert!(
+            (r.damping_n_s_per_m() - 2.0 * 0.1 * 0.2 * w).abs() <= 1e-12 * r.damping_n_s_per_m()
+        );
+    }
+}
