@@ -6,7 +6,21 @@
 //! cargo run --release --example simulate -- --duration 2 --fs 44100 --out sim.wav
 //! cargo run --release --example simulate -- --fault inner --defect-deg 270 \
 //!     --fault ball --defect-deg 0 --rpm 1500 --rpm-end 1800 --slip 1 --seed 7 --out sim.npz
+//! cargo run --release --example simulate -- --preset cwru_rig --defect-deg 270 --out sim.npz
+//! cargo run --release --example diagnose -- sim.npz --key DE --fs 12000 --rpm 1797
+//! cargo run --release --example simulate -- --preset cwru_rig --defect-deg 270 --cwru-size 0.021 \
+//!     --noise-snr-db -5 --background ../shared/data/cwru/1797_Normal.npz:DE --out sim.npz
 //! ```
+//!
+//! `--preset cwru_rig` is the CWRU drive end at 0 HP with its housing, resonance chain and
+//! accelerometer (`bearing_vibration::rig`, `docs/identification.md`): by default 12 kHz,
+//! its estimated 45 N load, EDM pits `--cwru-size` inches wide (default 0.007) unless
+//! `--shape` is given, and the measured channel with white noise of `1797_Normal`'s RMS.
+//! `--noise-snr-db DB` (relative to the simulated sensor signal's RMS) or
+//! `--noise-density RHO` ((m/s²)/√Hz) replace that noise, `--no-noise` removes it;
+//! `--background FILE.npz[:KEY]` adds the response to a healthy recording in g (key `DE`
+//! by default; its rate from a CWRU-style name, e.g. `1797_Normal`: 48 kHz, decimated to
+//! the output rate); `--seed` seeds the noise too.
 //!
 //! Defects: each `--fault outer|inner|ball` pairs with the `--defect-deg` at the same place
 //! (without `--fault`, every `--defect-deg` is an outer-race defect). `--defect-deg` is,
@@ -21,7 +35,10 @@
 //! `.npy`: 2-D float64 `(n, 3)` with columns time_s, accel_x, accel_y (m/s²);
 //! `.csv`: header `time_s,accel_x,accel_y`; `.npz`: the arrays `t` (s), `ax`, `ay` (m/s²),
 //! `shaft_angle` (rad, unwrapped) and `meta`, a JSON text with every parameter, the fault
-//! labels and the crate version (`json.loads(str(numpy.load(f)["meta"]))`); `.wav`:
+//! labels and the crate version (`json.loads(str(numpy.load(f)["meta"]))`). With a sensor
+//! (`cwru_rig`) the `.npz` also holds `DE`, the measured sensor channel in g, shape
+//! `(n, 1)` like a CWRU file (the whole record, from t = 0), and `.npy`/`.csv` a fourth
+//! column `sensor_g`; `.wav`:
 //! 32-bit float, two channels (x, y), normalised so that the largest |sample| is 1 (the
 //! factor is printed, multiply by it to get m/s²) unless `--wav-raw`.
 //!
@@ -35,7 +52,10 @@ use std::sync::Arc;
 
 use bearing_vibration::bearing_model::{DefectProfile, EdgeRadius, HalfSine, Race, Rectangular};
 use bearing_vibration::io::{self, NpzArray, WavNormalization};
+use bearing_vibration::measurement::{Background, MeasurementChain, NoiseLevel};
 use bearing_vibration::ode::{BogackiShampine32, CashKarp54, DormandPrince54, Rk4};
+use bearing_vibration::report::STANDARD_GRAVITY_M_S2;
+use bearing_vibration::rig::{edm_pit, CwruRig, RIG_SAMPLE_RATE_HZ};
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use clap::{Parser, ValueEnum};
 
@@ -91,9 +111,28 @@ struct Args {
     /// Output file; the extension chooses the format: .npy, .csv, .npz or .wav
     #[arg(long, default_value = "target/simulation.npy")]
     out: PathBuf,
-    /// Bearing preset: paper_table_i or cwru_6205
+    /// Bearing preset: paper_table_i, cwru_6205, or cwru_rig (CWRU drive end with housing,
+    /// resonances, accelerometer and noise)
     #[arg(long, default_value = "cwru_6205")]
     preset: String,
+    /// cwru_rig: width of the EDM pit in inches (CWRU: 0.007, 0.014, 0.021), used when
+    /// --shape is not given
+    #[arg(long, default_value_t = 0.007)]
+    cwru_size: f64,
+    /// Noise at this SNR in dB relative to the simulated sensor signal's RMS (needs a
+    /// sensor: cwru_rig)
+    #[arg(long, allow_negative_numbers = true, conflicts_with_all = ["noise_density", "no_noise"])]
+    noise_snr_db: Option<f64>,
+    /// White noise of this density in (m/s²)/√Hz up to fs/2 (needs a sensor: cwru_rig)
+    #[arg(long, conflicts_with = "no_noise")]
+    noise_density: Option<f64>,
+    /// No noise on the sensor channel
+    #[arg(long)]
+    no_noise: bool,
+    /// Add the sensor response to a healthy recording FILE.npz[:KEY] in g (key DE by
+    /// default), resampled to the output rate (needs a sensor: cwru_rig)
+    #[arg(long, value_name = "FILE.npz[:KEY]")]
+    background: Option<String>,
     /// Shaft speed, rpm (default: the preset's, 1797); the start speed with --rpm-end
     #[arg(long)]
     rpm: Option<f64>,
@@ -118,9 +157,9 @@ struct Args {
     /// the ball (0 = outwards); repeat for several defects; omit for a healthy bearing
     #[arg(long = "defect-deg")]
     defect_deg: Vec<f64>,
-    /// Defect shape
-    #[arg(long, value_enum, default_value_t = Shape::EdgeRadius)]
-    shape: Shape,
+    /// Defect shape (default: edge-radius; cwru_rig: the EDM pit of --cwru-size)
+    #[arg(long, value_enum)]
+    shape: Option<Shape>,
     /// Defect length along the race, m (paper: 4e-3)
     #[arg(long, default_value_t = 4e-3)]
     defect_length: f64,
@@ -133,9 +172,9 @@ struct Args {
     /// Simulated duration, s
     #[arg(long, default_value_t = 1.0)]
     duration: f64,
-    /// Output sample rate, Hz (a positive integer for .wav)
-    #[arg(long, default_value_t = 20_000.0)]
-    fs: f64,
+    /// Output sample rate, Hz (a positive integer for .wav; default 20000, cwru_rig 12000)
+    #[arg(long)]
+    fs: Option<f64>,
     /// Oversampling factor: simulate at N x fs, then anti-alias decimate to fs (default:
     /// automatic, the smallest N with N x fs >= 160 kHz; 1 = point sampling, aliases)
     #[arg(long = "oversample")]
@@ -193,8 +232,13 @@ impl Method {
     }
 }
 
-fn profile(a: &Args) -> Result<Arc<dyn DefectProfile>, Error> {
-    Ok(match a.shape {
+fn profile(a: &Args, rig: bool) -> Result<Arc<dyn DefectProfile>, Error> {
+    let shape = match a.shape {
+        None if rig => return Ok(Arc::new(edm_pit(a.cwru_size)?)),
+        None => Shape::EdgeRadius,
+        Some(s) => s,
+    };
+    Ok(match shape {
         Shape::EdgeRadius => Arc::new(EdgeRadius::new(
             a.defect_length,
             a.defect_depth,
@@ -239,9 +283,16 @@ fn run(a: Args) -> Result<(), Error> {
         });
     }
     let faults = faults(&a)?;
-    let mut s = Scenario::new(Bearing::from_name(&a.preset)?)?
-        .with_duration_s(a.duration)?
-        .with_sample_rate_hz(a.fs)?;
+    let rig = a.preset.replace('-', "_").eq_ignore_ascii_case("cwru_rig");
+    let default_fs = if rig { RIG_SAMPLE_RATE_HZ } else { 20_000.0 };
+    let fs = a.fs.unwrap_or(default_fs);
+    let base = if rig {
+        CwruRig::new().scenario()?
+    } else {
+        Scenario::new(Bearing::from_name(&a.preset)?)?
+    };
+    let mut s = base.with_duration_s(a.duration)?.with_sample_rate_hz(fs)?;
+    let chain = measurement_chain(&a, rig, fs)?;
     if let Some(q) = a.oversample {
         s = s.with_oversampling(q)?;
     }
@@ -256,7 +307,7 @@ fn run(a: Args) -> Result<(), Error> {
     if let Some(w) = a.load {
         s = s.with_load_n(w)?;
     }
-    let shape = profile(&a)?;
+    let shape = profile(&a, rig)?;
     for (fault, d) in faults.iter().zip(&a.defect_deg) {
         s = s.with_shared_defect(fault.race(), *d, Arc::clone(&shape))?;
     }
@@ -277,7 +328,7 @@ fn run(a: Args) -> Result<(), Error> {
         a.seed,
         s.load_n(),
         a.duration,
-        a.fs,
+        fs,
         s.oversampling_factor(),
         a.method.name()
     );
@@ -287,7 +338,10 @@ fn run(a: Args) -> Result<(), Error> {
         "rtol": a.rtol,
         "atol": a.atol,
         "step_s": a.step,
-        "shape": format!("{:?}", a.shape),
+        "shape": match (a.shape, rig) {
+            (None, true) => format!("EdmPit({} in)", a.cwru_size),
+            (shape, _) => format!("{:?}", shape.unwrap_or(Shape::EdgeRadius)),
+        },
         "defect_length_m": a.defect_length,
         "defect_depth_m": a.defect_depth,
         "edge_radius_m": a.edge_radius,
@@ -295,6 +349,10 @@ fn run(a: Args) -> Result<(), Error> {
         "rpm_end": a.rpm_end,
         "scenario": s.metadata(),
     });
+    let mut meta = meta;
+    if let (Some(c), serde_json::Value::Object(m)) = (&chain, &mut meta) {
+        m.insert("measurement".into(), c.metadata());
+    }
     let t0 = std::time::Instant::now();
     let sig = a.method.simulate(s, &a)?;
     eprintln!(
@@ -307,34 +365,61 @@ fn run(a: Args) -> Result<(), Error> {
     if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)?;
     }
+    let sensor_g: Option<Vec<f64>> = match (&chain, &sig.sensor) {
+        (Some(c), Some(sensor)) => {
+            let m = c.apply(sensor, fs)?;
+            eprintln!(
+                "sensor: rms {:.4} g simulated, noise sigma {:.4} g",
+                m.signal_rms / STANDARD_GRAVITY_M_S2,
+                m.noise_sigma / STANDARD_GRAVITY_M_S2
+            );
+            Some(
+                m.samples
+                    .iter()
+                    .map(|v| v / STANDARD_GRAVITY_M_S2)
+                    .collect(),
+            )
+        }
+        _ => None,
+    };
+    let mut columns: Vec<&[f64]> = vec![&sig.t, &sig.ax, &sig.ay];
+    let mut names = vec!["time_s", "accel_x", "accel_y"];
+    if let Some(g) = &sensor_g {
+        columns.push(g);
+        names.push("sensor_g");
+    }
 
     match ext.as_str() {
-        "npy" => io::write_npy_columns(&a.out, &[&sig.t, &sig.ax, &sig.ay])?,
+        "npy" => io::write_npy_columns(&a.out, &columns)?,
         "csv" => io::write_csv(
             &a.out,
-            &[
-                ("time_s", &sig.t),
-                ("accel_x", &sig.ax),
-                ("accel_y", &sig.ay),
-            ],
+            &names
+                .iter()
+                .copied()
+                .zip(columns.iter().copied())
+                .collect::<Vec<_>>(),
         )?,
-        "npz" => io::write_npz(
-            &a.out,
-            &[
+        "npz" => {
+            let meta = serde_json::to_string(&meta)?;
+            let mut arrays = vec![
                 ("t", NpzArray::F64(&sig.t)),
                 ("ax", NpzArray::F64(&sig.ax)),
                 ("ay", NpzArray::F64(&sig.ay)),
                 ("shaft_angle", NpzArray::F64(&sig.shaft_angle)),
-                ("meta", NpzArray::Text(&serde_json::to_string(&meta)?)),
-            ],
-        )?,
+                ("meta", NpzArray::Text(&meta)),
+            ];
+            if let Some(g) = &sensor_g {
+                arrays.push(("DE", NpzArray::F64Column(g)));
+            }
+            io::write_npz(&a.out, &arrays)?
+        }
         "wav" => {
             let norm = if a.wav_raw {
                 WavNormalization::None
             } else {
                 WavNormalization::Peak
             };
-            let factor = io::write_wav(&a.out, &[&sig.ax, &sig.ay], a.fs, norm)?;
+            let factor = io::write_wav(&a.out, &[&sig.ax, &sig.ay], fs, norm)?;
             eprintln!("wav channels: x, y; multiply samples by {factor:.6e} for m/s²");
         }
         other => {
@@ -347,6 +432,40 @@ fn run(a: Args) -> Result<(), Error> {
     }
     println!("{}", a.out.display());
     Ok(())
+}
+
+/// The measurement chain of the sensor channel: `None` without a sensor (then the noise
+/// and background flags are errors), else the preset's noise unless replaced.
+fn measurement_chain(a: &Args, rig: bool, fs: f64) -> Result<Option<MeasurementChain>, Error> {
+    let asked = [
+        ("noise_snr_db", a.noise_snr_db.is_some()),
+        ("noise_density", a.noise_density.is_some()),
+        ("background", a.background.is_some()),
+    ];
+    if !rig {
+        if let Some((name, _)) = asked.iter().find(|(_, given)| *given) {
+            return Err(Error::InvalidParameter {
+                name,
+                value: a.preset.clone(),
+                reason: "needs a sensor channel: --preset cwru_rig".into(),
+            });
+        }
+        return Ok(None);
+    }
+    let mut c = CwruRig::default_chain().with_seed(a.seed);
+    if let Some(db) = a.noise_snr_db {
+        c = c.with_noise(NoiseLevel::snr_db(db)?);
+    }
+    if let Some(rho) = a.noise_density {
+        c = c.with_noise(NoiseLevel::density(rho)?);
+    }
+    if a.no_noise {
+        c = c.without_noise();
+    }
+    if let Some(spec) = &a.background {
+        c = c.with_background(Background::read_cwru_spec(spec, fs)?);
+    }
+    Ok(Some(c))
 }
 
 fn main() -> ExitCode {

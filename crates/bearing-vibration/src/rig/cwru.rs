@@ -17,9 +17,20 @@
 //!   [`EdgeRadius`] profile with sharp edges (`r_d = 0`), so the ball centre follows its
 //!   chord over the opening, `h = R_b − √(R_b² − (w/2)²)` (≈ 1.0, 4.0 and 9.0 µm for
 //!   the three widths with `R_b` = 3.97 mm) and never reaches the bottom.
-//! * **Sensor, noise**: see [`CwruRig`]'s defaults.
+//! * **Housing and transmission path** [`cwru_housing`]: the outer race sits in the
+//!   motor's drive-end housing, a mass [`HOUSING_MASS_KG`] on a support of stiffness and
+//!   damping set by its mode [`HOUSING_FREQUENCY_HZ`], [`HOUSING_DAMPING_RATIO`]; on it
+//!   a chain of three lightly damped resonances, the structural resonances that the
+//!   faults excite in the measured records ([`RESONANCES`]: natural frequencies from
+//!   the peaks of the faulty record's PSD over the healthy one's, damping ratios from
+//!   the decay of the impacts' ringing, identified from `1797_OR_at6_7_DE12` against
+//!   `1797_Normal` by [`crate::rig::identify`]); the accelerometer on the last body
+//!   reads the vertical (90°) acceleration — CWRU's drive-end sensor sits at 12:00 on
+//!   the motor housing.
+//! * **Noise**: white Gaussian noise with the RMS of `1797_Normal`
+//!   ([`CwruRig::NOISE_DENSITY_M_S2`]).
 
-use bearing_model::{EdgeRadius, Race};
+use bearing_model::{EdgeRadius, Housing, Race, Resonance};
 
 use crate::measurement::{Background, MeasurementChain, NoiseLevel};
 use crate::report::STANDARD_GRAVITY_M_S2;
@@ -42,6 +53,47 @@ pub const RIG_SAMPLE_RATE_HZ: f64 = 12_000.0;
 
 /// Radial load on the drive-end bearing at 0 HP, N (module docs: estimate).
 pub const RIG_LOAD_N: f64 = 45.0;
+
+/// Effective mass of the drive-end housing with the outer race, kg: identified from
+/// the level of `1797_OR_at6_7_DE12` (`docs/identification.md`, step 4: with the first
+/// estimate, 9 kg — the drive-end half of the stator frame and end shield — the
+/// simulated sensor RMS without noise was 0.199 g against the record's 0.673 g, and the
+/// level scales as `1/m_h` at a fixed housing mode, so `m_h = 9 kg × 0.199/0.673`).
+pub const HOUSING_MASS_KG: f64 = 2.66;
+
+/// Natural frequency of the housing on its support, Hz (the lowest peak the faults
+/// excite in the records, 1.27–1.31 kHz in `1797_OR_at6_21_DE12` and `1797_IR_7_DE12`).
+pub const HOUSING_FREQUENCY_HZ: f64 = 1290.0;
+
+/// Damping ratio of the housing mode (the decay figure of that peak in the same
+/// records, 0.035–0.07; the lower end taken).
+pub const HOUSING_DAMPING_RATIO: f64 = 0.035;
+
+/// The resonance chain `(mass kg, f_n Hz, ζ)` from the housing outwards: natural
+/// frequencies and damping ratios identified from `1797_OR_at6_7_DE12` against
+/// `1797_Normal` (`identify_rig`: 2590 Hz ζ 0.032, 2895 Hz ζ 0.024, 3434 Hz ζ 0.029);
+/// masses chosen small and decreasing along the chain (each a tenth of the body it sits
+/// on, so that the coupled modes stay near the fixed-base frequencies).
+pub const RESONANCES: [(f64, f64, f64); 3] = [
+    (0.266, 2590.0, 0.032),
+    (0.0266, 2895.0, 0.024),
+    (0.00266, 3434.0, 0.029),
+];
+
+/// The housing of the rig (module docs), sensor vertical (90°).
+///
+/// # Errors
+/// Never in practice (the values are valid).
+pub fn cwru_housing() -> Result<Housing, Error> {
+    let w = 2.0 * std::f64::consts::PI * HOUSING_FREQUENCY_HZ;
+    let k = HOUSING_MASS_KG * w * w;
+    let c = 2.0 * HOUSING_DAMPING_RATIO * HOUSING_MASS_KG * w;
+    let mut h = Housing::new(HOUSING_MASS_KG, k, c)?;
+    for (m, f, z) in RESONANCES {
+        h = h.with_resonance(Resonance::new(m, f, z)?)?;
+    }
+    Ok(h.with_sensor_direction_rad(std::f64::consts::FRAC_PI_2)?)
+}
 
 /// The EDM pit of width `size_in` inches (e.g. 0.007): [`EdgeRadius`] of length
 /// `size_in · 25.4 mm`, depth [`CWRU_DEPTH_M`], sharp edges.
@@ -241,6 +293,7 @@ impl CwruRig {
     /// [`Error::Model`] if the model cannot be built.
     pub fn scenario(&self) -> Result<Scenario, Error> {
         let s = Scenario::new(Bearing::Cwru6205)?
+            .with_housing(cwru_housing()?)?
             .with_shaft_rpm(RIG_RPM)?
             .with_load_n(RIG_LOAD_N)?
             .with_duration_s(self.duration_s)?
@@ -316,7 +369,11 @@ impl CwruRig {
     }
 }
 
-/// The sensor channel of a simulated signal from sample `from` on, m/s².
+/// The sensor channel of a simulated signal from sample `from` on, m/s² (empty for a
+/// rigid housing, which has none).
 pub(crate) fn sensor_channel(signal: &Signal, from: usize) -> &[f64] {
-    &signal.ay[from..]
+    signal
+        .sensor
+        .as_deref()
+        .map_or(&[], |s| &s[from.min(s.len())..])
 }

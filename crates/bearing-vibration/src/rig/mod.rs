@@ -13,7 +13,8 @@ mod detectability;
 pub mod identify;
 
 pub use cwru::{
-    edm_pit, CwruFault, CwruRig, RigRecord, CWRU_DEPTH_M, CWRU_SIZES_IN, INCH_M, RIG_LOAD_N,
+    cwru_housing, edm_pit, CwruFault, CwruRig, RigRecord, CWRU_DEPTH_M, CWRU_SIZES_IN,
+    HOUSING_DAMPING_RATIO, HOUSING_FREQUENCY_HZ, HOUSING_MASS_KG, INCH_M, RESONANCES, RIG_LOAD_N,
     RIG_RPM, RIG_SAMPLE_RATE_HZ,
 };
 pub use detectability::{detection_rates, DetectionRow};
