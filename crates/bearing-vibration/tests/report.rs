@@ -10,6 +10,9 @@
 //! References: the diagnosis (`diagnostics::diagnosis`) for the frequencies and
 //! amplitudes the figures must show; the CWRU file labels for the report's table.
 
+mod common;
+use common::cwru_dir;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -162,20 +165,6 @@ fn texts(svg: &str) -> Vec<String> {
 // ---------------------------------------------------------------------------------
 // Records
 // ---------------------------------------------------------------------------------
-
-fn cwru_dir() -> Option<PathBuf> {
-    let dir = study::default_cwru_dir();
-    if dir.join("1797_OR_at6_7_DE12.npz").exists() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var("CI").as_deref() != Ok("true"),
-        "CWRU data not found at {} (required when CI=true; set CWRU_DATA_DIR)",
-        dir.display()
-    );
-    eprintln!("skipping: CWRU data not found at {}", dir.display());
-    None
-}
 
 fn diagnosed(rec: Recording) -> DiagnosedRecord {
     DiagnosedRecord::new(

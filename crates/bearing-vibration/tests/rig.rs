@@ -6,6 +6,9 @@
 //! The diagnosis tests check physics, not tuned numbers: the verdict of the project's
 //! rule (thresholds set by noise statistics, `docs/diagnostics.md`) on a 1 s record.
 
+mod common;
+use common::cwru_dir;
+
 use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 use bearing_vibration::measurement::{Background, MeasurementChain, NoiseLevel, SensorBand};
 use bearing_vibration::rig::{edm_pit, identify, CwruFault, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
@@ -180,20 +183,6 @@ fn bad_parameters_give_typed_errors_naming_them() {
         .apply(&[1.0, -1.0, 0.5], 1000.0)
         .unwrap();
     assert!(ok.samples.iter().all(|v| v.is_finite()));
-}
-
-fn cwru_dir() -> Option<std::path::PathBuf> {
-    let dir = study::default_cwru_dir();
-    if dir.join("1797_Normal.npz").exists() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var("CI").as_deref() != Ok("true"),
-        "CWRU data not found at {} (required when CI=true; set CWRU_DATA_DIR)",
-        dir.display()
-    );
-    eprintln!("skipping: CWRU data not found at {}", dir.display());
-    None
 }
 
 /// The preset's noise density is the one `1797_Normal` gives by the documented

@@ -7,6 +7,9 @@
 //! the 6205 at 1797 rpm is 107.4 Hz by CWRU's own figure (BPFO = 3.5848 × shaft); the CWRU
 //! file labels.
 
+mod common;
+use common::cwru_dir;
+
 use bearing_vibration::diagnostics::diagnosis::Verdict;
 use bearing_vibration::study::{self, PaperStudyConfig};
 use bearing_vibration::sweep::{sweep, Axis};
@@ -151,20 +154,6 @@ fn sweep_is_identical_on_one_and_three_threads() {
     // and go through the validated setters
     assert!(Axis::RadialLoadN.apply(&base, -1.0).is_err());
     assert!(Axis::DefectAngleDeg.apply(&base, f64::NAN).is_err());
-}
-
-fn cwru_dir() -> Option<std::path::PathBuf> {
-    let dir = study::default_cwru_dir();
-    if dir.join("1797_OR_at6_7_DE12.npz").exists() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var("CI").as_deref() != Ok("true"),
-        "CWRU data not found at {} (required when CI=true; set CWRU_DATA_DIR)",
-        dir.display()
-    );
-    eprintln!("skipping: CWRU data not found at {}", dir.display());
-    None
 }
 
 #[test]
