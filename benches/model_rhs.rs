@@ -1,7 +1,8 @@
 //! Criterion benches of the bearing model: one right-hand-side evaluation (9 balls, and
-//! growth with 7..20 balls; per fault type: outer, inner, ball, all three) and simulated
-//! seconds per wall-clock second for `cwru_6205` at 1797 rpm with Dormand-Prince 5(4) and
-//! Tsitouras 5(4), rtol 1e-6, output at 48 kHz, per fault type.
+//! growth with 7..20 balls; per fault type: outer, inner, ball, all three; rigid housing,
+//! and a moving housing with two resonances) and simulated seconds per wall-clock second
+//! for `cwru_6205` at 1797 rpm with Dormand-Prince 5(4) and Tsitouras 5(4), rtol 1e-6,
+//! output at 48 kHz, per fault type, and with the housing (one and two resonances).
 //!
 //! The fault types: outer = the Table I spall at 270°; inner = a 2 mm, 0.1 mm deep spall
 //! (0.2 mm edge radius) on the inner race, on the load line at t = 0; ball = a 1 mm,
@@ -19,7 +20,7 @@ use std::time::Duration;
 
 #[path = "../crates/bearing-model/examples/common/faults.rs"]
 mod faults;
-use faults::{cwru_with_defects, fault_types};
+use faults::{cwru_with_defects, fault_types, in_housing};
 
 fn cwru_with_defect() -> BearingModel {
     presets::cwru_6205_builder()
@@ -28,6 +29,11 @@ fn cwru_with_defect() -> BearingModel {
         .unwrap()
         .build()
         .unwrap()
+}
+
+/// The spalled `cwru_6205` in the housing of `faults::in_housing`.
+fn cwru_in_housing(n_resonances: usize) -> BearingModel {
+    in_housing(&cwru_with_defect(), n_resonances)
 }
 
 fn loaded_state(m: &BearingModel) -> Vec<f64> {
@@ -47,6 +53,12 @@ fn bench_rhs(c: &mut Criterion) {
     let mut dy = vec![0.0; y.len()];
     c.bench_function("rhs_cwru_6205_9_balls", |b| {
         b.iter(|| m.derivatives(0.0, black_box(&y), black_box(&mut dy)))
+    });
+    let mh = cwru_in_housing(2);
+    let yh = loaded_state(&mh);
+    let mut dyh = vec![0.0; yh.len()];
+    c.bench_function("rhs_cwru_6205_9_balls_housing_2_resonances", |b| {
+        b.iter(|| mh.derivatives(0.0, black_box(&yh), black_box(&mut dyh)))
     });
     let mut g = c.benchmark_group("rhs_vs_balls");
     for z in [7usize, 9, 12, 15, 20] {
@@ -101,6 +113,12 @@ fn bench_simulate(c: &mut Criterion) {
     g.bench_function("0.1_s_simulated_tsit5", |b| {
         b.iter(|| simulate_with(black_box(&m), &tsit5, 0.1, 48_000.0, false).unwrap())
     });
+    for n_res in [1usize, 2] {
+        let mh = cwru_in_housing(n_res);
+        g.bench_function(format!("0.1_s_simulated_housing_{n_res}_resonances"), |b| {
+            b.iter(|| simulate(black_box(&mh), &settings).unwrap())
+        });
+    }
     g.finish();
     // simulated seconds per wall second = 0.1 s / the time of one iteration
     let mut g = c.benchmark_group("simulate_fault_type_0.1_s_dp54_rtol1e-6_48kHz");

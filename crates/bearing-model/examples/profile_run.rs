@@ -4,22 +4,31 @@
 //! robust on a shared machine) — also a target for `perf record` and `valgrind`.
 //! `tsit5` runs Tsitouras 5(4) at the same tolerances instead.
 //!
-//! `cargo run --release -p bearing-model --example profile_run [-- duration_s] [tsit5]`
+//! `cargo run --release -p bearing-model --example profile_run [-- duration_s [resonances]] [tsit5]`
+//!
+//! With a second number `R` (0, 1 or 2) the bearing sits in a moving housing (5 kg on
+//! 2e8 N/m, ζ ≈ 3 %) with the first `R` of a 3 kHz (0.05 kg, ζ 3 %) and an 8 kHz (0.01 kg,
+//! ζ 5 %) resonance, the sensor on the last body (the housing case of `docs/model.md` §14).
+#[path = "common/faults.rs"]
+mod faults;
+
 use bearing_model::{presets, simulate, simulate_with, SimulationSettings};
 use std::time::Instant;
 
 fn main() {
-    let duration: f64 = std::env::args()
-        .filter_map(|a| a.parse().ok())
-        .next()
-        .unwrap_or(1.0);
+    let numbers: Vec<f64> = std::env::args().filter_map(|a| a.parse().ok()).collect();
+    let duration = numbers.first().copied().unwrap_or(1.0);
     let tsit5 = std::env::args().any(|a| a == "tsit5");
-    let model = presets::cwru_6205_builder()
+    let rigid = presets::cwru_6205_builder()
         .unwrap()
         .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
         .unwrap()
         .build()
         .unwrap();
+    let model = match numbers.get(1) {
+        Some(&r) => faults::in_housing(&rigid, r as usize),
+        None => rigid,
+    };
     let settings = SimulationSettings::new(duration, 48_000.0).unwrap();
     let mut best = f64::INFINITY;
     let mut stats = None;

@@ -6,10 +6,12 @@
 //! at t = 0; ball: a 1 mm, 50 µm deep pit on ball 0; and all three at once — the defects
 //! of `tests/faults.rs` and of the `model_rhs` bench).
 //!
-//! `cargo run --release -p bearing-model --example rhs_timing [-- batches] [fault]`
+//! `cargo run --release -p bearing-model --example rhs_timing [-- batches] [fault | housing]`
 //!
 //! With a fault name (`outer`, `inner`, `ball`, `outer+inner+ball`) only that case runs:
-//! one model per process, so that `callgrind` counts its instructions alone.
+//! one model per process, so that `callgrind` counts its instructions alone. With
+//! `housing`, only the `cwru_6205` in a moving housing with two resonances
+//! (`docs/model.md` §14) is timed.
 //!
 //! A small batch count (e.g. `-- 10`) makes a quick, repeatable workload for
 //! `valgrind --tool=callgrind` (instructions per evaluation).
@@ -17,7 +19,7 @@
 mod faults;
 
 use bearing_model::{presets, BearingModel, ContactStiffness, Geometry, Material};
-use faults::{cwru_with_defects, fault_types};
+use faults::{cwru_with_defects, fault_types, in_housing};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -55,6 +57,13 @@ fn main() {
         .unwrap()
         .build()
         .unwrap();
+    if only.as_deref() == Some("housing") {
+        println!(
+            "cwru_6205 (9 balls) in a housing with 2 resonances: {:.1} ns per evaluation",
+            best_ns(&in_housing(&m, 2), batches)
+        );
+        return;
+    }
     if only.is_none() {
         println!(
             "cwru_6205 (9 balls): {:.1} ns per evaluation",

@@ -13,8 +13,10 @@
 //! | [`batch`] | one table of a batch of diagnosed records (CSV, JSON) and the confusion table of the labelled ones |
 //! | [`sweep`] | parallel, deterministic sweeps of defect angle, speed or load |
 //! | [`study`] | the paper's study (`paper_reproduction`) and the CWRU validation as functions returning result structs |
+//! | [`measurement`] | the measurement chain: sensor band limit, a healthy background recording, seeded noise at an SNR or density |
 //! | [`io`] | read `.npy`/`.npz`/`.wav`/`.csv`/`.mat` (one [`io::read_signal`] by extension), write `.npy`/`.csv`/`.wav` |
 //! | [`plot`] | SVG figures (time panels, spectra linear or in dB with named fault-line markers, curves), plain tick labels |
+//! | [`rig`] | test rigs: the `cwru_rig` preset (CWRU drive end at 0 HP with its identified transmission path and noise) and the identification procedure |
 //! | [`report`] | pictures of every diagnosis (annotated envelope spectrum, kurtogram map, time signal) and a self-contained HTML report of a batch |
 //! | [`error`] | [`Error`], every error of the workspace in one enum |
 //!
@@ -74,8 +76,10 @@ pub mod batch;
 pub mod dataset;
 pub mod error;
 pub mod io;
+pub mod measurement;
 pub mod plot;
 pub mod report;
+pub mod rig;
 pub mod scenario;
 pub mod study;
 pub mod sweep;
@@ -98,7 +102,9 @@ pub mod prelude {
     pub use crate::sweep::{par_map, sweep, Axis};
     pub use crate::Error;
     pub use bearing_kinematics::{catalogue, Geometry};
-    pub use bearing_model::{presets, DefectProfile, EdgeRadius, HalfSine, Race, Rectangular};
+    pub use bearing_model::{
+        presets, DefectProfile, EdgeRadius, HalfSine, Housing, Race, Rectangular, Resonance,
+    };
     pub use diagnostics::frequencies::{FaultFrequencies, FaultKind, Line, LineKey};
     pub use diagnostics::spectrum::Spectrum;
     pub use ode;
