@@ -307,14 +307,9 @@ impl BearingModel {
     /// `y` and `dydt` must have [`StateLayout::state_dim`] components (the integrators
     /// keep the length of the initial state, which [`crate::simulate()`] checks).
     pub fn derivatives(&self, t: f64, y: &[f64], dydt: &mut [f64]) {
-        let l = &self.layout;
-        let dydt = &mut dydt[..l.state_dim()];
-        let speeds = self.speeds(t, y[l.shaft_angle_index()]);
-        let (fx, fy) = self.forces_fast::<true>(t, speeds, y, dydt);
-        dydt[l.velocity_index(StateLayout::RING_X)] = fx / self.inner_mass;
-        dydt[l.velocity_index(StateLayout::RING_Y)] = fy / self.inner_mass;
-        dydt[l.cage_angle_index()] = speeds.cage;
-        dydt[l.shaft_angle_index()] = speeds.shaft;
+        let speeds = self.speeds(t, y[self.layout.shaft_angle_index()]);
+        // the kernel also writes the ring's accelerations and the angles' rates
+        self.forces_fast::<true>(t, speeds, y, dydt);
     }
 
     /// Acceleration `(ẍ, ÿ)` of the inner race, m/s², from the forces of state `y` at time
@@ -440,7 +435,10 @@ impl BearingModel {
         y: &[f64],
         dydt: &mut [f64],
     ) -> (f64, f64) {
-        let l = &self.layout;
+        // a rigid layout built here, so that its zero bodies are a constant of the
+        // rigid instantiation (the index arithmetic of the rigid housing stays as it was)
+        let rigid = StateLayout::new(self.layout.n_balls() as u32);
+        let l = if HOUSING { &self.layout } else { &rigid };
         let z = l.n_balls();
         let y = &y[..l.state_dim()];
         let ring_abs = Ring::of_state(l, y);
@@ -540,8 +538,13 @@ impl BearingModel {
             }
         }
         if RHS {
+            let dydt = &mut dydt[..l.state_dim()];
             dydt[StateLayout::RING_X] = ring_abs.xd;
             dydt[StateLayout::RING_Y] = ring_abs.yd;
+            dydt[l.velocity_index(StateLayout::RING_X)] = fx / self.inner_mass;
+            dydt[l.velocity_index(StateLayout::RING_Y)] = fy / self.inner_mass;
+            dydt[l.cage_angle_index()] = sp.cage;
+            dydt[l.shaft_angle_index()] = sp.shaft;
             if HOUSING {
                 if let Some(h) = &self.housing {
                     let a_h = self.bodies_rhs(h, [hx, hy], [cc, sc], y, dydt);
@@ -572,29 +575,36 @@ impl BearingModel {
         dydt: &mut [f64],
     ) -> [f64; 2] {
         let l = &self.layout;
-        for j in l.body_positions() {
-            dydt[j] = y[l.velocity_index(j)];
-        }
+        let (bp, n) = (l.body_positions(), l.n_dof());
+        let (p, v) = (&y[bp.clone()], &y[n + bp.start..n + bp.end]);
+        dydt[bp.clone()].copy_from_slice(v);
+        let acc = &mut dydt[n + bp.start..n + bp.end];
+        let bodies = &h.bodies[..p.len() / 2];
         let mut a_h = [0.0; 2];
         for (axis, a) in a_h.iter_mut().enumerate() {
             // from the top of the chain down: body k feels its own link (to the body
             // below) and the reaction of the link above it
             let mut above = 0.0;
-            for k in (0..h.bodies.len()).rev() {
-                let f = self.link_force(h, k, axis, y);
+            for k in (0..bodies.len()).rev() {
+                let j = 2 * k + axis;
+                let (dp, dv) = if k > 0 {
+                    (p[j] - p[j - 2], v[j] - v[j - 2])
+                } else {
+                    (p[j], v[j])
+                };
+                let b = &bodies[k];
+                let f = -b.stiffness * dp - b.damping * dv;
                 let net = f - above;
                 if k == 0 {
                     *a = g[axis] + net;
                 } else {
-                    dydt[l.velocity_index(l.body_index(k) + axis)] = net * h.bodies[k].inv_mass;
+                    acc[j] = net * b.inv_mass;
                 }
                 above = f;
             }
         }
         let a_h = h.housing_acceleration(a_h, cage);
-        let hi = l.housing_index();
-        dydt[l.velocity_index(hi)] = a_h[0];
-        dydt[l.velocity_index(hi + 1)] = a_h[1];
+        acc[..2].copy_from_slice(&a_h);
         a_h
     }
 
