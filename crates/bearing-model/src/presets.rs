@@ -9,7 +9,11 @@
 //! * [`cwru_6205`]: the CWRU drive-end SKF 6205-2RS JEM at 1797 rpm with Hertz contacts,
 //!   its geometry from [`bearing_kinematics::catalogue`].
 //!
-//! Both come without a defect; add one with [`crate::ModelBuilder::with_defect`], e.g.
+//! * [`example_housing`]: the moving housing of `docs/model.md` §14 that the tests, benches
+//!   and examples use (a 5 kg pedestal, 3 kHz and 8 kHz resonances); the CWRU rig's
+//!   identified housing is the facade's `rig::cwru` preset.
+//!
+//! Both bearings come without a defect; add one with [`crate::ModelBuilder::with_defect`], e.g.
 //! [`paper_defect`] (Table I: a_d = 4 mm, h_d = 0.4 mm, r_d = 0.5 mm, [`paper_spall`]: the
 //! one definition of that spall in the workspace).
 //!
@@ -22,6 +26,7 @@ use crate::builder::{ContactStiffness, ModelBuilder};
 use crate::contact::{ContactLaw, Material};
 use crate::defect::{Defect, EdgeRadius};
 use crate::error::ModelError;
+use crate::housing::{Housing, Resonance};
 use crate::model::BearingModel;
 use bearing_kinematics::{catalogue, units, Geometry};
 
@@ -104,6 +109,29 @@ pub fn cwru_6205_builder() -> Result<ModelBuilder, ModelError> {
 /// See [`cwru_6205_builder`].
 pub fn cwru_6205() -> Result<BearingModel, ModelError> {
     cwru_6205_builder()?.build()
+}
+
+/// The housing case of `docs/model.md` §14: a 5 kg pedestal on 2e8 N/m with 2e3 N·s/m
+/// (≈ 1 kHz, ζ ≈ 3 %), carrying the first `n_resonances` of a 3 kHz (0.05 kg, ζ 3 %) and
+/// an 8 kHz (0.01 kg, ζ 5 %) resonance; the sensor on the last body, vertical.
+///
+/// # Errors
+/// [`ModelError::Parameter`] naming `n_resonances` if it exceeds 2.
+pub fn example_housing(n_resonances: usize) -> Result<Housing, ModelError> {
+    const RESONANCES: [(f64, f64, f64); 2] = [(0.05, 3000.0, 0.03), (0.01, 8000.0, 0.05)];
+    if n_resonances > RESONANCES.len() {
+        return Err(bearing_kinematics::ParameterError::new(
+            "n_resonances",
+            n_resonances as f64,
+            "0, 1 or 2",
+        )
+        .into());
+    }
+    let mut h = Housing::new(5.0, 2e8, 2e3)?;
+    for &(mass_kg, f_hz, zeta) in &RESONANCES[..n_resonances] {
+        h = h.with_resonance(Resonance::new(mass_kg, f_hz, zeta)?)?;
+    }
+    Ok(h)
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@
 use bearing_kinematics::units;
 use bearing_model::{
     presets, BearingModel, Defect, EdgeRadius, HalfSine, Housing, LinearRamp, ModelBuilder,
-    Resonance, SinusoidalSpeed, Slip,
+    SinusoidalSpeed, Slip,
 };
 use ode::{DormandPrince54, IntegratorExt};
 
@@ -100,26 +100,7 @@ fn power_balance_with_damping_and_load() {
     let mut y0 = model.static_equilibrium().unwrap().state;
     y0[0] += 5e-8;
     y0[model.state_layout().n_dof() + 1] = 1e-4;
-    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
-    let w = worst_mismatch(
-        &model,
-        &y0,
-        0.01,
-        1e-10,
-        |t, y| [e(t, y).total(), e(t, y).total()],
-        |t, y| {
-            let en = e(t, y);
-            (
-                [
-                    -2.0 * en.rayleigh + en.load_power,
-                    -en.dissipated_power + en.load_power,
-                ],
-                2.0 * en.rayleigh + en.load_power.abs(),
-            )
-        },
-    );
-    assert!(w[0] < 1e-7, "dE/dt = -2F + Q.q' violated: {}", w[0]);
-    assert!(w[1] < 1e-7, "dE/dt = -P + Q.q' violated: {}", w[1]);
+    assert_power_balance(&model, &y0);
 }
 
 #[test]
@@ -258,12 +239,7 @@ fn jacobi_integral_balance_with_varying_speed_and_slip() {
 
 /// A housing (5 kg on 2e8 N/m) with two resonances (3 kHz and 8 kHz), damped.
 fn housing() -> Housing {
-    Housing::new(5.0, 2e8, 2e3)
-        .unwrap()
-        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
-        .unwrap()
-        .with_resonance(Resonance::new(0.01, 8000.0, 0.05).unwrap())
-        .unwrap()
+    presets::example_housing(2).unwrap()
 }
 
 #[test]
@@ -320,26 +296,7 @@ fn power_balance_with_a_housing_and_resonances() {
     y0[0] += 5e-8;
     y0[l.velocity_index(1)] = 1e-4;
     y0[l.velocity_index(l.body_index(2))] = 1e-3; // the 8 kHz resonance moving
-    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
-    let w = worst_mismatch(
-        &model,
-        &y0,
-        0.01,
-        1e-10,
-        |t, y| [e(t, y).total(), e(t, y).total()],
-        |t, y| {
-            let en = e(t, y);
-            (
-                [
-                    -2.0 * en.rayleigh + en.load_power,
-                    -en.dissipated_power + en.load_power,
-                ],
-                2.0 * en.rayleigh + en.load_power.abs(),
-            )
-        },
-    );
-    assert!(w[0] < 1e-7, "dE/dt = -2F + Q.q' violated: {}", w[0]);
-    assert!(w[1] < 1e-7, "dE/dt = -P + Q.q' violated: {}", w[1]);
+    assert_power_balance(&model, &y0);
 }
 
 #[test]
@@ -380,4 +337,29 @@ fn jacobi_integral_balance_with_a_housing_varying_speed_and_slip() {
         w < 1e-6,
         "Jacobi balance with a housing, a ramp and slip violated: {w}"
     );
+}
+
+/// Over 0.01 s from `y0` (rtol 1e-10): `dE/dt = −2F + Q·q̇` and `dE/dt = −P + Q·q̇`
+/// (Rayleigh function `F`, dissipated power `P`, load power `Q·q̇`), within 1e-7.
+fn assert_power_balance(model: &BearingModel, y0: &[f64]) {
+    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
+    let w = worst_mismatch(
+        model,
+        y0,
+        0.01,
+        1e-10,
+        |t, y| [e(t, y).total(), e(t, y).total()],
+        |t, y| {
+            let en = e(t, y);
+            (
+                [
+                    -2.0 * en.rayleigh + en.load_power,
+                    -en.dissipated_power + en.load_power,
+                ],
+                2.0 * en.rayleigh + en.load_power.abs(),
+            )
+        },
+    );
+    assert!(w[0] < 1e-7, "dE/dt = -2F + Q.q' violated: {}", w[0]);
+    assert!(w[1] < 1e-7, "dE/dt = -P + Q.q' violated: {}", w[1]);
 }

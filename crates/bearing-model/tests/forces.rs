@@ -6,8 +6,7 @@
 //! the force code), and the accelerations of the right-hand side must make the Lagrangian
 //! residual vanish.
 use bearing_model::{
-    presets, BearingModel, ContactLaw, ContactStiffness, Defect, HalfSine, Housing, Resonance,
-    SinusoidalSpeed, Slip,
+    presets, BearingModel, ContactLaw, ContactStiffness, Defect, HalfSine, SinusoidalSpeed, Slip,
 };
 use proptest::prelude::*;
 
@@ -65,12 +64,7 @@ fn models() -> Vec<BearingModel> {
     // a moving housing with two resonances (the contacts see the ring relative to it, the
     // balls' coordinates are measured in it), on the spalled bearing and on the one with
     // defects on every race and a fluctuating, slipping speed
-    let housing = Housing::new(5.0, 2e8, 2e3)
-        .unwrap()
-        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
-        .unwrap()
-        .with_resonance(Resonance::new(0.01, 8000.0, 0.05).unwrap())
-        .unwrap();
+    let housing = presets::example_housing(2).unwrap();
     let hertz_housing = hertz
         .to_builder()
         .with_housing(housing.clone())

@@ -12,11 +12,7 @@ use bearing_model::{
 use std::f64::consts::PI;
 
 fn housing() -> Housing {
-    Housing::new(5.0, 2e8, 2e3)
-        .unwrap()
-        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
-        .unwrap()
-        .with_resonance(Resonance::new(0.01, 8000.0, 0.05).unwrap())
+    presets::example_housing(2)
         .unwrap()
         .with_sensor_direction_rad(60f64.to_radians())
         .unwrap()

@@ -2,9 +2,7 @@
 //! with reversed rotation, for defects on every race and a varying speed, and the z-fold
 //! rotational symmetry of the healthy bearing).
 use bearing_kinematics::units;
-use bearing_model::{
-    presets, BearingModel, Defect, EdgeRadius, Housing, LinearRamp, ModelBuilder, Resonance,
-};
+use bearing_model::{presets, BearingModel, Defect, EdgeRadius, LinearRamp, ModelBuilder};
 use ode::{IntegratorExt, Rk4};
 use std::f64::consts::PI;
 
@@ -89,12 +87,7 @@ fn assert_mirrored(a: &BearingModel, b: &BearingModel, c: &BearingModel) {
 fn mirror_about_the_load_axis_with_a_housing() {
     // the same mirror with a moving housing and two resonances (isotropic supports)
     let phi = 250f64.to_radians();
-    let housing = Housing::new(5.0, 2e8, 2e3)
-        .unwrap()
-        .with_resonance(Resonance::new(0.05, 3000.0, 0.03).unwrap())
-        .unwrap()
-        .with_resonance(Resonance::new(0.01, 8000.0, 0.05).unwrap())
-        .unwrap();
+    let housing = presets::example_housing(2).unwrap();
     let make = |angle: f64, rpm: f64| {
         presets::cwru_6205_builder()
             .unwrap()

@@ -5,7 +5,7 @@
 //! ball 0, facing the outer race at t = 0; and all three at once. Also the housing case of
 //! `docs/model.md` §14 (`profile_run`, `rhs_timing`, the `model_rhs` bench).
 #![allow(dead_code)]
-use bearing_model::{presets, BearingModel, Defect, EdgeRadius, Housing, Resonance};
+use bearing_model::{presets, BearingModel, Defect, EdgeRadius};
 
 /// `(name, defects)` of every fault type.
 pub fn fault_types() -> Vec<(&'static str, Vec<Defect>)> {
@@ -32,18 +32,8 @@ pub fn cwru_with_defects(defects: &[Defect]) -> BearingModel {
     b.build().unwrap()
 }
 
-/// `m` in a moving housing (5 kg on 2e8 N/m, 2e3 N·s/m, ≈ 1 kHz, ζ ≈ 3 %) with the first
-/// `n_resonances` of a 3 kHz (0.05 kg, ζ 3 %) and an 8 kHz (0.01 kg, ζ 5 %) resonance, the
-/// sensor on the last body.
+/// `m` in the housing of [`presets::example_housing`] with `n_resonances` resonances.
 pub fn in_housing(m: &BearingModel, n_resonances: usize) -> BearingModel {
-    let mut h = Housing::new(5.0, 2e8, 2e3).unwrap();
-    for (mass, f, zeta) in [(0.05, 3000.0, 0.03), (0.01, 8000.0, 0.05)]
-        .into_iter()
-        .take(n_resonances)
-    {
-        h = h
-            .with_resonance(Resonance::new(mass, f, zeta).unwrap())
-            .unwrap();
-    }
+    let h = presets::example_housing(n_resonances).unwrap();
     m.to_builder().with_housing(h).unwrap().build().unwrap()
 }
