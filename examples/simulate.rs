@@ -52,10 +52,11 @@ use std::sync::Arc;
 
 use bearing_vibration::bearing_model::{DefectProfile, EdgeRadius, HalfSine, Race, Rectangular};
 use bearing_vibration::io::{self, NpzArray, WavNormalization};
-use bearing_vibration::measurement::{Background, MeasurementChain, NoiseLevel};
 use bearing_vibration::ode::{BogackiShampine32, CashKarp54, DormandPrince54, Rk4};
 use bearing_vibration::report::STANDARD_GRAVITY_M_S2;
-use bearing_vibration::rig::{edm_pit, CwruRig, RIG_SAMPLE_RATE_HZ};
+use bearing_vibration::rig::{
+    edm_pit, is_cwru_rig, measure_g, ChannelOptions, CwruRig, RIG_SAMPLE_RATE_HZ,
+};
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use clap::{Parser, ValueEnum};
 
@@ -283,7 +284,7 @@ fn run(a: Args) -> Result<(), Error> {
         });
     }
     let faults = faults(&a)?;
-    let rig = a.preset.replace('-', "_").eq_ignore_ascii_case("cwru_rig");
+    let rig = is_cwru_rig(&a.preset);
     let default_fs = if rig { RIG_SAMPLE_RATE_HZ } else { 20_000.0 };
     let fs = a.fs.unwrap_or(default_fs);
     let base = if rig {
@@ -292,7 +293,12 @@ fn run(a: Args) -> Result<(), Error> {
         Scenario::new(Bearing::from_name(&a.preset)?)?
     };
     let mut s = base.with_duration_s(a.duration)?.with_sample_rate_hz(fs)?;
-    let chain = measurement_chain(&a, rig, fs)?;
+    let chain = ChannelOptions::new()
+        .with_noise_snr_db(a.noise_snr_db)
+        .with_noise_density(a.noise_density)
+        .with_no_noise(a.no_noise)
+        .with_background(a.background.clone())
+        .chain(&a.preset, a.seed, fs)?;
     if let Some(q) = a.oversample {
         s = s.with_oversampling(q)?;
     }
@@ -367,18 +373,13 @@ fn run(a: Args) -> Result<(), Error> {
     }
     let sensor_g: Option<Vec<f64>> = match (&chain, &sig.sensor) {
         (Some(c), Some(sensor)) => {
-            let m = c.apply(sensor, fs)?;
+            let (m, g) = measure_g(c, sensor, fs)?;
             eprintln!(
                 "sensor: rms {:.4} g simulated, noise sigma {:.4} g",
                 m.signal_rms / STANDARD_GRAVITY_M_S2,
                 m.noise_sigma / STANDARD_GRAVITY_M_S2
             );
-            Some(
-                m.samples
-                    .iter()
-                    .map(|v| v / STANDARD_GRAVITY_M_S2)
-                    .collect(),
-            )
+            Some(g)
         }
         _ => None,
     };
@@ -432,40 +433,6 @@ fn run(a: Args) -> Result<(), Error> {
     }
     println!("{}", a.out.display());
     Ok(())
-}
-
-/// The measurement chain of the sensor channel: `None` without a sensor (then the noise
-/// and background flags are errors), else the preset's noise unless replaced.
-fn measurement_chain(a: &Args, rig: bool, fs: f64) -> Result<Option<MeasurementChain>, Error> {
-    let asked = [
-        ("noise_snr_db", a.noise_snr_db.is_some()),
-        ("noise_density", a.noise_density.is_some()),
-        ("background", a.background.is_some()),
-    ];
-    if !rig {
-        if let Some((name, _)) = asked.iter().find(|(_, given)| *given) {
-            return Err(Error::InvalidParameter {
-                name,
-                value: a.preset.clone(),
-                reason: "needs a sensor channel: --preset cwru_rig".into(),
-            });
-        }
-        return Ok(None);
-    }
-    let mut c = CwruRig::default_chain().with_seed(a.seed);
-    if let Some(db) = a.noise_snr_db {
-        c = c.with_noise(NoiseLevel::snr_db(db)?);
-    }
-    if let Some(rho) = a.noise_density {
-        c = c.with_noise(NoiseLevel::density(rho)?);
-    }
-    if a.no_noise {
-        c = c.without_noise();
-    }
-    if let Some(spec) = &a.background {
-        c = c.with_background(Background::read_cwru_spec(spec, fs)?);
-    }
-    Ok(Some(c))
 }
 
 fn main() -> ExitCode {

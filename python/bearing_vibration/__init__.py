@@ -127,11 +127,17 @@ def simulate(
     load_n: Optional[float] = None,
     slip_percent: float = 0.0,
     duration_s: float = 1.0,
-    fs: float = 20_000.0,
+    fs: Optional[float] = None,
     seed: int = 0,
     oversampling: Optional[int] = None,
     rtol: float = 1e-6,
     atol: float = 1e-12,
+    preset: Optional[str] = None,
+    cwru_size: float = 0.007,
+    noise_snr_db: Optional[float] = None,
+    noise_density: Optional[float] = None,
+    no_noise: bool = False,
+    background: Optional[str] = None,
 ) -> Dict[str, Any]:
     """Simulates one run of the bearing model.
 
@@ -147,7 +153,9 @@ def simulate(
             the load zone) is the fixed position on the outer race, the position at
             ``t = 0`` on the inner race (which turns with the shaft), and on a ball the
             direction the defect faces at ``t = 0`` (0° = towards the outer race, 180° =
-            towards the inner race). Empty: a healthy bearing.
+            towards the inner race). Empty: a healthy bearing. With ``preset="cwru_rig"``
+            a fault without ``"shape"`` is the EDM pit of ``cwru_size`` inches (its sizes
+            then cannot be given).
         rpm: shaft speed in rpm (default: the preset's, 1797); the start speed with
             ``rpm_end``.
         rpm_end: speed in rpm at the end of the run: a linear ramp from ``rpm`` at
@@ -156,11 +164,27 @@ def simulate(
         slip_percent: random slip of the rolling elements, rms in percent of the cage
             speed, in [0, 10] (the literature's 1-2 % typical; 0 = none).
         duration_s: simulated time in s, from rest in static equilibrium.
-        fs: output sample rate in Hz.
-        seed: seed of the slip (same seed, same record to the last bit).
+        fs: output sample rate in Hz (``None``: 20 kHz; 12 kHz with ``cwru_rig``).
+        seed: seed of the slip and of the sensor noise (same seed, same record to the
+            last bit).
         oversampling: the model is sampled at ``oversampling * fs`` and anti-alias
             decimated to ``fs``; ``None`` = the smallest factor reaching 160 kHz.
         rtol, atol: tolerances of the Dormand-Prince 5(4) integrator (state in m, m/s, rad).
+        preset: ``None`` (the model preset ``bearing``, a rigid housing) or
+            ``"cwru_rig"``: the CWRU drive end at 0 HP (6205, its estimated 45 N load,
+            1797 rpm unless ``rpm``) with its housing, resonance chain and accelerometer,
+            and by default white noise of ``1797_Normal``'s RMS on the sensor channel, as
+            ``cargo run --example simulate -- --preset cwru_rig``.
+        cwru_size: ``cwru_rig``: width in inches of the EDM pit of the faults without a
+            ``shape`` (CWRU: 0.007, 0.014, 0.021).
+        noise_snr_db: ``cwru_rig``: sensor noise at this SNR in dB relative to the
+            simulated sensor signal's RMS, instead of the preset's noise.
+        noise_density: ``cwru_rig``: white sensor noise of this density in (m/s²)/√Hz up
+            to ``fs/2``, instead of the preset's noise.
+        no_noise: ``cwru_rig``: no noise on the sensor channel.
+        background: ``cwru_rig``: ``"FILE.npz[:KEY]"``, a healthy recording in g (key
+            ``DE`` by default; its rate from a CWRU-style name, e.g. ``1797_Normal``: 48
+            kHz, resampled to ``fs``) added to the sensor channel.
 
     Returns:
         ``{"t": s, "ax": m/s², "ay": m/s², "shaft_angle": rad, "meta": JSON str}`` – time,
@@ -169,11 +193,19 @@ def simulate(
         arrays of ``cargo run --example simulate -- --out x.npz``. ``meta`` holds every
         parameter, the fault label (``none``, ``outer``, ``inner``, ``ball``, or the
         races joined by ``+`` for several defects), the version, and under ``scenario``
-        the same description of the run as the ``.npz``'s ``meta["scenario"]``.
+        the same description of the run as the ``.npz``'s ``meta["scenario"]``. With a
+        sensor (``cwru_rig``) also ``"sensor"``, the simulated sensor signal in m/s², and
+        ``"DE"``, the measured sensor channel in g, shape ``(n, 1)`` like a CWRU file
+        (the ``.npz``'s ``DE``), and ``meta["measurement"]`` describes the chain.
+
+    Raises:
+        ValueError: a bad value, naming the parameter (e.g. ``noise_snr_db`` without a
+            sensor, ``noise_density`` with ``noise_snr_db``, a negative ``cwru_size``).
+        OSError: the ``background`` file cannot be read.
     """
     faults_json = json.dumps(list(faults), default=_json_default)
     q = None if oversampling is None else _count(oversampling, "oversampling", 1)
-    t, ax, ay, shaft_angle, meta = _native.simulate(
+    t, ax, ay, shaft_angle, sensor, de, meta = _native.simulate(
         bearing,
         faults_json,
         rpm,
@@ -186,8 +218,19 @@ def simulate(
         q,
         rtol,
         atol,
+        preset=preset,
+        cwru_size=cwru_size,
+        noise_snr_db=noise_snr_db,
+        noise_density=noise_density,
+        no_noise=no_noise,
+        background=background,
     )
-    return {"t": t, "ax": ax, "ay": ay, "shaft_angle": shaft_angle, "meta": meta}
+    out = {"t": t, "ax": ax, "ay": ay, "shaft_angle": shaft_angle, "meta": meta}
+    if sensor is not None:
+        out["sensor"] = sensor
+    if de is not None:
+        out["DE"] = de.reshape(-1, 1)
+    return out
 
 
 def diagnose(

@@ -40,12 +40,18 @@ def simulate(
     load_n: Optional[float],
     slip_percent: float,
     duration_s: float,
-    fs: float,
+    fs: Optional[float],
     seed: int,
     oversampling: Optional[int],
     rtol: float,
     atol: float,
-) -> Tuple[_F64, _F64, _F64, _F64, str]: ...
+    preset: Optional[str] = None,
+    cwru_size: float = 0.007,
+    noise_snr_db: Optional[float] = None,
+    noise_density: Optional[float] = None,
+    no_noise: bool = False,
+    background: Optional[str] = None,
+) -> Tuple[_F64, _F64, _F64, _F64, Optional[_F64], Optional[_F64], str]: ...
 def read_record(path: str, key: Optional[str] = None) -> _F64: ...
 def dataset_info(source: str, kind: str) -> str: ...
 def dataset_generate(

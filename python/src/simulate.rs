@@ -1,10 +1,19 @@
 //! `simulate`: one run of the facade's `Scenario`, returned as arrays plus a `meta` JSON
 //! string that says what the record is (every parameter, the fault labels, the version):
 //! the content of the `simulate` example's `.npz` (`t`, `ax`, `ay`, `shaft_angle`, `meta`,
-//! whose `scenario` entry is [`Scenario::metadata`] in both).
+//! whose `scenario` entry is [`Scenario::metadata`] in both). With `preset="cwru_rig"` the
+//! record also has a sensor channel, built by the facade's `rig::ChannelOptions` as the
+//! example's flags build it: `sensor` (the simulated sensor signal, m/s²) and `DE` (the
+//! measured record in g, the `.npz`'s `DE`).
 
+use std::sync::Arc;
+
+use bearing_vibration::bearing_model::DefectProfile;
 use bearing_vibration::dataset::Fault;
 use bearing_vibration::ode::DormandPrince54;
+use bearing_vibration::rig::{
+    edm_pit, is_cwru_rig, measure_g, ChannelOptions, CwruRig, RIG_SAMPLE_RATE_HZ,
+};
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
@@ -21,12 +30,15 @@ fn preset(name: &str) -> Result<Bearing, Error> {
 }
 
 /// What [`simulate`] returns: time (s), horizontal and vertical inner-race acceleration
-/// (m/s²), shaft angle (rad) and the `meta` JSON.
+/// (m/s²), shaft angle (rad), the simulated sensor signal (m/s²) and the measured record
+/// (g) when the preset has a sensor, and the `meta` JSON.
 type Simulated<'py> = (
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
+    Option<Bound<'py, PyArray1<f64>>>,
+    Option<Bound<'py, PyArray1<f64>>>,
     String,
 );
 
@@ -40,14 +52,75 @@ fn label(faults: &[Fault]) -> String {
     names.join("+")
 }
 
-/// Simulates `bearing` at `rpm` (or a linear ramp from `rpm` at `t = 0` to `rpm_end` at
-/// the end of the run) under `load_n` N with the `faults` (a JSON list of fault objects:
-/// outer, inner or ball defects, any number) for `duration_s` s, output at `fs` Hz
-/// (anti-alias decimated from `oversampling · fs`, automatic when `None`), with a random
-/// slip of `slip_percent` % rms of the cage speed drawn from `seed`, Dormand-Prince 5(4) at
-/// `rtol`/`atol`. Returns `(t, ax, ay, shaft_angle, meta)`.
+/// The size keys of a fault object, which need its `shape` on the `cwru_rig` preset.
+const SIZE_KEYS: [&str; 3] = ["defect_length_m", "defect_depth_m", "edge_radius_m"];
+
+/// The faults of `faults_json` and, per fault, whether it names its `shape`: on the
+/// `cwru_rig` preset a fault without one is the EDM pit of `cwru_size` inches, and giving
+/// its sizes without the shape is an error (they would be unused).
+fn parse_faults(faults_json: &str, rig: bool) -> Result<Vec<(Fault, bool)>, Error> {
+    let values: Vec<serde_json::Value> = serde_json::from_str(faults_json)?;
+    values
+        .into_iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let shaped = v.get("shape").is_some();
+            if let Some(key) = SIZE_KEYS
+                .iter()
+                .find(|k| rig && !shaped && v.get(**k).is_some())
+            {
+                return Err(Error::InvalidParameter {
+                    name: "faults",
+                    value: format!("faults[{i}].{key}"),
+                    reason: "on preset cwru_rig a size needs the fault's `shape` (without \
+                             one the fault is the EDM pit of cwru_size inches)"
+                        .into(),
+                });
+            }
+            Ok((serde_json::from_value(v)?, shaped))
+        })
+        .collect()
+}
+
+/// The base scenario of `preset` (`None`: the model preset `bearing`; `cwru_rig`: the
+/// CWRU drive end with its housing, whose bearing is the 6205).
+fn base_scenario(preset_name: Option<&str>, bearing: &str) -> Result<Scenario, Error> {
+    match preset_name {
+        None => Scenario::new(preset(bearing)?),
+        Some(p) if is_cwru_rig(p) => {
+            if !matches!(preset(bearing)?, Bearing::Cwru6205) {
+                return Err(Error::InvalidParameter {
+                    name: "bearing",
+                    value: bearing.into(),
+                    reason: "preset cwru_rig is the 6205 of the CWRU drive end".into(),
+                });
+            }
+            CwruRig::new().scenario()
+        }
+        Some(other) => Err(Error::InvalidParameter {
+            name: "preset",
+            value: other.into(),
+            reason: "unknown preset (expected cwru_rig, or None with the model preset in \
+                     `bearing`)"
+                .into(),
+        }),
+    }
+}
+
+/// Simulates `bearing` (or the `preset`, `cwru_rig`: the CWRU drive end with housing,
+/// resonances, accelerometer and noise, the `simulate` example's `--preset cwru_rig`) at
+/// `rpm` (or a linear ramp from `rpm` at `t = 0` to `rpm_end` at the end of the run) under
+/// `load_n` N with the `faults` (a JSON list of fault objects: outer, inner or ball
+/// defects, any number; on `cwru_rig` without `shape` the EDM pit of `cwru_size` inches)
+/// for `duration_s` s, output at `fs` Hz (default 20 kHz, `cwru_rig` 12 kHz; anti-alias
+/// decimated from `oversampling · fs`, automatic when `None`), with a random slip of
+/// `slip_percent` % rms of the cage speed drawn from `seed`, Dormand-Prince 5(4) at
+/// `rtol`/`atol`. The sensor channel's noise (`noise_snr_db` dB, `noise_density`
+/// (m/s²)/√Hz, `no_noise`) and `background` (`FILE.npz[:KEY]`) as
+/// [`ChannelOptions`], its noise drawn from `seed`. Returns `(t, ax, ay, shaft_angle,
+/// sensor, de, meta)`, `sensor` (m/s²) and `de` (g) `None` without a sensor.
 #[pyfunction]
-#[pyo3(signature = (bearing, faults_json, rpm, rpm_end, load_n, slip_percent, duration_s, fs, seed, oversampling, rtol, atol))]
+#[pyo3(signature = (bearing, faults_json, rpm, rpm_end, load_n, slip_percent, duration_s, fs, seed, oversampling, rtol, atol, preset=None, cwru_size=0.007, noise_snr_db=None, noise_density=None, no_noise=false, background=None))]
 #[allow(clippy::too_many_arguments)] // mirrors the keyword arguments of the Python function
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -58,19 +131,33 @@ pub fn simulate<'py>(
     load_n: Option<f64>,
     slip_percent: f64,
     duration_s: f64,
-    fs: f64,
+    fs: Option<f64>,
     seed: u64,
     oversampling: Option<usize>,
     rtol: f64,
     atol: f64,
+    preset: Option<&str>,
+    cwru_size: f64,
+    noise_snr_db: Option<f64>,
+    noise_density: Option<f64>,
+    no_noise: bool,
+    background: Option<String>,
 ) -> PyResult<Simulated<'py>> {
-    let faults: Vec<Fault> =
-        serde_json::from_str(faults_json).map_err(|e| py_err(Error::Json(e)))?;
-    let run = || -> Result<(Signal, String), Error> {
-        let mut s = Scenario::new(preset(bearing)?)?
+    type Run = (Signal, Option<Vec<f64>>, String);
+    let run = || -> Result<Run, Error> {
+        let rig = preset.is_some_and(is_cwru_rig);
+        let faults = parse_faults(faults_json, rig)?;
+        let fs = fs.unwrap_or(if rig { RIG_SAMPLE_RATE_HZ } else { 20_000.0 });
+        let mut s = base_scenario(preset, bearing)?
             .with_duration_s(duration_s)?
             .with_sample_rate_hz(fs)?
             .with_integrator(DormandPrince54::new().with_rtol(rtol)?.with_atol(atol)?);
+        let chain = ChannelOptions::new()
+            .with_noise_snr_db(noise_snr_db)
+            .with_noise_density(noise_density)
+            .with_no_noise(no_noise)
+            .with_background(background)
+            .chain(preset.unwrap_or(bearing), seed, fs)?;
         if let Some(rpm) = rpm {
             s = s.with_shaft_rpm(rpm)?;
         }
@@ -85,12 +172,31 @@ pub fn simulate<'py>(
         if let Some(q) = oversampling {
             s = s.with_oversampling(q)?;
         }
-        for f in &faults {
-            s = f.add_to(s)?;
+        let pit: Option<Arc<dyn DefectProfile>> = match rig {
+            true => Some(Arc::new(edm_pit(cwru_size).map_err(|_| {
+                Error::InvalidParameter {
+                    name: "cwru_size",
+                    value: cwru_size.to_string(),
+                    reason: "the EDM pit's width in inches must be finite and positive".into(),
+                }
+            })?)),
+            false => None,
+        };
+        for (f, shaped) in &faults {
+            s = match (&pit, shaped) {
+                (Some(p), false) => f.add_with_profile(s, Arc::clone(p))?,
+                _ => f.add_to(s)?,
+            };
         }
         let signal = s.simulate()?;
-        let meta = serde_json::json!({
+        let de = match (&chain, &signal.sensor) {
+            (Some(c), Some(sensor)) => Some(measure_g(c, sensor, fs)?.1),
+            _ => None,
+        };
+        let faults: Vec<Fault> = faults.into_iter().map(|(f, _)| f).collect();
+        let mut meta = serde_json::json!({
             "bearing": s.bearing().name(),
+            "preset": preset,
             "rpm": rpm_start,
             "rpm_end": rpm_end,
             "load_n": s.load_n(),
@@ -108,14 +214,27 @@ pub fn simulate<'py>(
             "generator": concat!("bearing-vibration ", env!("CARGO_PKG_VERSION")),
             "scenario": s.metadata(),
         });
-        Ok((signal, meta.to_string()))
+        if let (Some(c), serde_json::Value::Object(m)) = (&chain, &mut meta) {
+            m.insert("measurement".into(), c.metadata());
+            m.insert("cwru_size_in".into(), cwru_size.into());
+            if let Some(serde_json::Value::Object(ch)) = m.get_mut("channels") {
+                ch.insert("sensor".into(), "m/s^2, simulated sensor signal".into());
+                ch.insert(
+                    "DE".into(),
+                    "g, measured sensor channel, shape (n, 1)".into(),
+                );
+            }
+        }
+        Ok((signal, de, meta.to_string()))
     };
-    let (signal, meta) = py.detach(run).map_err(py_err)?;
+    let (signal, de, meta) = py.detach(run).map_err(py_err)?;
     Ok((
         signal.t.into_pyarray(py),
         signal.ax.into_pyarray(py),
         signal.ay.into_pyarray(py),
         signal.shaft_angle.into_pyarray(py),
+        signal.sensor.map(|v| v.into_pyarray(py)),
+        de.map(|v| v.into_pyarray(py)),
         meta,
     ))
 }

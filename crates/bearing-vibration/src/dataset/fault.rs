@@ -4,7 +4,9 @@
 //! [`bearing_model::Race`] and [`bearing_model::DefectProfile`] (a user's own profile is used through
 //! [`Scenario::with_defect`] directly: a spec file can only name the built-in ones).
 
-use bearing_model::{EdgeRadius, HalfSine, Rectangular};
+use std::sync::Arc;
+
+use bearing_model::{DefectProfile, EdgeRadius, HalfSine, Rectangular};
 use ode::Integrator;
 use serde::{Deserialize, Serialize};
 
@@ -196,17 +198,7 @@ impl Fault {
     /// (`ball`) for a ball index given with a race defect (a ball index beyond the
     /// bearing's balls is reported when the model is built).
     pub fn add_to<I: Integrator>(&self, scenario: Scenario<I>) -> Result<Scenario<I>, Error> {
-        if let Some(b) = self.ball.filter(|_| self.race != Race::Ball) {
-            return Err(Error::InvalidParameter {
-                name: "ball",
-                value: b.to_string(),
-                reason: format!(
-                    "a ball index belongs to a ball defect, not to race `{}`",
-                    self.race.name()
-                ),
-            });
-        }
-        let race = self.race.model(self.ball.unwrap_or(0));
+        let race = self.model_race()?;
         let deg = self.defect_deg;
         let (length, depth) = (self.defect_length_m, self.defect_depth_m);
         match self.shape {
@@ -218,5 +210,33 @@ impl Fault {
             Shape::Rectangular => scenario.with_defect(race, deg, Rectangular::new(length, depth)?),
             Shape::HalfSine => scenario.with_defect(race, deg, HalfSine::new(length, depth)?),
         }
+    }
+
+    /// `scenario` with this defect's race and position but the depth profile `profile`
+    /// (this fault's shape and size fields unused): e.g. the `cwru_rig` preset's EDM pit.
+    ///
+    /// # Errors
+    /// As [`Fault::add_to`] for the race and position.
+    pub fn add_with_profile<I: Integrator>(
+        &self,
+        scenario: Scenario<I>,
+        profile: Arc<dyn DefectProfile>,
+    ) -> Result<Scenario<I>, Error> {
+        scenario.with_shared_defect(self.model_race()?, self.defect_deg, profile)
+    }
+
+    /// The model's race; a ball index given with a race defect is an error.
+    fn model_race(&self) -> Result<bearing_model::Race, Error> {
+        if let Some(b) = self.ball.filter(|_| self.race != Race::Ball) {
+            return Err(Error::InvalidParameter {
+                name: "ball",
+                value: b.to_string(),
+                reason: format!(
+                    "a ball index belongs to a ball defect, not to race `{}`",
+                    self.race.name()
+                ),
+            });
+        }
+        Ok(self.race.model(self.ball.unwrap_or(0)))
     }
 }

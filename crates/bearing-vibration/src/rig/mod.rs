@@ -3,15 +3,18 @@
 //! | file | what it holds |
 //! |---|---|
 //! | `rig/cwru.rs` | the `cwru_rig` preset ([`CwruRig`]): the CWRU drive end at 0 HP, 1797 rpm, 12 kHz, with its identified transmission path, noise and EDM-pit defects |
+//! | `rig/channel.rs` | the sensor channel of a simulated record from the `simulate` tools' options ([`ChannelOptions`], [`is_cwru_rig`], [`measure_g`]) |
 //! | `rig/compare.rs` | the same figures of a simulated and a measured record ([`compare::RecordMetrics`]) |
 //! | `rig/detectability.rs` | detection rates of the diagnosis against the SNR ([`detection_rates`]) |
 //! | `rig/identify.rs` | the identification of a rig from one healthy and one faulty record ([`identify`]) |
 
+mod channel;
 pub mod compare;
 mod cwru;
 mod detectability;
 pub mod identify;
 
+pub use channel::{is_cwru_rig, measure_g, ChannelOptions};
 pub use cwru::{
     cwru_housing, edm_pit, CwruFault, CwruRig, RigRecord, CWRU_DEPTH_M, CWRU_SIZES_IN,
     HOUSING_DAMPING_RATIO, HOUSING_FREQUENCY_HZ, HOUSING_MASS_KG, INCH_M, RESONANCES, RIG_LOAD_N,

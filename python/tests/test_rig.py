@@ -1,0 +1,111 @@
+"""simulate(preset="cwru_rig"): the sensor channel against the CLI's `--preset cwru_rig`
+`.npz` (the same record read with numpy), its seeding, its unit (g = m/s² / 9.80665, the
+standard gravity of ISO 80000-3), and the rejection of bad values."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import bearing_vibration as bv
+from conftest import REPO, in_ci
+
+G = 9.80665  # standard gravity, m/s² (ISO 80000-3)
+T = 0.25  # s: the rig settles for 0.1 s; kept short for the test's runtime
+OUTER = [{"race": "outer", "defect_deg": 270.0}]
+
+
+def cli_npz(tmp_path, *flags: str):
+    """The record of `cargo run --release --example simulate -- FLAGS --out x.npz`."""
+    if shutil.which("cargo") is None:
+        msg = "cargo not on PATH: cannot run the simulate example"
+        if in_ci():
+            pytest.fail(msg)
+        pytest.skip(msg)
+    out = tmp_path / "x.npz"
+    cmd = ["cargo", "run", "--quiet", "--release", "--example", "simulate", "--", *flags, "--out", str(out)]
+    subprocess.run(cmd, cwd=REPO, check=True, capture_output=True)
+    return np.load(out)
+
+
+def test_cwru_rig_equals_the_cli_record(tmp_path):
+    sim = bv.simulate(preset="cwru_rig", faults=OUTER, cwru_size=0.014, duration_s=T, seed=5, noise_snr_db=3.0)
+    cli = cli_npz(
+        tmp_path,
+        "--preset", "cwru_rig", "--defect-deg", "270", "--cwru-size", "0.014",
+        "--duration", str(T), "--seed", "5", "--noise-snr-db", "3",
+    )
+    assert sim["DE"].shape == cli["DE"].shape == (len(sim["t"]), 1)
+    assert sim["DE"].dtype == np.float64
+    for key in ("t", "ax", "ay", "shaft_angle", "DE"):
+        np.testing.assert_array_equal(sim[key], cli[key], err_msg=key)
+    meta = json.loads(sim["meta"])
+    cli_meta = json.loads(str(cli["meta"]))
+    assert meta["scenario"] == cli_meta["scenario"]
+    assert meta["measurement"] == cli_meta["measurement"]
+    assert meta["sample_rate_hz"] == 12_000.0
+
+
+def test_cwru_rig_density_noise_equals_the_cli_record(tmp_path):
+    sim = bv.simulate(preset="cwru_rig", duration_s=T, seed=2, noise_density=0.02)
+    cli = cli_npz(tmp_path, "--preset", "cwru_rig", "--duration", str(T), "--seed", "2", "--noise-density", "0.02")
+    np.testing.assert_array_equal(sim["DE"], cli["DE"])
+
+
+def test_cwru_rig_seed_decides_the_noise():
+    a = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11)
+    b = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11)
+    c = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=12)
+    np.testing.assert_array_equal(a["DE"], b["DE"])
+    np.testing.assert_array_equal(a["sensor"], c["sensor"])  # no slip: the seed only draws the noise
+    assert not np.array_equal(a["DE"], c["DE"])
+    # the preset's noise: density 8.954e-3 (m/s²)/√Hz up to fs/2, σ = ρ √(fs/2)
+    noise = a["DE"][:, 0] * G - a["sensor"]
+    sigma = 8.954e-3 * np.sqrt(12_000.0 / 2)
+    assert abs(np.std(noise) / sigma - 1) < 0.05  # 3000 samples: 1.3 % standard error
+
+
+def test_cwru_rig_without_noise_is_the_sensor_in_g():
+    sim = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, no_noise=True)
+    assert sim["sensor"].shape == (len(sim["t"]),)
+    np.testing.assert_allclose(sim["DE"][:, 0], sim["sensor"] / G, rtol=1e-15, atol=0)
+    assert np.std(sim["sensor"]) > 0
+
+
+def test_default_preset_has_no_sensor():
+    sim = bv.simulate(duration_s=0.05)
+    assert "DE" not in sim and "sensor" not in sim
+    assert json.loads(sim["meta"])["sample_rate_hz"] == 20_000.0
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        ({"noise_snr_db": 0.0}, "noise_snr_db"),
+        ({"noise_density": 0.01}, "noise_density"),
+        ({"background": "x.npz"}, "background"),
+        ({"preset": "cwru_rig", "noise_density": -1.0}, "noise_density"),
+        ({"preset": "cwru_rig", "noise_snr_db": float("nan")}, "noise_snr_db"),
+        ({"preset": "cwru_rig", "noise_snr_db": 0.0, "noise_density": 0.01}, "noise_density"),
+        ({"preset": "cwru_rig", "noise_snr_db": 0.0, "no_noise": True}, "noise_snr_db"),
+        ({"preset": "cwru_rig", "cwru_size": -0.007}, "cwru_size"),
+        ({"preset": "cwru_rig", "cwru_size": float("inf")}, "cwru_size"),
+        ({"preset": "cwru_rig", "bearing": "paper_table_i"}, "bearing"),
+        ({"preset": "cwru_rug"}, "preset"),
+        ({"preset": "cwru_rig", "faults": [{"race": "outer", "defect_deg": 0.0, "defect_length_m": 1e-3}]}, "faults"),
+    ],
+)
+def test_bad_values_raise_value_error_naming_the_parameter(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        bv.simulate(duration_s=T, **kwargs)
+
+
+def test_missing_background_is_an_os_error(tmp_path):
+    with pytest.raises(OSError):
+        bv.simulate(preset="cwru_rig", duration_s=T, background=str(tmp_path / "missing.npz"))
+    with pytest.raises(TypeError):
+        bv.simulate(preset="cwru_rig", duration_s=T, no_noise="yes")
