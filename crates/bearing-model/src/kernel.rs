@@ -702,10 +702,15 @@ mod tests {
     /// A drop `h(θ)` of the outer race (m) and its slope (m/rad): a half-sine of 40 µm over
     /// ±0.1 rad about 4.5 rad, independent of the model's defect code.
     fn drop_at(theta: f64) -> (f64, f64) {
-        let a = theta - 4.5;
-        if a.abs() < 0.1 {
-            let k = PI / 0.2;
-            (4e-5 * (k * a).cos(), -4e-5 * k * (k * a).sin())
+        half_sine_drop(theta, 4.5, 0.1, 4e-5)
+    }
+
+    /// A half-sine drop of `depth` (m) over `centre ± half_width` (rad) and its slope (m/rad).
+    fn half_sine_drop(theta: f64, centre: f64, half_width: f64, depth: f64) -> (f64, f64) {
+        let a = theta - centre;
+        if a.abs() < half_width {
+            let k = PI / (2.0 * half_width);
+            (depth * (k * a).cos(), -depth * k * (k * a).sin())
         } else {
             (0.0, 0.0)
         }
@@ -714,13 +719,7 @@ mod tests {
     /// A drop of the inner contact (m) and its slope against the ball angle (m/rad): a
     /// half-sine of 30 µm over ±0.05 rad about 4.42 rad (overlapping the outer one).
     fn inner_drop_at(theta: f64) -> (f64, f64) {
-        let a = theta - 4.42;
-        if a.abs() < 0.05 {
-            let k = PI / 0.1;
-            (3e-5 * (k * a).cos(), -3e-5 * k * (k * a).sin())
-        } else {
-            (0.0, 0.0)
-        }
+        half_sine_drop(theta, 4.42, 0.05, 3e-5)
     }
 
     /// Both drops at the ball angle `theta` for a ball moving at `w` (rad/s).

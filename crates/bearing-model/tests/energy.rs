@@ -71,20 +71,11 @@ fn conservative_energy_is_constant() {
     q[0] = 3e-6;
     q[1] = -15e-6; // ring pushed into the bottom balls, released at rest
     let y0 = model.state_layout().state_at_rest(&q, 0.1, 0.0).unwrap();
-    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
-    assert!(e(0.0, &y0).potential > 1e-4, "the run must store energy");
-    let w = worst_mismatch(
-        &model,
-        &y0,
-        0.01,
-        1e-12,
-        |t, y| [e(t, y).total()],
-        |_, _| ([0.0], 0.0),
-    );
+    let w = energy_drift(&model, &y0);
     // the drift is the integrator's: it converges with the tolerance (1.7e-3 at rtol 1e-6,
     // 1.2e-6 at 1e-10, 1.7e-8 at 1e-12: rattling balls without damping make many contact
     // onsets, where the δ^1.5 law is not smooth)
-    assert!(w[0] < 1e-7, "relative energy drift {}", w[0]);
+    assert!(w < 1e-7, "relative energy drift {w}");
 }
 
 #[test]
@@ -267,17 +258,8 @@ fn conservative_energy_is_constant_with_a_housing() {
     q[1] = -15e-6; // ring pushed into the bottom balls
     q[l.housing_index()] = 2e-6; // and the housing off centre, released at rest
     let y0 = l.state_at_rest(&q, 0.1, 0.0).unwrap();
-    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
-    assert!(e(0.0, &y0).potential > 1e-4, "the run must store energy");
-    let w = worst_mismatch(
-        &model,
-        &y0,
-        0.01,
-        1e-12,
-        |t, y| [e(t, y).total()],
-        |_, _| ([0.0], 0.0),
-    );
-    assert!(w[0] < 1e-7, "relative energy drift {}", w[0]);
+    let w = energy_drift(&model, &y0);
+    assert!(w < 1e-7, "relative energy drift {w}");
 }
 
 #[test]
@@ -362,4 +344,19 @@ fn assert_power_balance(model: &BearingModel, y0: &[f64]) {
     );
     assert!(w[0] < 1e-7, "dE/dt = -2F + Q.q' violated: {}", w[0]);
     assert!(w[1] < 1e-7, "dE/dt = -P + Q.q' violated: {}", w[1]);
+}
+
+/// The worst relative drift of `T + U` over 0.01 s from `y0` (rtol 1e-12), after checking
+/// that the run stores energy at all.
+fn energy_drift(model: &BearingModel, y0: &[f64]) -> f64 {
+    let e = |t: f64, y: &[f64]| model.energies(t, y).unwrap();
+    assert!(e(0.0, y0).potential > 1e-4, "the run must store energy");
+    worst_mismatch(
+        model,
+        y0,
+        0.01,
+        1e-12,
+        |t, y| [e(t, y).total()],
+        |_, _| ([0.0], 0.0),
+    )[0]
 }

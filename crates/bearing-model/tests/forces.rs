@@ -11,15 +11,17 @@ use bearing_model::{
 use proptest::prelude::*;
 
 fn models() -> Vec<BearingModel> {
+    // a smooth 3 mm, 5 µm half-sine on the outer race at 270°
+    let outer_half_sine = || {
+        Defect::outer(
+            1.5 * std::f64::consts::PI,
+            HalfSine::new(3e-3, 5e-6).unwrap(),
+        )
+        .unwrap()
+    };
     let hertz = presets::cwru_6205_builder()
         .unwrap()
-        .with_defect(
-            Defect::outer(
-                1.5 * std::f64::consts::PI,
-                HalfSine::new(3e-3, 5e-6).unwrap(),
-            )
-            .unwrap(),
-        )
+        .with_defect(outer_half_sine())
         .unwrap()
         .build()
         .unwrap();
@@ -43,13 +45,7 @@ fn models() -> Vec<BearingModel> {
     // quarter of each spin turn each), a fluctuating speed and slip: the forces at a time t
     let all_races = presets::cwru_6205_builder()
         .unwrap()
-        .with_defect(
-            Defect::outer(
-                1.5 * std::f64::consts::PI,
-                HalfSine::new(3e-3, 5e-6).unwrap(),
-            )
-            .unwrap(),
-        )
+        .with_defect(outer_half_sine())
         .unwrap()
         .with_defect(Defect::inner(4.0, HalfSine::new(3e-3, 5e-6).unwrap()).unwrap())
         .unwrap()
