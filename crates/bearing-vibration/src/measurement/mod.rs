@@ -156,7 +156,7 @@ impl MeasurementChain {
             Some(b) => b.apply(s, fs)?,
             None => s.to_vec(),
         };
-        let signal_rms = noise::rms(&y);
+        let signal_rms = diagnostics::indicators::rms(&y)?;
         // σ refers to the band-limited simulated response, not to the background
         let noise_sigma = match &self.noise {
             Some(level) => level.sigma(&y, fs)?,

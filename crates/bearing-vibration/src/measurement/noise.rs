@@ -16,6 +16,7 @@ use bearing_kinematics::check;
 
 use crate::dataset::seed::Draws;
 use crate::Error;
+use diagnostics::indicators::rms;
 
 /// Name of the noise's random stream (hashed into its seed).
 const STREAM: &str = "measurement_noise";
@@ -56,8 +57,9 @@ impl NoiseLevel {
         match *self {
             NoiseLevel::Density(rho) => Ok(rho * (fs / 2.0).sqrt()),
             NoiseLevel::SnrDb(db) => {
-                let rms = rms(s);
-                if rms <= 0.0 || rms.is_nan() {
+                // an empty or non-finite signal has no reference either
+                let rms = rms(s).unwrap_or(0.0);
+                if rms <= 0.0 {
                     return Err(Error::InvalidParameter {
                         name: "noise_snr_db",
                         value: db.to_string(),
@@ -70,14 +72,6 @@ impl NoiseLevel {
             }
         }
     }
-}
-
-/// `√(Σ x_k² / n)` (0 for an empty slice).
-pub(crate) fn rms(x: &[f64]) -> f64 {
-    if x.is_empty() {
-        return 0.0;
-    }
-    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
 }
 
 /// `n` samples of white Gaussian noise of standard deviation `sigma` from `seed`.
@@ -94,7 +88,7 @@ mod tests {
     fn snr_sets_the_ratio_of_the_rms_values() {
         let s: Vec<f64> = (0..1000).map(|k| (k as f64 * 0.3).sin()).collect();
         let sigma = NoiseLevel::snr_db(20.0).unwrap().sigma(&s, 1000.0).unwrap();
-        assert!((rms(&s) / sigma - 10.0).abs() < 1e-12);
+        assert!((rms(&s).unwrap() / sigma - 10.0).abs() < 1e-12);
         let rho = NoiseLevel::density(0.01).unwrap();
         assert!((rho.sigma(&s, 20_000.0).unwrap() - 0.01 * 100.0).abs() < 1e-12);
     }

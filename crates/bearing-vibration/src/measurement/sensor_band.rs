@@ -145,7 +145,7 @@ mod tests {
             .collect();
         let y = SensorBand::lowpass(f).unwrap().apply(&x, fs).unwrap();
         let tail = &y[12_000..];
-        let rms = super::super::noise::rms(tail);
+        let rms = diagnostics::indicators::rms(tail).unwrap();
         assert!((rms - 0.5f64.sqrt() / 2f64.sqrt()).abs() < 1e-3, "{rms}");
     }
 
