@@ -2,16 +2,16 @@
 //! a ±20 % speed ramp: the shaft frequency rises linearly from 0.8 f0 to 1.2 f0
 //! (f0 = 30 Hz) over T = 10 s at 12 kHz, `θ(t) = 2π f0 (0.8 t + 0.2 t²/T)`.
 
-mod synthetic;
+mod common;
 
 use std::f64::consts::PI;
 
+use common::synth::{noise, ring_at};
 use diagnostics::filter::{butter, sosfiltfilt, BandType};
 use diagnostics::order::{OrderPlanner, OrderSpectrum, ShaftAngle};
 use diagnostics::peak::LineEstimator;
 use diagnostics::spectrum::{Spectrum, SpectrumPlanner, Window};
 use diagnostics::DiagnosticsError;
-use synthetic::{noise, ring_at};
 
 const FS: f64 = 12_000.0;
 const T: f64 = 10.0;

@@ -3,13 +3,13 @@
 //! seeded noise, for the rectangular and Hann windows (and, noise-free, Hamming and
 //! Blackman). The requirement: detected lines within 0.1 % of the truth.
 
-mod synthetic;
+mod common;
 
 use std::f64::consts::PI;
 
+use common::synth::{noise, SplitMix64};
 use diagnostics::peak::LineEstimator;
 use diagnostics::spectrum::{SpectrumPlanner, Window};
-use synthetic::{noise, Rng};
 
 const FS: f64 = 12_000.0;
 const N: usize = 12_000; // 1 s
@@ -27,7 +27,7 @@ fn tone(f: f64, amplitude: f64, phase: f64) -> Vec<f64> {
 #[test]
 fn clean_lines_between_bins() {
     let mut planner = SpectrumPlanner::new();
-    let mut rng = Rng::new(4);
+    let mut rng = SplitMix64::new(4);
     for window in [
         Window::Rectangular,
         Window::Hann,
@@ -137,9 +137,9 @@ fn bad_inputs_give_typed_errors_or_none() {
 #[test]
 fn diagnosis_lines_lie_within_a_tenth_of_a_percent() {
     use bearing_kinematics::catalogue;
+    use common::synth::ring_at;
     use diagnostics::diagnosis::{diagnose, DiagnosisConfig};
     use diagnostics::frequencies::FaultKind;
-    use synthetic::ring_at;
 
     let g = catalogue::lookup("6205-2RS JEM").unwrap();
     let mut worst_bin: f64 = 0.0;

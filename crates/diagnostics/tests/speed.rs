@@ -2,15 +2,14 @@
 //! speed, and the CWRU records, whose names give the nominal 1797 rpm.
 
 mod common;
-mod synthetic;
 
 use std::f64::consts::PI;
 
+use common::synth::{noise, ring_at, SplitMix64};
 use diagnostics::comb::CombConfig;
 use diagnostics::filter::{butter, sosfiltfilt, BandType};
 use diagnostics::spectrum::{SpectrumPlanner, Window};
 use diagnostics::speed::{shaft_speed_from_signal, shaft_speed_from_spectrum, SpeedEvidence};
-use synthetic::{noise, ring_at, Rng};
 
 const FS: f64 = 12_000.0;
 const NOMINAL_HZ: f64 = 1797.0 / 60.0;
@@ -26,7 +25,7 @@ const BPFO_MULTIPLE: f64 = 3.5848;
 fn shaft_harmonics_in_noise_beside_mains_lines() {
     let true_hz = 29.93;
     let n = 120_000;
-    let mut rng = Rng::new(7);
+    let mut rng = SplitMix64::new(7);
     let shaft_phases: Vec<f64> = (0..10).map(|_| 2.0 * PI * rng.uniform()).collect();
     let mains_phases: Vec<f64> = (0..5).map(|_| 2.0 * PI * rng.uniform()).collect();
     let mut x = noise(n, 1.0, 11);

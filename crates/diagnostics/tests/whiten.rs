@@ -2,19 +2,19 @@
 //! reference `tests/data/make_whiten_golden.py`, and the flattening of a signal with
 //! known harmonics.
 
-mod synthetic;
+mod common;
 
 use std::collections::HashMap;
 use std::f64::consts::PI;
 
+use common::synth::{noise, ring_at, SplitMix64};
 use diagnostics::spectrum::{SpectrumPlanner, WelchConfig};
 use diagnostics::whiten::WhitenPlanner;
-use synthetic::{noise, ring_at, Rng};
 
 /// The input both sides build exactly (script docstring): SplitMix64 uniforms minus
 /// 1/2 plus a ±0.8 square wave of period 12.
 fn golden_input(n: usize, seed: u64) -> Vec<f64> {
-    let mut rng = Rng::new(seed);
+    let mut rng = SplitMix64::new(seed);
     (0..n)
         .map(|i| (rng.uniform() - 0.5) + if i % 12 < 6 { 0.8 } else { -0.8 })
         .collect()
@@ -80,7 +80,7 @@ fn whitening_flattens_known_harmonics() {
         .take_while(|&t| t < 2.0)
         .collect();
     let ring = ring_at(&impacts, fs, n, 3000.0, 800.0);
-    let mut rng = Rng::new(1);
+    let mut rng = SplitMix64::new(1);
     let phases: Vec<f64> = (0..10).map(|_| 2.0 * PI * rng.uniform()).collect();
     let w = noise(n, 1.0, 2);
     let x: Vec<f64> = (0..n)

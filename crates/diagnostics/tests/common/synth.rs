@@ -4,7 +4,8 @@
 
 use std::f64::consts::PI;
 
-/// SplitMix64 (Steele, Lea & Flood 2014): a small, well-mixed 64-bit generator.
+/// SplitMix64 (Steele, Lea & Flood 2014): a small, well-mixed, portable 64-bit
+/// generator (`tests/data/make_whiten_golden.py` implements the same one).
 pub struct SplitMix64(u64);
 
 impl SplitMix64 {
@@ -20,16 +21,30 @@ impl SplitMix64 {
         z ^ (z >> 31)
     }
 
-    /// Uniform in (0, 1): the top 53 bits, offset by half a step.
+    /// Uniform in [0, 1): the top 53 bits.
     pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in (0, 1): the top 53 bits, offset by half a step (safe under `ln`).
+    pub fn uniform_open(&mut self) -> f64 {
         ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
     }
 
-    /// Standard normal deviates by Box–Muller.
+    /// One standard normal deviate (Box–Muller, cosine branch; `1 − u` keeps the
+    /// logarithm's argument in (0, 1]).
+    pub fn standard_normal(&mut self) -> f64 {
+        let u1 = 1.0 - self.uniform();
+        let u2 = self.uniform();
+        (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
+    }
+
+    /// `n` standard normal deviates by Box–Muller, both branches of each pair of
+    /// open uniforms.
     pub fn gaussian(&mut self, n: usize) -> Vec<f64> {
         let mut out = Vec::with_capacity(n + 1);
         while out.len() < n {
-            let (u1, u2) = (self.uniform(), self.uniform());
+            let (u1, u2) = (self.uniform_open(), self.uniform_open());
             let r = (-2.0 * u1.ln()).sqrt();
             out.push(r * (2.0 * PI * u2).cos());
             out.push(r * (2.0 * PI * u2).sin());
@@ -37,6 +52,12 @@ impl SplitMix64 {
         out.truncate(n);
         out
     }
+}
+
+/// `n` samples of Gaussian noise of standard deviation `sigma`, seeded.
+pub fn noise(n: usize, sigma: f64, seed: u64) -> Vec<f64> {
+    let mut rng = SplitMix64::new(seed);
+    (0..n).map(|_| sigma * rng.standard_normal()).collect()
 }
 
 /// A lightly damped resonance at `f_hz` (damping ratio `zeta`) driven by `input`:
@@ -88,4 +109,31 @@ pub fn modulate_squared_envelope(x: &mut [f64], fs: f64, lines: &[(f64, f64, f64
         assert!(g > 0.0, "modulation {g} at t = {t}: the recipe clips");
         *v *= g.sqrt();
     }
+}
+
+/// Decaying resonance rung at each time of `impacts_s` (sorted): `exp(−d τ) sin(2π f τ)`,
+/// `τ` the time since the latest impact (earlier rings have died out).
+pub fn ring_at(
+    impacts_s: &[f64],
+    fs: f64,
+    n: usize,
+    resonance_hz: f64,
+    decay_per_s: f64,
+) -> Vec<f64> {
+    let mut j = 0;
+    (0..n)
+        .map(|i| {
+            let t = i as f64 / fs;
+            while j + 1 < impacts_s.len() && impacts_s[j + 1] <= t {
+                j += 1;
+            }
+            match impacts_s.get(j) {
+                Some(&t0) if t0 <= t => {
+                    let tau = t - t0;
+                    (-decay_per_s * tau).exp() * (2.0 * PI * resonance_hz * tau).sin()
+                }
+                _ => 0.0,
+            }
+        })
+        .collect()
 }
