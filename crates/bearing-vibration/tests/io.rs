@@ -109,6 +109,47 @@ fn npy_wrong_magic_and_empty_file() {
     ));
 }
 
+/// A header length over NumPy's limit (`numpy.lib.format._MAX_HEADER_SIZE`, 10 000
+/// bytes) is refused from the preamble, before any buffer of that size exists: the `npy`
+/// fuzz target found a 12-byte version-3 preamble claiming 3 632 594 826 bytes, for which
+/// `npyz` allocated 3.6 GB (`fuzz/artifacts/npy/`). Versions 1 (`u16` length) and 2–3
+/// (`u32`) are checked, in `.npy` files and inside `.npz` archives.
+#[test]
+fn npy_header_longer_than_numpys_limit_is_refused() {
+    for (version, len_bytes) in [
+        (3u8, 3_632_594_826u32.to_le_bytes().to_vec()),
+        (2, 10_001u32.to_le_bytes().to_vec()),
+        (1, 60_000u16.to_le_bytes().to_vec()),
+    ] {
+        let mut bytes = b"\x93NUMPY".to_vec();
+        bytes.extend([version, 0]);
+        bytes.extend(&len_bytes);
+        bytes.extend(b"{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }\n");
+        match io::read_npy_from(Cursor::new(&bytes)) {
+            Err(Error::Format(FormatError::Npy(msg))) => {
+                assert!(msg.contains("header length"), "version {version}: {msg}")
+            }
+            other => panic!("version {version}: {other:?}"),
+        }
+        let path = tmp(&format!("long_header_v{version}.npz"));
+        let member: &[u8] = &bytes;
+        let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+        zip.start_file("DE.npy", zip::write::FileOptions::default())
+            .unwrap();
+        std::io::Write::write_all(&mut zip, member).unwrap();
+        zip.finish().unwrap();
+        match io::read_npz(&path, "DE") {
+            Err(Error::Format(FormatError::Npy(msg))) => {
+                assert!(
+                    msg.contains("header length"),
+                    "npz, version {version}: {msg}"
+                )
+            }
+            other => panic!("npz, version {version}: {other:?}"),
+        }
+    }
+}
+
 #[test]
 fn npy_roundtrip_1d_and_columns() {
     let x: Vec<f64> = (0..1000).map(|i| (i as f64 * 0.37).sin() * 1e3).collect();

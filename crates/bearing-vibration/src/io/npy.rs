@@ -6,7 +6,7 @@
 
 use std::fmt;
 use std::fs::File;
-use std::io::{BufReader, BufWriter, Read, Seek, Write};
+use std::io::{BufReader, BufWriter, Cursor, Read, Seek, Write};
 use std::path::Path;
 
 use npyz::{DType, TypeChar, WriterBuilder};
@@ -24,8 +24,45 @@ fn npy_err(e: impl fmt::Display) -> Error {
 /// [`FormatError`] for a malformed header, truncated data, an unsupported dtype or shape,
 /// or an empty array.
 pub fn read_npy_from<R: Read>(reader: R) -> Result<Vec<f64>, Error> {
-    let npy = npyz::NpyFile::new(reader).map_err(npy_err)?;
+    let npy = npyz::NpyFile::new(bounded_header(reader)?).map_err(npy_err)?;
     npy_to_f64(npy)
+}
+
+/// The largest header NumPy reads (`numpy.lib.format._MAX_HEADER_SIZE`, 10 000 bytes;
+/// NumPy ≥ 1.24 refuses longer ones unless told otherwise).
+const MAX_HEADER_BYTES: usize = 10_000;
+
+/// Checks the header length in the preamble (magic, version, then the length as `u16`
+/// for version 1 or `u32` for versions 2 and 3) before `npyz` allocates a buffer of that
+/// size, and gives back a reader that replays the preamble. Found by the `npy` fuzz
+/// target: a 12-byte file claiming a 3.6 GB header made `npyz` allocate 3.6 GB. Anything
+/// that is not a readable preamble is passed through for `npyz` to report.
+fn bounded_header<R: Read>(mut reader: R) -> Result<impl Read, Error> {
+    let mut preamble = [0u8; 12];
+    let mut filled = 0;
+    while filled < preamble.len() {
+        match reader.read(&mut preamble[filled..])? {
+            0 => break,
+            k => filled += k,
+        }
+    }
+    let header_len = match (filled, &preamble[..6], preamble[6]) {
+        (10.., b"\x93NUMPY", 1) => {
+            Some(usize::from(u16::from_le_bytes([preamble[8], preamble[9]])))
+        }
+        (12, b"\x93NUMPY", 2 | 3) => {
+            Some(
+                u32::from_le_bytes([preamble[8], preamble[9], preamble[10], preamble[11]]) as usize,
+            )
+        }
+        _ => None,
+    };
+    if let Some(len) = header_len.filter(|&len| len > MAX_HEADER_BYTES) {
+        return Err(npy_err(format!(
+            "header length {len} bytes exceeds NumPy's limit of {MAX_HEADER_BYTES}"
+        )));
+    }
+    Ok(Cursor::new(preamble).take(filled as u64).chain(reader))
 }
 
 /// Reads a `.npy` file as `f64` samples (see the module docs for the conversion rule).
@@ -59,9 +96,12 @@ fn npz_open<R: Read + Seek>(reader: R) -> Result<npyz::npz::NpzArchive<R>, Error
 pub fn read_npz_from<R: Read + Seek>(reader: R, key: &str) -> Result<Vec<f64>, Error> {
     let mut archive = npz_open(reader)?;
     let available: Vec<String> = archive.array_names().map(str::to_owned).collect();
-    let result = match archive.by_name(key) {
-        Ok(Some(npy)) => npy_to_f64(npy),
-        Ok(None) => Err(FormatError::MissingKey {
+    let member = npyz::npz::file_name_from_array_name(key);
+    // The member is read through `read_npy_from` (not `NpzArchive::by_name`), so that
+    // its header length is bounded too.
+    let result = match archive.zip_archive().by_name(&member) {
+        Ok(file) => read_npy_from(file),
+        Err(zip::result::ZipError::FileNotFound) => Err(FormatError::MissingKey {
             key: key.to_owned(),
             available,
         }
