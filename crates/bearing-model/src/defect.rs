@@ -389,6 +389,27 @@ pub fn wrap_angle(a: f64) -> f64 {
     }
 }
 
+/// Whether [`wrap_angle`]`(a)` may lie within `±span` (rad, `span < 3`): `false` only
+/// where it certainly does not, so that a caller may skip the exact test (whose
+/// `rem_euclid` is a library `fmod`) there and keep its result to the bit everywhere else.
+///
+/// The reduction `r = a − 2π·k`, `k` = `a/2π` rounded to an integer by adding and
+/// subtracting `1.5·2⁵²` (no library call, no conversion), is within `2 ε |a|` of the exact
+/// remainder (`ε` = 2.2e-16: the rounding of `2π·k`, the subtraction being exact, and that
+/// of `a + π` in [`wrap_angle`]); the test's margin `1e-9 + 1e-14 |a|` is far above that.
+/// Non-finite and huge angles (`|a| ≥ 1e12` rad) answer `true`: the exact test decides.
+#[inline(always)]
+pub(crate) fn may_wrap_within(a: f64, span: f64) -> bool {
+    const TAU: f64 = 2.0 * PI;
+    const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5·2⁵²: x + ROUND − ROUND rounds x
+    let m = a.abs();
+    if m.is_nan() || m >= 1e12 {
+        return true;
+    }
+    let k = (a * (1.0 / TAU) + ROUND) - ROUND;
+    (a - TAU * k).abs() < span + 1e-9 + 1e-14 * m
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -440,6 +461,31 @@ mod tests {
             let w = wrap_angle(a);
             prop_assert!(w > -PI && w <= PI);
             prop_assert!(((a - w) / (2.0 * PI) - ((a - w) / (2.0 * PI)).round()).abs() < 1e-9);
+        }
+
+        /// The cheap pre-test never rejects an angle that the exact test accepts: angles
+        /// from −1e6 to 1e6 rad and spans up to π/2, drawn near the span's edges (where
+        /// a wrong reduction would show) and anywhere; and it rejects most angles far
+        /// from the span (it is a useful test, not `true` always).
+        #[test]
+        fn wrap_pre_test_never_rejects_an_angle_within_the_span(
+            turns in -160_000i64..160_000, span in 1e-6f64..1.5,
+            edge in -1e-9f64..1e-9, side in 0usize..2, any in -1e6f64..1e6,
+        ) {
+            let sign = [1.0, -1.0][side];
+            let near = 2.0 * PI * turns as f64 + sign * (span + edge);
+            for a in [near, any, any - 2.0 * PI * any.signum()] {
+                if wrap_angle(a).abs() < span {
+                    prop_assert!(may_wrap_within(a, span), "{a} {span}");
+                }
+                if (wrap_angle(a).abs() - span) > 1e-6 {
+                    prop_assert!(!may_wrap_within(a, span), "{a} {span}");
+                }
+            }
+            // non-finite and huge angles are left to the exact test
+            for a in [f64::NAN, f64::INFINITY, -f64::INFINITY, 3e12] {
+                prop_assert!(may_wrap_within(a, span));
+            }
         }
     }
 

@@ -19,12 +19,22 @@
 //! A defect on ball `k` faces `β = β₀ − ρ θ_c` from the ball's radial direction; it is
 //! evaluated on the outer contact when `β` is within its half-angle of 0 and on the inner
 //! contact when within it of `π` (`BallDefects`). Its drop joins the race defects' drops
-//! of that contact (the deeper one counts).
+//! of that contact (the deeper one counts). The exact wrap of `β` (a library `fmod`) is
+//! formed only where a cheap, conservative reduction (`crate::defect::may_wrap_within`)
+//! finds the defect near a race, so the drops are those of the exact test to the bit.
+//!
+//! # Which contacts may have a drop now
+//!
+//! `DefectDrops::inner_may_act` answers, before any drop is evaluated, whether some
+//! inner contact may have a drop at this instant: a ball within a search span of an
+//! inner-race defect, or a ball defect near facing the inner race. Where it says no,
+//! every inner drop is zero, and the right-hand side takes its variant without inner
+//! drops (with zero drops both variants give the same numbers to the bit).
 
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-use crate::defect::{wrap_angle, Defect, DefectProfile, Race};
+use crate::defect::{may_wrap_within, wrap_angle, Defect, DefectProfile, Race};
 use crate::error::ModelError;
 use bearing_kinematics::{Geometry, ParameterError};
 
@@ -115,27 +125,47 @@ impl RaceDefects {
         self.for_each_drop(ball0_angle, |i, hh, dd| deeper(h, dh, i, hh, dd));
     }
 
+    /// True if some ball may be on a defect (within its search span) for the angle
+    /// `ball0_angle` (rad) of ball 0 relative to the race: where this is false,
+    /// [`Self::deepest_drops`] writes zeros only.
+    #[inline(always)]
+    pub(crate) fn may_meet_a_ball(&self, ball0_angle: f64) -> bool {
+        self.placed
+            .iter()
+            .any(|d| self.balls_on(d, ball0_angle).1 > 0)
+    }
+
+    /// The balls within the search span of defect `d` for ball 0 at `ball0_angle` (rad)
+    /// relative to the race: `(j_lo, count, base)`, the first unwrapped ball index `j`
+    /// (ball `j mod z`), how many follow, and `base = φ_d − α_0` (rad).
+    #[inline(always)]
+    fn balls_on(&self, d: &Placed, ball0_angle: f64) -> (i64, i64, f64) {
+        let inv_step = self.inv_step;
+        let base = d.position - ball0_angle;
+        let (lo, hi) = ((base - d.span) * inv_step, (base + d.span) * inv_step);
+        if !(lo.is_finite() && hi.is_finite()) {
+            return (0, 0, base); // a non-finite cage angle meets no defect
+        }
+        // ⌈lo⌉ and ⌊hi⌋ by truncation (`ceil`/`floor` are library calls on the
+        // baseline x86-64 target); the span is at most π, so at most z/2 + 1 balls
+        let (t_lo, t_hi) = (lo as i64, hi as i64);
+        let j_lo = t_lo.saturating_add(i64::from((t_lo as f64) < lo));
+        let j_hi = t_hi.saturating_sub(i64::from((t_hi as f64) > hi));
+        let count = j_hi
+            .saturating_sub(j_lo)
+            .saturating_add(1)
+            .clamp(0, self.n_balls as i64 + 1);
+        (j_lo, count, base)
+    }
+
     /// Calls `f(i, h, dh/dθ)` for every ball `i` within the span of a defect (a ball in
     /// several defects: once per defect).
     #[inline(always)]
     fn for_each_drop(&self, ball0_angle: f64, mut f: impl FnMut(usize, f64, f64)) {
         let z = self.n_balls;
-        let (step, inv_step) = (self.step, self.inv_step);
+        let step = self.step;
         for d in &self.placed {
-            let base = d.position - ball0_angle;
-            let (lo, hi) = ((base - d.span) * inv_step, (base + d.span) * inv_step);
-            if !(lo.is_finite() && hi.is_finite()) {
-                continue; // a non-finite cage angle meets no defect
-            }
-            // ⌈lo⌉ and ⌊hi⌋ by truncation (`ceil`/`floor` are library calls on the
-            // baseline x86-64 target); the span is at most π, so at most z/2 + 1 balls
-            let (t_lo, t_hi) = (lo as i64, hi as i64);
-            let j_lo = t_lo.saturating_add(i64::from((t_lo as f64) < lo));
-            let j_hi = t_hi.saturating_sub(i64::from((t_hi as f64) > hi));
-            let count = j_hi
-                .saturating_sub(j_lo)
-                .saturating_add(1)
-                .clamp(0, z as i64 + 1);
+            let (j_lo, count, base) = self.balls_on(d, ball0_angle);
             if count == 0 {
                 continue;
             }
@@ -237,15 +267,40 @@ impl BallDefects {
         })
     }
 
+    /// The angle (rad, unwrapped) from the direction `facing`'s race lies in to where
+    /// defect `d` faces at cage angle `cage` (rad): `β₀ − ρ θ_c` (outer), less `π` (inner).
+    #[inline(always)]
+    fn facing_angle(&self, d: &BallDefect, cage: f64, facing: Facing) -> f64 {
+        let offset = match facing {
+            Facing::Outer => 0.0,
+            Facing::Inner => PI,
+        };
+        d.beta0 - self.spin_ratio * cage - offset
+    }
+
+    /// True if some ball defect may face `facing`'s race at cage angle `cage` (rad):
+    /// where this is false, [`Self::for_each_drop`] finds no drop.
+    #[inline(always)]
+    fn may_face(&self, cage: f64, facing: Facing) -> bool {
+        self.list
+            .iter()
+            .any(|d| may_wrap_within(self.facing_angle(d, cage, facing), d.span))
+    }
+
     /// Calls `f(ball, h, dh/dθ_c)` for every ball defect facing `facing`'s race at cage
     /// angle `cage` (rad).
     fn for_each_drop(&self, cage: f64, facing: Facing, mut f: impl FnMut(usize, f64, f64)) {
-        let (offset, rolling) = match facing {
-            Facing::Outer => (0.0, self.rolling_out),
-            Facing::Inner => (PI, self.rolling_in),
+        let rolling = match facing {
+            Facing::Outer => self.rolling_out,
+            Facing::Inner => self.rolling_in,
         };
         for d in &self.list {
-            let beta = wrap_angle(d.beta0 - self.spin_ratio * cage - offset);
+            let a = self.facing_angle(d, cage, facing);
+            // the exact wrap only near the race (module docs)
+            if !may_wrap_within(a, d.span) {
+                continue;
+            }
+            let beta = wrap_angle(a);
             if beta.abs() < d.span {
                 let (h, dh) = d.profile.ball_centre_drop(self.ball_radius * beta, rolling);
                 // dβ/dθ_c = −ρ
@@ -299,6 +354,14 @@ impl DefectDrops {
     #[inline(always)]
     pub(crate) fn has_inner(&self) -> bool {
         !(self.inner.is_empty() && self.balls.list.is_empty())
+    }
+
+    /// True if some inner contact may have a drop at cage angle `cage` and shaft angle
+    /// `shaft` (rad; module docs): where this is false, [`Self::inner_drops`] writes zero
+    /// drops only. (Not inlined: it stays out of the ball loop's registers.)
+    #[inline(never)]
+    pub(crate) fn inner_may_act(&self, [cage, shaft]: [f64; 2]) -> bool {
+        self.inner.may_meet_a_ball(cage - shaft) || self.balls.may_face(cage, Facing::Inner)
     }
 
     /// The outer contacts' drops `h[i]` (m) and their slopes `dh[i]` against the cage

@@ -32,8 +32,11 @@
 //! `m_b q̈_i = m_b q_i ω_c² + N_i,i (u·e) − N_o,i`, `θ̇_c = ω_c`, `θ̇_s = ω_s`, with the
 //! speeds of the drive at `t` ([`crate::speed`]; constants at constant speed)
 //! ([`BearingModel::derivatives`]). The hot path is dispatched once per call on the
-//! contact law and on whether any defect acts on the inner contacts (no `match` per
-//! ball), cuts every slice to its length once (no bounds checks in the ball loop), finds
+//! contact law and on whether some inner contact may have a drop at this instant (no
+//! `match` per ball; `crate::drops`: a turning or ball defect puts drops into the inner
+//! contacts a fraction of the time only, and the variant without inner drops neither
+//! zeroes nor reads their buffers; with all inner drops zero both variants give the same
+//! numbers to the bit), cuts every slice to its length once (no bounds checks in the ball loop), finds
 //! the balls on a defect before the loop (`crate::drops`), copies the velocities in the
 //! same loop and skips the outer contacts when only the ring's force is asked for (the
 //! outer contact acts on the ball alone).
@@ -380,7 +383,8 @@ impl BearingModel {
     /// Net force on the inner race and, if `RHS`, the rest of the right-hand side in
     /// `dydt` (velocities, the balls' radial accelerations and, with a housing, the
     /// bodies' derivatives; `dydt` is unused otherwise), dispatched once on whether the
-    /// housing moves and whether a defect acts on the inner contacts.
+    /// housing moves and whether a defect acts on the inner contacts (and then on whether
+    /// some inner contact may have a drop now, in [`Self::forces_law`]).
     #[inline]
     fn forces_fast<const RHS: bool>(
         &self,
@@ -397,7 +401,9 @@ impl BearingModel {
         }
     }
 
-    /// [`Self::forces_fast`] dispatched on the contact law.
+    /// [`Self::forces_fast`] dispatched on the contact law, and (`INNER`) on whether some
+    /// inner contact may have a drop at this instant: if none may, the variant without
+    /// inner drops (module docs).
     #[inline]
     fn forces_law<const RHS: bool, const INNER: bool, const HOUSING: bool>(
         &self,
@@ -406,6 +412,14 @@ impl BearingModel {
         y: &[f64],
         dydt: &mut [f64],
     ) -> (f64, f64) {
+        let l = &self.layout;
+        if INNER
+            && !self
+                .drops
+                .inner_may_act([y[l.cage_angle_index()], y[l.shaft_angle_index()]])
+        {
+            return self.forces_law::<RHS, false, HOUSING>(t, sp, y, dydt);
+        }
         match self.contacts.law {
             ContactLaw::Linear => {
                 self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Linear, t, sp, y, dydt)
@@ -423,7 +437,7 @@ impl BearingModel {
     }
 
     /// The ball loop of the right-hand side for a contact law fixed by the caller (module
-    /// docs, "The right-hand side"); `INNER`: some defect acts on the inner contacts;
+    /// docs, "The right-hand side"); `INNER`: some inner contact may have a drop;
     /// `HOUSING`: the housing moves (the contacts see the ring relative to it, and the
     /// bodies' equations follow the ball loop).
     #[inline(always)]
@@ -693,7 +707,7 @@ impl BearingModel {
 
 #[cfg(test)]
 mod tests {
-    use super::{Ball, Contacts, Drops, Dynamic, Ring, Static, WithGap};
+    use super::{Ball, ContactLaw, Contacts, Drops, Dynamic, Ring, Static, WithGap};
     use crate::defect::{wrap_angle, Defect, HalfSine};
     use crate::presets;
     use proptest::prelude::*;
@@ -830,6 +844,63 @@ mod tests {
                 (r.force_in, r.force_out)
             });
         }
+    }
+
+    #[test]
+    fn skipping_absent_inner_drops_changes_no_bit() {
+        // The right-hand side takes its variant without inner drops where no inner
+        // contact may have one now; against the variant that always evaluates them, bit
+        // for bit, over cage and shaft angles that bring a ball defect (facing either
+        // race) and an inner-race defect under every ball, rigid and in a housing, for
+        // the right-hand side and the ring's force; and the skip must be taken at most
+        // angles (else it saves nothing).
+        use crate::defect::EdgeRadius;
+        let pit = || EdgeRadius::new(1e-3, 50e-6, 0.1e-3).unwrap();
+        let mut skipped = 0;
+        for housing in [false, true] {
+            let mut b = presets::cwru_6205_builder()
+                .unwrap()
+                .with_defect(Defect::ball(3, 0.4, pit()).unwrap())
+                .unwrap()
+                .with_defect(Defect::inner(1.0, pit()).unwrap())
+                .unwrap();
+            if housing {
+                b = b
+                    .with_housing(presets::example_housing(2).unwrap())
+                    .unwrap();
+            }
+            let m = b.build().unwrap();
+            let l = *m.state_layout();
+            let mut y = m.static_equilibrium().unwrap().state;
+            for (k, v) in y[l.velocities()].iter_mut().enumerate() {
+                *v = 1e-3 * (0.7 * k as f64).sin();
+            }
+            let (mut fast, mut full) = (vec![0.0; y.len()], vec![0.0; y.len()]);
+            for k in 0..4000 {
+                y[l.cage_angle_index()] = -3.0 + 2.3e-3 * k as f64;
+                y[l.shaft_angle_index()] = 0.7 - 5.9e-3 * k as f64;
+                let t = 1e-5 * k as f64;
+                let sp = m.speeds(t, y[l.shaft_angle_index()]);
+                m.derivatives(t, &y, &mut fast);
+                let ring_fast = m.inner_race_acceleration_unchecked(t, &y);
+                // the kernel with the inner drops evaluated always (the law is Hertz)
+                let law = ContactLaw::Hertz;
+                let ring_full = if housing {
+                    m.forces_kernel::<true, true, true>(law, t, sp, &y, &mut full);
+                    m.forces_kernel::<false, true, true>(law, t, sp, &y, &mut [])
+                } else {
+                    m.forces_kernel::<true, true, false>(law, t, sp, &y, &mut full);
+                    m.forces_kernel::<false, true, false>(law, t, sp, &y, &mut [])
+                };
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&fast), bits(&full), "state {k}, housing {housing}");
+                let ring_full = [ring_full.0 / m.inner_mass, ring_full.1 / m.inner_mass];
+                assert_eq!(bits(&ring_fast), bits(&ring_full), "state {k}");
+                let angles = [y[l.cage_angle_index()], y[l.shaft_angle_index()]];
+                skipped += usize::from(!m.drops.inner_may_act(angles));
+            }
+        }
+        assert!(skipped > 4000, "the skip was taken {skipped} times of 8000");
     }
 
     #[test]
