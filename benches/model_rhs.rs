@@ -10,10 +10,7 @@
 //! defects of `crates/bearing-model/tests/faults.rs`, in `examples/common/faults.rs`).
 //!
 //! `cargo bench -p bearing-model --bench model_rhs`
-use bearing_model::{
-    presets, simulate, simulate_with, BearingModel, ContactStiffness, Geometry, Material,
-    SimulationSettings,
-};
+use bearing_model::{presets, simulate, simulate_with, BearingModel, SimulationSettings};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
 use std::time::Duration;
@@ -63,16 +60,7 @@ fn bench_rhs(c: &mut Criterion) {
     let mut g = c.benchmark_group("rhs_vs_balls");
     for z in [7usize, 9, 12, 15, 20] {
         // pitch diameter 60 mm so that up to 20 balls of 7.94 mm fit
-        let geo = Geometry::new(z, 7.94e-3, 60e-3)
-            .and_then(|g| g.with_diametral_clearance_m(10e-6))
-            .unwrap();
-        let m = presets::cwru_6205_builder()
-            .unwrap()
-            .with_geometry(geo)
-            .unwrap()
-            .with_ball_mass_kg(geo.ball_mass_kg(7850.0))
-            .unwrap()
-            .with_contact(ContactStiffness::Hertz(Material::STEEL))
+        let m = presets::cwru_6205_with_n_balls_builder(z)
             .unwrap()
             .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
             .unwrap()

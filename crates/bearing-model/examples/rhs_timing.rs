@@ -18,7 +18,7 @@
 #[path = "common/faults.rs"]
 mod faults;
 
-use bearing_model::{presets, BearingModel, ContactStiffness, Geometry, Material};
+use bearing_model::{presets, BearingModel};
 use faults::{cwru_with_defects, fault_types, in_housing};
 use std::hint::black_box;
 use std::time::Instant;
@@ -74,16 +74,7 @@ fn main() {
         .into_iter()
         .filter(|_| only.is_none())
     {
-        let geo = Geometry::new(z, 7.94e-3, 60e-3)
-            .and_then(|g| g.with_diametral_clearance_m(10e-6))
-            .unwrap();
-        let m = presets::cwru_6205_builder()
-            .unwrap()
-            .with_geometry(geo)
-            .unwrap()
-            .with_ball_mass_kg(geo.ball_mass_kg(Material::STEEL.density_kg_m3()))
-            .unwrap()
-            .with_contact(ContactStiffness::Hertz(Material::STEEL))
+        let m = presets::cwru_6205_with_n_balls_builder(z)
             .unwrap()
             .with_defect(defect())
             .unwrap()

@@ -384,7 +384,7 @@ impl BearingModel {
     /// `dydt` (velocities, the balls' radial accelerations and, with a housing, the
     /// bodies' derivatives; `dydt` is unused otherwise), dispatched once on whether the
     /// housing moves and whether a defect acts on the inner contacts (and then on whether
-    /// some inner contact may have a drop now, in [`Self::forces_law`]).
+    /// some inner contact may have a drop now, in [`Self::forces_kernel`]).
     #[inline]
     fn forces_fast<const RHS: bool>(
         &self,
@@ -401,9 +401,7 @@ impl BearingModel {
         }
     }
 
-    /// [`Self::forces_fast`] dispatched on the contact law, and (`INNER`) on whether some
-    /// inner contact may have a drop at this instant: if none may, the variant without
-    /// inner drops (module docs).
+    /// [`Self::forces_fast`] dispatched on the contact law.
     #[inline]
     fn forces_law<const RHS: bool, const INNER: bool, const HOUSING: bool>(
         &self,
@@ -412,14 +410,6 @@ impl BearingModel {
         y: &[f64],
         dydt: &mut [f64],
     ) -> (f64, f64) {
-        let l = &self.layout;
-        if INNER
-            && !self
-                .drops
-                .inner_may_act([y[l.cage_angle_index()], y[l.shaft_angle_index()]])
-        {
-            return self.forces_law::<RHS, false, HOUSING>(t, sp, y, dydt);
-        }
         match self.contacts.law {
             ContactLaw::Linear => {
                 self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Linear, t, sp, y, dydt)
@@ -436,12 +426,36 @@ impl BearingModel {
         }
     }
 
+    /// [`Self::forces_body`], `INNER` (a defect acts on the inner contacts) dispatched on
+    /// whether some inner contact may have a drop at this instant: if none may, the
+    /// variant without inner drops (module docs).
+    #[inline(always)]
+    fn forces_kernel<const RHS: bool, const INNER: bool, const HOUSING: bool>(
+        &self,
+        law: ContactLaw,
+        t: f64,
+        sp: Speeds,
+        y: &[f64],
+        dydt: &mut [f64],
+    ) -> (f64, f64) {
+        let l = &self.layout;
+        if INNER
+            && !self
+                .drops
+                .inner_may_act([y[l.cage_angle_index()], y[l.shaft_angle_index()]])
+        {
+            self.forces_body::<RHS, false, HOUSING>(law, t, sp, y, dydt)
+        } else {
+            self.forces_body::<RHS, INNER, HOUSING>(law, t, sp, y, dydt)
+        }
+    }
+
     /// The ball loop of the right-hand side for a contact law fixed by the caller (module
-    /// docs, "The right-hand side"); `INNER`: some inner contact may have a drop;
+    /// docs, "The right-hand side"); `INNER`: the inner drops are evaluated;
     /// `HOUSING`: the housing moves (the contacts see the ring relative to it, and the
     /// bodies' equations follow the ball loop).
     #[inline(always)]
-    fn forces_kernel<const RHS: bool, const INNER: bool, const HOUSING: bool>(
+    fn forces_body<const RHS: bool, const INNER: bool, const HOUSING: bool>(
         &self,
         law: ContactLaw,
         t: f64,
@@ -592,33 +606,32 @@ impl BearingModel {
         let (bp, n) = (l.body_positions(), l.n_dof());
         let (p, v) = (&y[bp.clone()], &y[n + bp.start..n + bp.end]);
         dydt[bp.clone()].copy_from_slice(v);
-        let acc = &mut dydt[n + bp.start..n + bp.end];
-        let bodies = &h.bodies[..p.len() / 2];
-        let mut a_h = [0.0; 2];
-        for (axis, a) in a_h.iter_mut().enumerate() {
-            // from the top of the chain down: body k feels its own link (to the body
-            // below) and the reaction of the link above it
-            let mut above = 0.0;
-            for k in (0..bodies.len()).rev() {
-                let j = 2 * k + axis;
-                let (dp, dv) = if k > 0 {
-                    (p[j] - p[j - 2], v[j] - v[j - 2])
-                } else {
-                    (p[j], v[j])
-                };
-                let b = &bodies[k];
+        // the bodies' (x, y) pairs, cut to one length (no bounds checks below)
+        let (p, _) = p.as_chunks::<2>();
+        let nb = p.len();
+        let (v, _) = v[..2 * nb].as_chunks::<2>();
+        let (acc, _) = dydt[n + bp.start..n + bp.start + 2 * nb].as_chunks_mut::<2>();
+        let bodies = &h.bodies[..nb];
+        // from the top of the chain down: body k feels its own link (to the body below)
+        // and the reaction of the link above it
+        let mut above = [0.0; 2];
+        for k in (1..nb).rev() {
+            let b = &bodies[k];
+            for axis in 0..2 {
+                let (dp, dv) = (p[k][axis] - p[k - 1][axis], v[k][axis] - v[k - 1][axis]);
                 let f = -b.stiffness * dp - b.damping * dv;
-                let net = f - above;
-                if k == 0 {
-                    *a = g[axis] + net;
-                } else {
-                    acc[j] = net * b.inv_mass;
-                }
-                above = f;
+                acc[k][axis] = (f - above[axis]) * b.inv_mass;
+                above[axis] = f;
             }
         }
+        let b = &bodies[0];
+        let mut a_h = [0.0; 2];
+        for axis in 0..2 {
+            let f = -b.stiffness * p[0][axis] - b.damping * v[0][axis];
+            a_h[axis] = g[axis] + (f - above[axis]);
+        }
         let a_h = h.housing_acceleration(a_h, cage);
-        acc[..2].copy_from_slice(&a_h);
+        acc[0] = a_h;
         a_h
     }
 
@@ -886,11 +899,11 @@ mod tests {
                 // the kernel with the inner drops evaluated always (the law is Hertz)
                 let law = ContactLaw::Hertz;
                 let ring_full = if housing {
-                    m.forces_kernel::<true, true, true>(law, t, sp, &y, &mut full);
-                    m.forces_kernel::<false, true, true>(law, t, sp, &y, &mut [])
+                    m.forces_body::<true, true, true>(law, t, sp, &y, &mut full);
+                    m.forces_body::<false, true, true>(law, t, sp, &y, &mut [])
                 } else {
-                    m.forces_kernel::<true, true, false>(law, t, sp, &y, &mut full);
-                    m.forces_kernel::<false, true, false>(law, t, sp, &y, &mut [])
+                    m.forces_body::<true, true, false>(law, t, sp, &y, &mut full);
+                    m.forces_body::<false, true, false>(law, t, sp, &y, &mut [])
                 };
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&fast), bits(&full), "state {k}, housing {housing}");

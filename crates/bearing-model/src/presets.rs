@@ -8,6 +8,9 @@
 //!   paper omits chosen: `c_b = 1 N·s/m`, `C_s = 10 N·s/m`, `W = 60 N`, 1797 rpm.
 //! * [`cwru_6205`]: the CWRU drive-end SKF 6205-2RS JEM at 1797 rpm with Hertz contacts,
 //!   its geometry from [`bearing_kinematics::catalogue`].
+//! * [`cwru_6205_with_n_balls_builder`]: the 6205's balls, masses, contacts and supports
+//!   with any number of balls on a 60 mm pitch circle (so that 2 … 20 balls fit): the
+//!   case of the cost-per-ball benches and the housing tests.
 //!
 //! * [`example_housing`]: the moving housing of `docs/model.md` §14 that the tests, benches
 //!   and examples use (a 5 kg pedestal, 3 kHz and 8 kHz resonances); the CWRU rig's
@@ -109,6 +112,29 @@ pub fn cwru_6205_builder() -> Result<ModelBuilder, ModelError> {
 /// See [`cwru_6205_builder`].
 pub fn cwru_6205() -> Result<BearingModel, ModelError> {
     cwru_6205_builder()?.build()
+}
+
+/// Builder for [`cwru_6205_builder`]'s bearing with `n_balls` steel balls of its 7.94 mm
+/// on a 60 mm pitch circle (so that 2 … 20 balls fit), 10 µm diametral clearance, each
+/// ball's mass from the steel density and Hertz contacts of steel (their stiffness from
+/// this geometry); healthy.
+///
+/// ```
+/// let m = bearing_model::presets::cwru_6205_with_n_balls_builder(15)?.build()?;
+/// assert_eq!(m.n_balls(), 15);
+/// # Ok::<(), bearing_model::ModelError>(())
+/// ```
+///
+/// # Errors
+/// [`ModelError::Parameter`] for a number of balls the geometry rejects (e.g. `0`, or
+/// more than fit on the pitch circle).
+pub fn cwru_6205_with_n_balls_builder(n_balls: usize) -> Result<ModelBuilder, ModelError> {
+    let steel = Material::STEEL;
+    let g = Geometry::new(n_balls, 7.94e-3, 60e-3)?.with_diametral_clearance_m(10e-6)?;
+    cwru_6205_builder()?
+        .with_geometry(g)?
+        .with_ball_mass_kg(g.ball_mass_kg(steel.density_kg_m3()))?
+        .with_contact(ContactStiffness::Hertz(steel))
 }
 
 /// The housing case of `docs/model.md` §14: a 5 kg pedestal on 2e8 N/m with 2e3 N·s/m

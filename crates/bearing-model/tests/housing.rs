@@ -6,8 +6,8 @@
 //! `x(t) = x₀ e^(−ζωt) (cos ω_d t + ζ/√(1−ζ²) sin ω_d t)`, `ω_d = ω √(1−ζ²)`.
 use bearing_kinematics::units;
 use bearing_model::{
-    presets, simulate, BearingModel, ContactStiffness, Geometry, Housing, LinearRamp, Material,
-    ModelBuilder, Resonance, SimulationSettings,
+    presets, simulate, BearingModel, Housing, LinearRamp, ModelBuilder, Resonance,
+    SimulationSettings,
 };
 use std::f64::consts::PI;
 
@@ -20,17 +20,7 @@ fn housing() -> Housing {
 
 /// The 6205 builder with `z` balls on a 60 mm pitch circle (so that 2 … 20 balls fit).
 fn with_balls(z: usize) -> ModelBuilder {
-    let geo = Geometry::new(z, 7.94e-3, 60e-3)
-        .and_then(|g| g.with_diametral_clearance_m(10e-6))
-        .unwrap();
-    presets::cwru_6205_builder()
-        .unwrap()
-        .with_geometry(geo)
-        .unwrap()
-        .with_ball_mass_kg(geo.ball_mass_kg(7850.0))
-        .unwrap()
-        .with_contact(ContactStiffness::Hertz(Material::STEEL))
-        .unwrap()
+    presets::cwru_6205_with_n_balls_builder(z).unwrap()
 }
 
 #[test]
