@@ -1,10 +1,13 @@
 //! Facade benches: file I/O of a 1-million-sample signal, one simulate-and-analyse run,
-//! and the figures and HTML report of diagnosed CWRU records (skipped without the data).
+//! the `cwru_rig` run against the same scenario in a rigid housing, and the figures and
+//! HTML report of diagnosed CWRU records (skipped without the data).
 //!
-//! `cargo bench -p bearing-vibration --bench facade` (`-- report` for the report benches)
+//! `cargo bench -p bearing-vibration --bench facade` (`-- report` for the report benches,
+//! `-- cwru_rig_vs_rigid` for the housing's cost)
 
 use bearing_vibration::diagnostics::diagnosis::DiagnosisConfig;
 use bearing_vibration::report::{DiagnosedRecord, FigureOptions, Recording, Report};
+use bearing_vibration::rig::{CwruFault, CwruRig};
 use bearing_vibration::study;
 use bearing_vibration::sweep::par_map;
 use bearing_vibration::{io, Bearing, EnvelopeAnalysis, Scenario};
@@ -60,6 +63,29 @@ fn scenario_bench(c: &mut Criterion) {
     g.finish();
 }
 
+/// The noise-free `cwru_rig` simulation (0.007 in outer-race pit at 6:00, 0.2 s at 12 kHz,
+/// oversampled to 168 kHz: housing and three resonances) against the same scenario with a
+/// rigid housing (`Scenario::with_rigid_housing`): the cost of the housing and sensor
+/// DOFs (issue 10's goal: at most +30 % wall time).
+fn rig_bench(c: &mut Criterion) {
+    let rig = CwruRig::new()
+        .with_fault(CwruFault::Outer {
+            position_deg: 270.0,
+            size_in: 0.007,
+        })
+        .and_then(|r| r.with_duration_s(0.2))
+        .and_then(|r| r.scenario())
+        .unwrap();
+    let rigid = rig.clone().with_rigid_housing();
+    let mut g = c.benchmark_group("cwru_rig_vs_rigid");
+    g.sample_size(10).measurement_time(Duration::from_secs(6));
+    g.bench_function("cwru_rig_0.2s", |b| b.iter(|| rig.simulate().unwrap()));
+    g.bench_function("rigid_housing_0.2s", |b| {
+        b.iter(|| rigid.simulate().unwrap())
+    });
+    g.finish();
+}
+
 /// Figures of one record (`1797_OR_at6_7_DE12`, 10 s at 12 kHz), and a 20-record
 /// report from the samples (diagnosis, figures and HTML of the nine shared records,
 /// cycled to 20).
@@ -103,5 +129,11 @@ fn report_benches(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, io_benches, scenario_bench, report_benches);
+criterion_group!(
+    benches,
+    io_benches,
+    scenario_bench,
+    rig_bench,
+    report_benches
+);
 criterion_main!(benches);
