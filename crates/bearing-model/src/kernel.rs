@@ -32,8 +32,11 @@
 //! `m_b q̈_i = m_b q_i ω_c² + N_i,i (u·e) − N_o,i`, `θ̇_c = ω_c`, `θ̇_s = ω_s`, with the
 //! speeds of the drive at `t` ([`crate::speed`]; constants at constant speed)
 //! ([`BearingModel::derivatives`]). The hot path is dispatched once per call on the
-//! contact law and on whether any defect acts on the inner contacts (no `match` per
-//! ball), cuts every slice to its length once (no bounds checks in the ball loop), finds
+//! contact law and on whether some inner contact may have a drop at this instant (no
+//! `match` per ball; `crate::drops`: a turning or ball defect puts drops into the inner
+//! contacts a fraction of the time only, and the variant without inner drops neither
+//! zeroes nor reads their buffers; with all inner drops zero both variants give the same
+//! numbers to the bit), cuts every slice to its length once (no bounds checks in the ball loop), finds
 //! the balls on a defect before the loop (`crate::drops`), copies the velocities in the
 //! same loop and skips the outer contacts when only the ring's force is asked for (the
 //! outer contact acts on the ball alone).
@@ -380,7 +383,8 @@ impl BearingModel {
     /// Net force on the inner race and, if `RHS`, the rest of the right-hand side in
     /// `dydt` (velocities, the balls' radial accelerations and, with a housing, the
     /// bodies' derivatives; `dydt` is unused otherwise), dispatched once on whether the
-    /// housing moves and whether a defect acts on the inner contacts.
+    /// housing moves and whether a defect acts on the inner contacts (and then on whether
+    /// some inner contact may have a drop now, in [`Self::forces_kernel`]).
     #[inline]
     fn forces_fast<const RHS: bool>(
         &self,
@@ -422,12 +426,36 @@ impl BearingModel {
         }
     }
 
+    /// [`Self::forces_body`], `INNER` (a defect acts on the inner contacts) dispatched on
+    /// whether some inner contact may have a drop at this instant: if none may, the
+    /// variant without inner drops (module docs).
+    #[inline(always)]
+    fn forces_kernel<const RHS: bool, const INNER: bool, const HOUSING: bool>(
+        &self,
+        law: ContactLaw,
+        t: f64,
+        sp: Speeds,
+        y: &[f64],
+        dydt: &mut [f64],
+    ) -> (f64, f64) {
+        let l = &self.layout;
+        if INNER
+            && !self
+                .drops
+                .inner_may_act([y[l.cage_angle_index()], y[l.shaft_angle_index()]])
+        {
+            self.forces_body::<RHS, false, HOUSING>(law, t, sp, y, dydt)
+        } else {
+            self.forces_body::<RHS, INNER, HOUSING>(law, t, sp, y, dydt)
+        }
+    }
+
     /// The ball loop of the right-hand side for a contact law fixed by the caller (module
-    /// docs, "The right-hand side"); `INNER`: some defect acts on the inner contacts;
+    /// docs, "The right-hand side"); `INNER`: the inner drops are evaluated;
     /// `HOUSING`: the housing moves (the contacts see the ring relative to it, and the
     /// bodies' equations follow the ball loop).
     #[inline(always)]
-    fn forces_kernel<const RHS: bool, const INNER: bool, const HOUSING: bool>(
+    fn forces_body<const RHS: bool, const INNER: bool, const HOUSING: bool>(
         &self,
         law: ContactLaw,
         t: f64,
@@ -578,33 +606,32 @@ impl BearingModel {
         let (bp, n) = (l.body_positions(), l.n_dof());
         let (p, v) = (&y[bp.clone()], &y[n + bp.start..n + bp.end]);
         dydt[bp.clone()].copy_from_slice(v);
-        let acc = &mut dydt[n + bp.start..n + bp.end];
-        let bodies = &h.bodies[..p.len() / 2];
-        let mut a_h = [0.0; 2];
-        for (axis, a) in a_h.iter_mut().enumerate() {
-            // from the top of the chain down: body k feels its own link (to the body
-            // below) and the reaction of the link above it
-            let mut above = 0.0;
-            for k in (0..bodies.len()).rev() {
-                let j = 2 * k + axis;
-                let (dp, dv) = if k > 0 {
-                    (p[j] - p[j - 2], v[j] - v[j - 2])
-                } else {
-                    (p[j], v[j])
-                };
-                let b = &bodies[k];
+        // the bodies' (x, y) pairs, cut to one length (no bounds checks below)
+        let (p, _) = p.as_chunks::<2>();
+        let nb = p.len();
+        let (v, _) = v[..2 * nb].as_chunks::<2>();
+        let (acc, _) = dydt[n + bp.start..n + bp.start + 2 * nb].as_chunks_mut::<2>();
+        let bodies = &h.bodies[..nb];
+        // from the top of the chain down: body k feels its own link (to the body below)
+        // and the reaction of the link above it
+        let mut above = [0.0; 2];
+        for k in (1..nb).rev() {
+            let b = &bodies[k];
+            for axis in 0..2 {
+                let (dp, dv) = (p[k][axis] - p[k - 1][axis], v[k][axis] - v[k - 1][axis]);
                 let f = -b.stiffness * dp - b.damping * dv;
-                let net = f - above;
-                if k == 0 {
-                    *a = g[axis] + net;
-                } else {
-                    acc[j] = net * b.inv_mass;
-                }
-                above = f;
+                acc[k][axis] = (f - above[axis]) * b.inv_mass;
+                above[axis] = f;
             }
         }
+        let b = &bodies[0];
+        let mut a_h = [0.0; 2];
+        for axis in 0..2 {
+            let f = -b.stiffness * p[0][axis] - b.damping * v[0][axis];
+            a_h[axis] = g[axis] + (f - above[axis]);
+        }
         let a_h = h.housing_acceleration(a_h, cage);
-        acc[..2].copy_from_slice(&a_h);
+        acc[0] = a_h;
         a_h
     }
 
@@ -693,7 +720,7 @@ impl BearingModel {
 
 #[cfg(test)]
 mod tests {
-    use super::{Ball, Contacts, Drops, Dynamic, Ring, Static, WithGap};
+    use super::{Ball, ContactLaw, Contacts, Drops, Dynamic, Ring, Static, WithGap};
     use crate::defect::{wrap_angle, Defect, HalfSine};
     use crate::presets;
     use proptest::prelude::*;
@@ -830,6 +857,63 @@ mod tests {
                 (r.force_in, r.force_out)
             });
         }
+    }
+
+    #[test]
+    fn skipping_absent_inner_drops_changes_no_bit() {
+        // The right-hand side takes its variant without inner drops where no inner
+        // contact may have one now; against the variant that always evaluates them, bit
+        // for bit, over cage and shaft angles that bring a ball defect (facing either
+        // race) and an inner-race defect under every ball, rigid and in a housing, for
+        // the right-hand side and the ring's force; and the skip must be taken at most
+        // angles (else it saves nothing).
+        use crate::defect::EdgeRadius;
+        let pit = || EdgeRadius::new(1e-3, 50e-6, 0.1e-3).unwrap();
+        let mut skipped = 0;
+        for housing in [false, true] {
+            let mut b = presets::cwru_6205_builder()
+                .unwrap()
+                .with_defect(Defect::ball(3, 0.4, pit()).unwrap())
+                .unwrap()
+                .with_defect(Defect::inner(1.0, pit()).unwrap())
+                .unwrap();
+            if housing {
+                b = b
+                    .with_housing(presets::example_housing(2).unwrap())
+                    .unwrap();
+            }
+            let m = b.build().unwrap();
+            let l = *m.state_layout();
+            let mut y = m.static_equilibrium().unwrap().state;
+            for (k, v) in y[l.velocities()].iter_mut().enumerate() {
+                *v = 1e-3 * (0.7 * k as f64).sin();
+            }
+            let (mut fast, mut full) = (vec![0.0; y.len()], vec![0.0; y.len()]);
+            for k in 0..4000 {
+                y[l.cage_angle_index()] = -3.0 + 2.3e-3 * k as f64;
+                y[l.shaft_angle_index()] = 0.7 - 5.9e-3 * k as f64;
+                let t = 1e-5 * k as f64;
+                let sp = m.speeds(t, y[l.shaft_angle_index()]);
+                m.derivatives(t, &y, &mut fast);
+                let ring_fast = m.inner_race_acceleration_unchecked(t, &y);
+                // the kernel with the inner drops evaluated always (the law is Hertz)
+                let law = ContactLaw::Hertz;
+                let ring_full = if housing {
+                    m.forces_body::<true, true, true>(law, t, sp, &y, &mut full);
+                    m.forces_body::<false, true, true>(law, t, sp, &y, &mut [])
+                } else {
+                    m.forces_body::<true, true, false>(law, t, sp, &y, &mut full);
+                    m.forces_body::<false, true, false>(law, t, sp, &y, &mut [])
+                };
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&fast), bits(&full), "state {k}, housing {housing}");
+                let ring_full = [ring_full.0 / m.inner_mass, ring_full.1 / m.inner_mass];
+                assert_eq!(bits(&ring_fast), bits(&ring_full), "state {k}");
+                let angles = [y[l.cage_angle_index()], y[l.shaft_angle_index()]];
+                skipped += usize::from(!m.drops.inner_may_act(angles));
+            }
+        }
+        assert!(skipped > 4000, "the skip was taken {skipped} times of 8000");
     }
 
     #[test]
