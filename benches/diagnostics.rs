@@ -89,18 +89,23 @@ fn benches(c: &mut Criterion) {
         b.iter(|| fast_kurtogram(black_box(&x), FS, 6).unwrap())
     });
     let geometry = catalogue::lookup("6205-2RS JEM").unwrap();
-    g.bench_function("diagnose_default", |b| {
-        b.iter(|| {
-            diagnose(
-                black_box(&x),
-                FS,
-                29.95,
-                &geometry,
-                &DiagnosisConfig::default(),
-            )
-            .unwrap()
-        })
-    });
+    let run = || {
+        diagnose(
+            black_box(&x),
+            FS,
+            29.95,
+            &geometry,
+            &DiagnosisConfig::default(),
+        )
+        .unwrap()
+    };
+    g.bench_function("diagnose_default", |b| b.iter(run));
+    // The same on one thread (the kurtogram's bands otherwise run in parallel).
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    g.bench_function("diagnose_default_1thread", |b| one.install(|| b.iter(run)));
     g.finish();
 }
 

@@ -30,7 +30,11 @@
 //! imaginary parts apart), and each band's outputs are computed a few at a time
 //! with every sum taken over the taps in the order of the plain loop
 //! `y += f[t] x[i − t]`, oldest sample first, so that the results equal those of
-//! the direct transcription to the bit. The bands of a level are computed in
+//! the direct transcription to the bit. The filter and kurtosis loops run under
+//! [`pulp::Arch::dispatch`], which compiles them for the widest instruction set found
+//! at run time (AVX2 on x86-64 where present, else the baseline): the same products
+//! and sums in the same order (Rust never fuses a product and a sum into an FMA), so
+//! the result does not depend on the instruction set. The bands of a level are computed in
 //! parallel (rayon), each by the same sequential loop: the result does not depend
 //! on the number of threads. The work buffers stay with the thread for its next
 //! call.
@@ -271,7 +275,23 @@ impl Split {
 const PAD: usize = 8;
 
 /// Outputs computed together in the filter loop (their sums kept in registers).
-const GROUP: usize = 8;
+const GROUP: usize = 12;
+
+/// Taps of the longest filter of the bank (`h1, h2, h3`).
+const MAX_TAPS: usize = 25;
+
+/// Sample `S·i + r` of `src` to `dst[r·len + PAD + i]` (component `r`, after its `PAD`
+/// zeros), for the `len − PAD` whole groups of `S` samples.
+fn deinterleave<const S: usize>(src: &[f64], dst: &mut [f64], len: usize) {
+    for d in dst.chunks_exact_mut(len) {
+        d[..PAD].fill(0.0);
+    }
+    for (i, c) in src.chunks_exact(S).take(len - PAD).enumerate() {
+        for (r, &v) in c.iter().enumerate() {
+            dst[r * len + PAD + i] = v;
+        }
+    }
+}
 
 /// One tap of a decimating filter: coefficient, and where its input lies in the
 /// polyphase components: phase `phase`, offset `offset` from the output index.
@@ -297,6 +317,7 @@ struct Decimator {
 
 impl Decimator {
     fn new(f: &[Complex64], step: usize) -> Self {
+        debug_assert!(f.len() <= MAX_TAPS);
         let s = step as isize;
         let taps = (0..f.len())
             .rev()
@@ -319,27 +340,21 @@ impl Decimator {
     /// `ph_re`, `ph_im` (of `step` times that length).
     fn split(&self, re: &[f64], im: &[f64], ph_re: &mut [f64], ph_im: &mut [f64]) {
         let len = ph_re.len() / self.step;
-        for (r, (dst_re, dst_im)) in ph_re
-            .chunks_exact_mut(len)
-            .zip(ph_im.chunks_exact_mut(len))
-            .enumerate()
-        {
-            dst_re[..PAD].fill(0.0);
-            dst_im[..PAD].fill(0.0);
-            for (d, v) in dst_re[PAD..]
-                .iter_mut()
-                .zip(re.iter().skip(r).step_by(self.step))
-            {
-                *d = *v;
+        for (dst, src) in [(ph_re, re), (ph_im, im)] {
+            if src.is_empty() {
+                dst.fill(0.0);
+                continue;
             }
-            if im.is_empty() {
-                dst_im[PAD..].fill(0.0);
-            } else {
-                for (d, v) in dst_im[PAD..]
-                    .iter_mut()
-                    .zip(im.iter().skip(r).step_by(self.step))
-                {
-                    *d = *v;
+            match self.step {
+                2 => deinterleave::<2>(src, dst, len),
+                3 => deinterleave::<3>(src, dst, len),
+                step => {
+                    for (r, d) in dst.chunks_exact_mut(len).enumerate() {
+                        d[..PAD].fill(0.0);
+                        for (d, v) in d[PAD..].iter_mut().zip(src.iter().skip(r).step_by(step)) {
+                            *d = *v;
+                        }
+                    }
                 }
             }
         }
@@ -349,6 +364,10 @@ impl Decimator {
     /// `len` samples each) into `out_re`, `out_im` (`x.len() / step` outputs);
     /// `REAL`: the input is real (`ph_im` unused), and the products with its zero
     /// imaginary parts, which leave the sums unchanged, are skipped.
+    ///
+    /// Always inlined, so that under [`pulp::Arch::dispatch`] the loops are compiled
+    /// for the instruction set found at run time (the same sums, only wider).
+    #[inline(always)]
     fn run<const REAL: bool>(
         &self,
         (ph_re, ph_im): (&[f64], &[f64]),
@@ -356,11 +375,16 @@ impl Decimator {
         out_re: &mut [f64],
         out_im: &mut [f64],
     ) {
+        // Where each tap's inputs start in the components.
+        let mut base = [0usize; MAX_TAPS];
+        for (b, t) in base.iter_mut().zip(&self.taps) {
+            *b = t.phase * len + t.offset;
+        }
         let full = out_re.len() / GROUP * GROUP;
         for m0 in (0..full).step_by(GROUP) {
             let (mut ar, mut ai) = ([0.0; GROUP], [0.0; GROUP]);
-            for t in &self.taps {
-                let at = t.phase * len + t.offset + m0;
+            for (t, &b) in self.taps.iter().zip(&base) {
+                let at = b + m0;
                 let xr: &[f64; GROUP] = ph_re[at..at + GROUP].try_into().unwrap_or(&[0.0; GROUP]);
                 if REAL {
                     for w in 0..GROUP {
@@ -381,13 +405,38 @@ impl Decimator {
         }
         for m in full..out_re.len() {
             let (mut ar, mut ai) = (0.0, 0.0);
-            for t in &self.taps {
-                let at = t.phase * len + t.offset + m;
+            for (t, &b) in self.taps.iter().zip(&base) {
+                let at = b + m;
                 let (vr, vi) = (ph_re[at], if REAL { 0.0 } else { ph_im[at] });
                 ar += t.re * vr - t.im * vi;
                 ai += t.re * vi + t.im * vr;
             }
             (out_re[m], out_im[m]) = (ar, ai);
+        }
+    }
+}
+
+/// One band of a level: [`Decimator::run`] as a [`pulp::WithSimd`] operation, whose
+/// `with_simd` is inlined into the function that [`pulp::Arch::dispatch`] compiles for
+/// the instruction set found at run time.
+struct Band<'a> {
+    decimator: &'a Decimator,
+    real: bool,
+    ph: (&'a [f64], &'a [f64]),
+    len: usize,
+    out: (&'a mut [f64], &'a mut [f64]),
+}
+
+impl pulp::WithSimd for Band<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let (yr, yi) = self.out;
+        if self.real {
+            self.decimator.run::<true>(self.ph, self.len, yr, yi);
+        } else {
+            self.decimator.run::<false>(self.ph, self.len, yr, yi);
         }
     }
 }
@@ -447,6 +496,7 @@ fn filter_level(
             decs[0].split(re, im, pr, pi);
         });
     let nf = decs.len();
+    let arch = pulp::Arch::new();
     out.re
         .par_chunks_mut(m)
         .zip(out.im.par_chunks_mut(m))
@@ -455,11 +505,13 @@ fn filter_level(
             let (j, d) = (band / nf, &decs[band % nf]);
             let at = j * node_ph..(j + 1) * node_ph;
             let p = (&ph.re[at.clone()], &ph.im[at]);
-            if real {
-                d.run::<true>(p, plen, yr, yi);
-            } else {
-                d.run::<false>(p, plen, yr, yi);
-            }
+            arch.dispatch(Band {
+                decimator: d,
+                real,
+                ph: p,
+                len: plen,
+                out: (yr, yi),
+            });
         });
     m
 }
@@ -472,10 +524,17 @@ fn filter_level(
 fn kurt_complex_bands(sig: &Split, starts: &[usize], len: usize, skip: usize, out: &mut Vec<f64>) {
     const W: usize = 4;
     let (skip, n) = (skip.min(len), len.saturating_sub(skip));
+    let arch = pulp::Arch::new();
     let values: Vec<f64> = starts
         .par_chunks(W)
         .flat_map_iter(|c| match *c {
-            [a, b, c, d] => kurt_complex_group(sig, [a, b, c, d].map(|s| s + skip), n).to_vec(),
+            [a, b, c, d] => arch
+                .dispatch(Kurt {
+                    sig,
+                    starts: [a, b, c, d].map(|s| s + skip),
+                    n,
+                })
+                .to_vec(),
             _ => c
                 .iter()
                 .map(|&s| kurt_complex_group(sig, [s + skip], n)[0])
@@ -485,7 +544,24 @@ fn kurt_complex_bands(sig: &Split, starts: &[usize], len: usize, skip: usize, ou
     out.extend(values);
 }
 
+/// [`kurt_complex_group`] as a [`pulp::WithSimd`] operation (see [`Band`]).
+struct Kurt<'a, const W: usize> {
+    sig: &'a Split,
+    starts: [usize; W],
+    n: usize,
+}
+
+impl<const W: usize> pulp::WithSimd for Kurt<'_, W> {
+    type Output = [f64; W];
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> [f64; W] {
+        kurt_complex_group(self.sig, self.starts, self.n)
+    }
+}
+
 /// [`kurt_complex_bands`] of `W` bands of `n` samples starting at `starts`.
+#[inline(always)]
 fn kurt_complex_group<const W: usize>(sig: &Split, starts: [usize; W], n: usize) -> [f64; W] {
     if n == 0 {
         return [0.0; W];
