@@ -275,7 +275,7 @@ impl Split {
 const PAD: usize = 8;
 
 /// Outputs computed together in the filter loop (their sums kept in registers).
-const GROUP: usize = 12;
+const GROUP: usize = 16;
 
 /// Taps of the longest filter of the bank (`h1, h2, h3`).
 const MAX_TAPS: usize = 25;
@@ -820,13 +820,46 @@ mod tests {
                     } else {
                         d.run::<false>((&ph.re, &ph.im), plen, &mut yr, &mut yi);
                     }
+                    // The same through the run-time dispatch (AVX2 where present).
+                    let (mut vr, mut vi) = (vec![0.0; m], vec![0.0; m]);
+                    pulp::Arch::new().dispatch(Band {
+                        decimator: &d,
+                        real,
+                        ph: (&ph.re, &ph.im),
+                        len: plen,
+                        out: (&mut vr, &mut vi),
+                    });
                     let want = filter_decimate_plain(&x, taps, step);
                     for (k, w) in want.iter().enumerate() {
-                        assert_eq!(yr[k].to_bits(), w.re.to_bits(), "n {n} step {step} out {k}");
-                        assert_eq!(yi[k].to_bits(), w.im.to_bits(), "n {n} step {step} out {k}");
+                        for (r, i) in [(yr[k], yi[k]), (vr[k], vi[k])] {
+                            assert_eq!(r.to_bits(), w.re.to_bits(), "n {n} step {step} out {k}");
+                            assert_eq!(i.to_bits(), w.im.to_bits(), "n {n} step {step} out {k}");
+                        }
                     }
                 }
             }
+        }
+    }
+
+    /// Four bands' kurtoses computed together under the run-time dispatch equal, to
+    /// the bit, each band's computed alone by the baseline loop.
+    #[test]
+    fn grouped_kurtosis_is_each_band_alone() {
+        let n = 1003;
+        let sig = Split {
+            re: pseudo_random(4 * n, 11),
+            im: pseudo_random(4 * n, 12),
+        };
+        let starts = [0, n, 2 * n, 3 * n].map(|s| s + 5);
+        let together = pulp::Arch::new().dispatch(Kurt {
+            sig: &sig,
+            starts,
+            n: n - 5,
+        });
+        for (w, &s) in starts.iter().enumerate() {
+            let alone = kurt_complex_group(&sig, [s], n - 5)[0];
+            assert!(alone > -2.0 && alone.is_finite());
+            assert_eq!(together[w].to_bits(), alone.to_bits(), "band {w}");
         }
     }
 
