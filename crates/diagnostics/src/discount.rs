@@ -19,9 +19,12 @@
 //! than that). A deterministic line is **present** at `d` if the largest bin within
 //! the tolerance stands `detection_db` above the median of the spectrum over
 //! `d ± max(f/4, 10 Δf)` (`f` = `f_r` or `f_mains`, [`crate::background`]), the
-//! threshold of a fault line. The bins it occupies — the tolerance zone and the
-//! contiguous bins around its peak that stay above the threshold (its leakage), at
-//! most `f/4` away — are then masked: the harmonic comb of a fault family does not
+//! threshold of a fault line, and is a peak (no smaller than the bins on either side:
+//! with a rectangular window, the skirt of a strong line just outside the tolerance
+//! stands above the median too, but rises towards that line). The bins it occupies —
+//! the tolerance zone and the contiguous bins around its peak that stay above the
+//! threshold and fall away from the peak (its leakage), at most `f/4` away — are then
+//! masked: the harmonic comb of a fault family does not
 //! see them, and a fault line found there is reported as discounted with its reason
 //! ([`Discount`]) and not counted.
 //!
@@ -220,19 +223,25 @@ impl DeterministicLines {
             else {
                 continue;
             };
+            // A line has its peak here: the zone's largest bin is no smaller than its
+            // neighbours (otherwise the zone holds the skirt of a line outside it).
+            let v = |b: usize| s.values[b];
+            let is_peak = (peak == 0 || v(peak - 1) <= v(peak))
+                && (peak + 1 >= s.len() || v(peak + 1) <= v(peak));
             let background = local_median(s, d, half);
-            let level = level_db(s.values[peak], background);
-            if level < detection_db {
+            let level = level_db(v(peak), background);
+            if !is_peak || level < detection_db {
                 continue;
             }
-            // The zone and the peak's contiguous leakage above the threshold.
-            let above = |b: usize| level_db(s.values[b], background) >= detection_db;
+            // The zone and the peak's leakage: the contiguous bins above the threshold
+            // that fall away from the peak (a rise is another line).
+            let above = |b: usize| level_db(v(b), background) >= detection_db;
             let mut lo = zone.start.min(peak);
-            while lo > 0 && peak - (lo - 1) <= reach && above(lo - 1) {
+            while lo > 0 && peak - (lo - 1) <= reach && above(lo - 1) && v(lo - 1) <= v(lo) {
                 lo -= 1;
             }
             let mut hi = zone.end.max(peak + 1);
-            while hi < s.len() && hi - peak <= reach && above(hi) {
+            while hi < s.len() && hi - peak <= reach && above(hi) && v(hi) <= v(hi - 1) {
                 hi += 1;
             }
             self.mark(lo..hi, discount, k, d, s.frequency(peak), level);
@@ -325,6 +334,37 @@ mod tests {
         assert_eq!(d.reason(200), Some(Discount::Mains));
         assert!(d.is_free(214));
         assert_eq!(Discount::Shaft.to_string(), "discounted: shaft");
+    }
+
+    /// A strong line 0.43 Hz above `7 f_r` (f_r = 10 Hz, 0.1 Hz bins, rectangular
+    /// window, between bins) leaks into the tolerance zone of `7 f_r`, where its
+    /// skirt stands more than 10 dB above the local median: that skirt is no line at
+    /// `7 f_r` and must not be masked as one (nor the strong line with it), while a
+    /// weak true line at `3 f_r` is still found.
+    #[test]
+    fn a_neighbours_leakage_is_no_shaft_line() {
+        let (fs, n) = (1000.0, 10_000);
+        let mut state = 7u64;
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let t = i as f64 / fs;
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let noise = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                (2.0 * core::f64::consts::PI * 70.43 * t).cos()
+                    + 0.01 * (2.0 * core::f64::consts::PI * 30.03 * t).cos()
+                    + 1e-5 * noise
+            })
+            .collect();
+        let s = crate::spectrum::SpectrumPlanner::new()
+            .amplitude_spectrum(&x, fs, crate::spectrum::Window::Rectangular)
+            .unwrap();
+        let d = DeterministicLines::find(&s, 10.0, None, 0.002, 10.0, 100.0).unwrap();
+        let harmonics: Vec<usize> = d.lines.iter().map(|l| l.harmonic).collect();
+        assert_eq!(harmonics, vec![3], "{:?}", d.lines);
+        assert!((d.lines[0].detected_hz - 30.0).abs() < 0.15);
+        assert!(d.is_free(s.nearest_bin(70.43)));
     }
 
     #[test]
