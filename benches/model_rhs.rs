@@ -1,7 +1,8 @@
 //! Criterion benches of the bearing model: one right-hand-side evaluation (9 balls, and
 //! growth with 7..20 balls; per fault type: outer, inner, ball, all three; rigid housing,
 //! and a moving housing with two resonances) and simulated seconds per wall-clock second
-//! for `cwru_6205` at 1797 rpm with Dormand-Prince 5(4) and Tsitouras 5(4), rtol 1e-6,
+//! for `cwru_6205` at 1797 rpm with Dormand-Prince 5(4) and Tsitouras 5(4) (each also with
+//! switch location, `docs/numerics.md` §1.14), rtol 1e-6,
 //! output at 48 kHz, per fault type, and with the housing (one and two resonances).
 //!
 //! The fault types: outer = the Table I spall at 270°; inner = a 2 mm, 0.1 mm deep spall
@@ -112,6 +113,19 @@ fn bench_simulate(c: &mut Criterion) {
         .unwrap();
     g.bench_function("0.1_s_simulated_tsit5", |b| {
         b.iter(|| simulate_with(black_box(&m), &tsit5, 0.1, 48_000.0, false).unwrap())
+    });
+    // stepping onto the contact switches (`docs/numerics.md` §1.14), same tolerances
+    let dp_switch = ode::DormandPrince54::new()
+        .with_rtol(settings.rtol())
+        .and_then(|t| t.with_atol_vec(settings.atol_vec(&m)))
+        .and_then(|t| t.with_switch_location(true))
+        .unwrap();
+    g.bench_function("0.1_s_simulated_switch_location", |b| {
+        b.iter(|| simulate_with(black_box(&m), &dp_switch, 0.1, 48_000.0, false).unwrap())
+    });
+    let tsit5_switch = tsit5.clone().with_switch_location(true).unwrap();
+    g.bench_function("0.1_s_simulated_tsit5_switch_location", |b| {
+        b.iter(|| simulate_with(black_box(&m), &tsit5_switch, 0.1, 48_000.0, false).unwrap())
     });
     for n_res in [1usize, 2] {
         let mh = cwru_in_housing(n_res);

@@ -5,7 +5,11 @@
 //! `a_y` signal (after 40 ms) from a Dormand-Prince rtol 1e-10 reference, against which
 //! the default's own error is the accuracy to keep.
 //!
-//! `cargo run --release -p bearing-model --example integrator_compare [-- duration_s]`
+//! The rows "switch location" step onto the contact switches
+//! (`with_switch_location(true)`, `docs/numerics.md` §1.14); `switches` runs only the
+//! default, those rows and Tsit5.
+//!
+//! `cargo run --release -p bearing-model --example integrator_compare [-- duration_s] [switches]`
 use bearing_model::{presets, simulate, simulate_with, BearingModel, SimulationSettings};
 use ode::{Controller, DormandPrince54, Integrator, Tsitouras54};
 use std::time::Instant;
@@ -59,6 +63,7 @@ fn main() {
         .filter_map(|a| a.parse().ok())
         .next()
         .unwrap_or(0.3);
+    let switches_only = std::env::args().any(|a| a == "switches");
     let m = presets::cwru_6205_builder()
         .unwrap()
         .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
@@ -87,6 +92,14 @@ fn main() {
     println!("| method | accepted | rejected | rhs evals | sim s / wall s | rel. RMS diff |");
     println!("|---|---:|---:|---:|---:|---:|");
     row("DP54 (default)", &m, &dp, duration, &reference);
+    let dp_sw = dp.clone().with_switch_location(true).unwrap();
+    row("DP54, switch location", &m, &dp_sw, duration, &reference);
+    let ts_sw = ts.clone().with_switch_location(true).unwrap();
+    row("Tsit5, switch location", &m, &ts_sw, duration, &reference);
+    if switches_only {
+        row("Tsit5", &m, &ts, duration, &reference);
+        return;
+    }
     for (beta, safety) in [(0.08, 0.9), (0.13, 0.9), (0.04, 0.8), (0.08, 0.8)] {
         let c = dp.clone().with_controller(pi(beta, safety)).unwrap();
         row(
@@ -104,6 +117,22 @@ fn main() {
         row(&format!("DP54 v-atol {va}"), &m, &d, duration, &reference);
         let t = ts.clone().with_atol_vec(a).unwrap();
         row(&format!("Tsit5 v-atol {va}"), &m, &t, duration, &reference);
+        let d = d.with_switch_location(true).unwrap();
+        row(
+            &format!("DP54 v-atol {va}, switch location"),
+            &m,
+            &d,
+            duration,
+            &reference,
+        );
+        let t = t.with_switch_location(true).unwrap();
+        row(
+            &format!("Tsit5 v-atol {va}, switch location"),
+            &m,
+            &t,
+            duration,
+            &reference,
+        );
     }
     for (beta, safety) in [(0.08, 0.9), (0.04, 0.8)] {
         let c = ts.clone().with_controller(pi(beta, safety)).unwrap();

@@ -2,9 +2,10 @@
 //! Dormand-Prince rtol 1e-6 at 48 kHz (`SimulationSettings`' tolerances), five times, and
 //! prints steps and the best simulated seconds per wall second (the best of five is
 //! robust on a shared machine) — also a target for `perf record` and `valgrind`.
-//! `tsit5` runs Tsitouras 5(4) at the same tolerances instead.
+//! `tsit5` runs Tsitouras 5(4) at the same tolerances instead; `switch` steps onto the
+//! contact switches (`with_switch_location(true)`, `docs/numerics.md` §1.14), with either.
 //!
-//! `cargo run --release -p bearing-model --example profile_run [-- duration_s [resonances]] [tsit5]`
+//! `cargo run --release -p bearing-model --example profile_run [-- duration_s [resonances]] [tsit5] [switch]`
 //!
 //! With a second number `R` (0, 1 or 2) the bearing sits in a moving housing (5 kg on
 //! 2e8 N/m, ζ ≈ 3 %) with the first `R` of a 3 kHz (0.05 kg, ζ 3 %) and an 8 kHz (0.01 kg,
@@ -19,6 +20,7 @@ fn main() {
     let numbers: Vec<f64> = std::env::args().filter_map(|a| a.parse().ok()).collect();
     let duration = numbers.first().copied().unwrap_or(1.0);
     let tsit5 = std::env::args().any(|a| a == "tsit5");
+    let switch = std::env::args().any(|a| a == "switch");
     let rigid = presets::cwru_6205_builder()
         .unwrap()
         .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
@@ -38,6 +40,14 @@ fn main() {
             let method = ode::Tsitouras54::new()
                 .with_rtol(settings.rtol())
                 .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
+                .and_then(|m| m.with_switch_location(switch))
+                .unwrap();
+            simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
+        } else if switch {
+            let method = ode::DormandPrince54::new()
+                .with_rtol(settings.rtol())
+                .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
+                .and_then(|m| m.with_switch_location(true))
                 .unwrap();
             simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
         } else {

@@ -10,7 +10,10 @@
 //! 8 × 48 kHz and reduced to 48 kHz by `diagnostics::resample::decimate` (zero-phase
 //! anti-alias low-pass at 19.2 kHz), compared with the reference treated the same way.
 //!
-//! `cargo run --release -p bearing-model --example step_convergence [-- duration_s]`
+//! With `switch` the Dormand-Prince sweep (not the reference) steps onto the contact
+//! switches (`with_switch_location(true)`, `docs/numerics.md` §1.14).
+//!
+//! `cargo run --release -p bearing-model --example step_convergence [-- duration_s] [switch]`
 #[path = "common/envelope.rs"]
 mod envelope;
 
@@ -89,7 +92,8 @@ fn main() {
     // the tolerances of `SimulationSettings` (atol 1e-12 m, 1e-8 m/s, 1e-9 rad), with the
     // velocity tolerance tightened with rtol below 1e-6 (down to 1e-12 m/s) so that it does
     // not cap the convergence
-    let dp = |rtol: f64| {
+    let switch = std::env::args().any(|a| a == "switch");
+    let dp = |rtol: f64, switch: bool| {
         let atol = SimulationSettings::new(duration, FS)
             .unwrap()
             .with_velocity_atol_m_per_s((1e-8 * (rtol / 1e-6).min(1.0)).max(1e-12))
@@ -99,12 +103,13 @@ fn main() {
             .with_rtol(rtol)
             .unwrap()
             .with_atol_vec(atol)
+            .and_then(|d| d.with_switch_location(switch))
             .unwrap()
     };
     let t0 = Instant::now();
-    let reference = simulate_with(&model, &dp(1e-11), duration, FS, false).unwrap();
+    let reference = simulate_with(&model, &dp(1e-11, false), duration, FS, false).unwrap();
     let wall_ref = t0.elapsed().as_secs_f64();
-    let reference_aa = anti_aliased(&model, &dp(1e-11), duration);
+    let reference_aa = anti_aliased(&model, &dp(1e-11, false), duration);
     println!("# cwru_6205 at 1797 rpm, spall at 270 deg, {duration} s, output {FS} Hz (first 0.04 s skipped)");
     println!("# method                 peak|ay|     BPFO_line    rel_rms_diff  accepted rejected  wall_s  sim_s/s  aa_peak|ay|  aa_rel_rms_diff");
     let r = Row {
@@ -116,10 +121,10 @@ fn main() {
     let refs = Some((&reference.ay[..], &reference_aa[..]));
     for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9] {
         let t0 = Instant::now();
-        match simulate_with(&model, &dp(rtol), duration, FS, false) {
+        match simulate_with(&model, &dp(rtol, switch), duration, FS, false) {
             Ok(out) => {
                 let wall = t0.elapsed().as_secs_f64();
-                let aa = anti_aliased(&model, &dp(rtol), duration);
+                let aa = anti_aliased(&model, &dp(rtol, switch), duration);
                 let r = Row {
                     out: &out,
                     wall,

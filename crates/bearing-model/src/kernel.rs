@@ -96,6 +96,14 @@ impl Needs for WithGap {
     const GAP: bool = true;
 }
 
+/// The deflections alone, gaps included (the switching functions).
+pub(crate) struct Deflections;
+impl Needs for Deflections {
+    const DAMPED: bool = false;
+    const OUTER: bool = true;
+    const GAP: bool = true;
+}
+
 /// The static equilibrium.
 pub(crate) struct Static;
 impl Needs for Static {
@@ -310,6 +318,64 @@ impl BearingModel {
         let speeds = self.speeds(t, y[self.layout.shaft_angle_index()]);
         // the kernel also writes the ring's accelerations and the angles' rates
         self.forces_fast::<true>(t, speeds, y, dydt);
+    }
+
+    /// The switching functions of the right-hand side (what the [`ode::System::switches`]
+    /// implementation writes, `2z` of them): the contact deflections of the ball loop,
+    /// `g[i] = δ_o,i` and `g[z + i] = δ_i,i` (m; the inner one also for a ball out of reach,
+    /// `R_i + D/2 − X_i − h_i`), from [`Contacts::ball`] as everywhere. Where one turns positive a contact closes and its force
+    /// jumps by the damper's `c δ̇` (module docs, `N = max(0, E + c δ̇)` while `δ > 0`):
+    /// the discontinuities an adaptive integrator with switch location steps onto
+    /// (`docs/numerics.md` §1.14). `g` must have `2z` entries, `y` the state's length.
+    pub fn contact_switches(&self, t: f64, y: &[f64], g: &mut [f64]) {
+        let l = &self.layout;
+        let z = l.n_balls();
+        let (g_out, g_in) = g[..2 * z].split_at_mut(z);
+        let ring = self.contact_ring(y);
+        let cage = y[l.cage_angle_index()];
+        let (sc, cc) = cage.sin_cos();
+        let xs = &y[l.ball_positions()];
+        // the drops (their rates, not needed, into a scratch buffer)
+        let mut inline = [0.0f64; INLINE_BALLS];
+        let mut heap = Vec::new();
+        let scratch: &mut [f64] = if z <= INLINE_BALLS {
+            &mut inline[..z]
+        } else {
+            heap.resize(z, 0.0);
+            &mut heap
+        };
+        if self.drops.has_inner() {
+            let sp = self.speeds(t, y[l.shaft_angle_index()]);
+            let angles = [cage, y[l.shaft_angle_index()]];
+            self.drops
+                .inner_drops(angles, [sp.cage, sp.shaft], g_in, scratch);
+        } else {
+            g_in.fill(0.0);
+        }
+        if self.drops.has_outer() {
+            self.drops.outer_drops(cage, g_out, scratch);
+        } else {
+            g_out.fill(0.0);
+        }
+        let k = &self.contacts;
+        for i in 0..z {
+            let (c, s) = ball_direction(self.pitch[i], cc, sc);
+            let xi = xs[i];
+            let ball = Ball {
+                c,
+                s,
+                q: self.q_ref + xi,
+                xi,
+                qd: 0.0,
+            };
+            let drops = Drops {
+                h_in: g_in[i],
+                h_out: g_out[i],
+                ..Drops::default()
+            };
+            let b = k.ball::<Deflections>(k.law, ring, ball, 0.0, drops);
+            (g_in[i], g_out[i]) = (b.delta_in, b.delta_out);
+        }
     }
 
     /// Acceleration `(ẍ, ÿ)` of the inner race, m/s², from the forces of state `y` at time
@@ -829,6 +895,66 @@ mod tests {
                 let r = k.ball::<WithGap>(k.law, ring, ball, w, drops_at(th, w));
                 (r.force_in, r.force_out)
             });
+        }
+    }
+
+    #[test]
+    fn switching_functions_are_the_contact_deflections() {
+        // the deflections of the reference path (`contact_deflections`, allocating, its
+        // own drop buffers) bit for bit, for outer, inner and ball defects at perturbed
+        // states; and no contact force where a switching function is <= 0
+        let spall = || HalfSine::new(2e-3, 2e-5).unwrap();
+        let defects = [
+            presets::paper_defect(1.5 * PI).unwrap(),
+            Defect::inner(1.5 * PI, spall()).unwrap(),
+            Defect::ball(0, 0.3, spall()).unwrap(),
+        ];
+        for d in defects {
+            let m = presets::cwru_6205_builder()
+                .unwrap()
+                .with_defect(d)
+                .unwrap()
+                .build()
+                .unwrap();
+            let z = m.n_balls();
+            let n = m.state_layout().n_dof();
+            let mut g = vec![0.0; 2 * z];
+            let (mut di, mut d_o) = (vec![0.0; z], vec![0.0; z]);
+            let (mut fi, mut fo) = (vec![0.0; z], vec![0.0; z]);
+            let mut closed = 0;
+            for k in 0..200 {
+                let cage = 0.0137 * k as f64;
+                let mut y = m.static_equilibrium_at(cage).unwrap().state;
+                for (j, v) in y.iter_mut().enumerate().take(2 + z) {
+                    *v += 3e-6 * ((j * 7 + k) as f64).sin();
+                }
+                y[n + 2] = 0.01 * (k as f64).cos(); // ball 0 moving
+                let t = 1e-3 * k as f64;
+                m.contact_switches(t, &y, &mut g);
+                m.contact_deflections(&y, &mut di, &mut d_o).unwrap();
+                assert_eq!(&g[..z], &d_o[..]);
+                assert_eq!(&g[z..], &di[..]);
+                m.contact_forces(t, &y, &mut fi, &mut fo).unwrap();
+                for i in 0..z {
+                    assert!(
+                        g[i] > 0.0 || fo[i] == 0.0,
+                        "outer {i}: g {} f {}",
+                        g[i],
+                        fo[i]
+                    );
+                    assert!(
+                        g[z + i] > 0.0 || fi[i] == 0.0,
+                        "inner {i}: g {} f {}",
+                        g[z + i],
+                        fi[i]
+                    );
+                    closed += usize::from(g[i] > 0.0) + usize::from(g[z + i] > 0.0);
+                }
+            }
+            assert!(
+                closed > 200 && closed < 200 * 2 * z,
+                "{closed} closed contacts"
+            );
         }
     }
 

@@ -210,4 +210,12 @@ impl<S: ode::State> ode::System<S> for BearingModel {
     fn rhs(&self, t: f64, y: &S, dydt: &mut S) {
         self.derivatives(t, y.as_slice(), dydt.as_mut_slice());
     }
+
+    fn switch_count(&self) -> usize {
+        2 * self.layout.n_balls()
+    }
+
+    fn switches(&self, t: f64, y: &S, g: &mut [f64]) {
+        self.contact_switches(t, y.as_slice(), g);
+    }
 }

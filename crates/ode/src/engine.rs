@@ -10,6 +10,8 @@
 //! * `control`: the step-size controllers;
 //! * `scheme`: what an adaptive step is made of (an embedded tableau or RK4
 //!   step doubling);
+//! * `switch`: stepping onto the switches of a system's switching functions
+//!   (opt-in, adaptive driver only);
 //! * `driver`: the fixed-step and the adaptive driver.
 //!
 //! Imports run one way: `kernel` needs only the tableau and the state traits,
@@ -22,3 +24,4 @@ pub(crate) mod hinit;
 pub(crate) mod kernel;
 pub(crate) mod norm;
 pub(crate) mod scheme;
+pub(crate) mod switch;

@@ -156,6 +156,10 @@ pub struct AdaptiveSettings {
     pub max_steps: usize,
     /// Step-size controller (default [`Controller::HAIRER_DEFAULT`]).
     pub controller: Controller,
+    /// Step onto the switches of the system's switching functions
+    /// ([`crate::System::switches`]) instead of rejecting into them
+    /// (default `false`; `docs/numerics.md` §1.14).
+    pub locate_switches: bool,
 }
 
 impl Default for AdaptiveSettings {
@@ -168,6 +172,7 @@ impl Default for AdaptiveSettings {
             h_max: f64::INFINITY,
             max_steps: DEFAULT_MAX_STEPS,
             controller: Controller::HAIRER_DEFAULT,
+            locate_switches: false,
         }
     }
 }
@@ -337,6 +342,20 @@ macro_rules! adaptive_builders {
             /// documented ranges.
             pub fn with_controller(mut self, c: Controller) -> Result<Self, OdeError> {
                 self.settings.set_controller(c)?;
+                Ok(self)
+            }
+            /// Locate the switches of the system's switching functions
+            /// ([`System::switches`](crate::System::switches)): a rejected
+            /// trial step across a sign change of some `g_i` is retried to
+            /// end just past the first switch (found on the trial's dense
+            /// output), and the step after the switch starts again at the
+            /// size tried before it (`docs/numerics.md` §1.14). Without
+            /// switching functions, or `false` (the default), nothing changes.
+            ///
+            /// # Errors
+            /// None; the `Result` keeps every `with_*` setter alike.
+            pub fn with_switch_location(mut self, on: bool) -> Result<Self, OdeError> {
+                self.settings.locate_switches = on;
                 Ok(self)
             }
             /// The current settings.

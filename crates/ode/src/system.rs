@@ -85,9 +85,29 @@ impl State for DVector<f64> {
 ///
 /// Implementations must write every component of `dydt` and must not
 /// allocate if the integrator is to stay allocation-free per step.
+///
+/// A right-hand side that jumps (or kinks) where a scalar `g_i(t, y)`
+/// changes sign may say so through the two optional methods
+/// [`switch_count`](System::switch_count) and
+/// [`switches`](System::switches) (default: none). An adaptive method with
+/// [`with_switch_location(true)`](crate::DormandPrince54::with_switch_location)
+/// then steps onto such a switch instead of rejecting steps into it
+/// (`docs/numerics.md` §1.14); every other run ignores them.
 pub trait System<S: State> {
     /// Writes `f(t, y)` into `dydt`.
     fn rhs(&self, t: f64, y: &S, dydt: &mut S);
+
+    /// Number of switching functions `g_i` (default 0).
+    fn switch_count(&self) -> usize {
+        0
+    }
+
+    /// Writes the switching functions `g_i(t, y)`, `i < switch_count()`,
+    /// into `g` (of length `switch_count()`): the right-hand side is smooth
+    /// while no `g_i` changes sign (`g_i > 0` against `g_i <= 0`). Called
+    /// once per attempted step and during the location of a switch; it must
+    /// not allocate if the run is to stay allocation-free. Default: nothing.
+    fn switches(&self, _t: f64, _y: &S, _g: &mut [f64]) {}
 }
 
 impl<S: State, F: Fn(f64, &S, &mut S)> System<S> for F {

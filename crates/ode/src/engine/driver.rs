@@ -10,7 +10,10 @@
 //!   acceptance and the next step from the controller (`control`), the first
 //!   step from `hinit` unless given. A step below `max(h_min, 10 ulp(t))` is
 //!   `OdeError::StepSizeUnderflow` (or `NonFiniteState` if the last trial was
-//!   non-finite); more than `max_steps` attempts is `MaxStepsReached`.
+//!   non-finite); more than `max_steps` attempts is `MaxStepsReached`. With
+//!   `locate_switches` and a system with switching functions, a trial step
+//!   across a switch is handled by `switch` (an approach step, a short
+//!   crossing step, then the step size from before the switch).
 //!
 //! Both are always inlined into each method's `integrate`, so that for the
 //! named methods the tableau is a compile-time constant and the stage loops,
@@ -21,6 +24,7 @@ use super::hinit::initial_step;
 use super::kernel::rk_stages;
 use super::norm::{check_finite, Tol};
 use super::scheme::{Layout, Scheme};
+use super::switch::{trial_dense, Switches, CROSSING_ACCEPT, MAX_LOCATIONS};
 use crate::dense::{Control, DenseStep, Observer};
 use crate::error::{check_span, OdeError};
 use crate::settings::AdaptiveSettings;
@@ -178,6 +182,11 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
     };
     h = h.min(set.h_max);
     let mut ctl = StepControl::new(set.controller, q);
+    let mut switches = if set.locate_switches {
+        Switches::new(sys, &y)
+    } else {
+        None
+    };
     let mut t = t0;
     let mut attempts = 0usize;
     let mut last_non_finite = false;
@@ -207,9 +216,38 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
             &tol,
             &mut stats.rhs_evals,
         );
+        // a trial across a switch with a large error: retried onto the switch
+        // (`switch.rs`) instead of shrunk by the controller
+        let (mut looked, mut crossed) = (false, false);
+        if let (Some(sw), Some(e)) = (switches.as_mut(), err) {
+            looked = sw.wanted(!ctl.accepts(e));
+            crossed = looked && sw.trial(sys, (t, &y), (t_new, &y_new));
+            if crossed && e > CROSSING_ACCEPT && sw.locations < MAX_LOCATIONS {
+                if !lay.fsal {
+                    sys.rhs(t_new, &y_new, &mut k[lay.f_idx]);
+                    stats.rhs_evals += 1;
+                }
+                let trial = trial_dense(
+                    (t, t_new),
+                    &y,
+                    &y_new,
+                    &k,
+                    (lay.stages, lay.f_idx),
+                    lay.interpolant,
+                );
+                let bracket = sw.locate(sys, &trial, ulp(t));
+                h = sw.retry(bracket, e, h_step, 2.0 * h_floor);
+                stats.rejected += 1;
+                last_non_finite = false;
+                continue;
+            }
+        }
         match err {
             Some(err) if ctl.accepts(err) => {
                 h = ctl.accept(err, h_step).min(set.h_max);
+                if let Some(sw) = switches.as_mut() {
+                    h = sw.accepted(looked, crossed, h).min(set.h_max);
+                }
                 let step = (t, t_new, h_step);
                 let control = finish_step(
                     lay, sys, observer, &mut stats, step, &mut y, &mut y_new, &mut k,
@@ -224,6 +262,9 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
                 stats.rejected += 1;
                 h = ctl.reject(err, h_step).min(set.h_max);
                 last_non_finite = false;
+                if let Some(sw) = switches.as_mut() {
+                    sw.rejected();
+                }
             }
             None => {
                 stats.rejected += 1;
