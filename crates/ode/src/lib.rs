@@ -25,7 +25,9 @@
 //!   `with_controller(`[`Controller`]`)`: `Controller::HairerPi { safety,
 //!   facmin, facmax, beta }` (default 0.9, 0.2, 10, 0.04) or
 //!   `Controller::ScipyRk45` (SciPy's `RK45` step-size logic, same steps as
-//!   `solve_ivp`).
+//!   `solve_ivp`), `with_switch_location(bool)` (default `false`: step onto
+//!   the switches of a system's optional switching functions
+//!   [`System::switches`] instead of rejecting into them).
 //! * Your own tableau: a `static` [`tableau::ButcherTableau`] (public fields
 //!   `c`, `a`, `b`, `e`, `order`, `error_order`, `fsal`, `interpolant`),
 //!   run with [`FixedRk::new(&TAB, h)`](FixedRk::new) or
@@ -86,8 +88,8 @@
 //! Source layout: `methods.rs` (the method structs), `tableau.rs` (the
 //! data, `tableau/validate.rs`), `engine/` (`kernel.rs` stages and
 //! combinations, `norm.rs` error norm, `hinit.rs` initial step,
-//! `control.rs` controllers, `scheme.rs`, `driver.rs` fixed and adaptive
-//! drivers), `dense.rs`, `events.rs`, `ext.rs`, `settings.rs`, `stats.rs`.
+//! `control.rs` controllers, `scheme.rs`, `switch.rs` switch location,
+//! `driver.rs` fixed and adaptive drivers), `dense.rs`, `events.rs`, `ext.rs`, `settings.rs`, `stats.rs`.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 

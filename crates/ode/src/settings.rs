@@ -346,9 +346,10 @@ macro_rules! adaptive_builders {
             }
             /// Locate the switches of the system's switching functions
             /// ([`System::switches`](crate::System::switches)): a rejected
-            /// trial step across a sign change of some `g_i` is retried to
-            /// end just past the first switch (found on the trial's dense
-            /// output), and the step after the switch starts again at the
+            /// trial step across a sign change of some `g_i` is not shrunk by
+            /// the controller; the first switch is found on the trial's dense
+            /// output, an approach step ends just before it, a short crossing
+            /// step crosses it, and the step after it starts again at the
             /// size tried before it (`docs/numerics.md` §1.14). Without
             /// switching functions, or `false` (the default), nothing changes.
             ///

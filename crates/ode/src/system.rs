@@ -6,6 +6,8 @@
 //! * [`System`]: the right-hand side `dy/dt = f(t, y)` of an ordinary
 //!   differential equation, written *in place* into caller-owned storage so
 //!   that a step never allocates. Closures `Fn(f64, &S, &mut S)` are systems.
+//!   Two optional methods name switching functions `g_i(t, y)` where the
+//!   right-hand side jumps (default: none).
 //!
 //! ```
 //! use ode::System;

@@ -7,31 +7,33 @@
 //! by its factor, rejects again, and after the switch regrows from a tiny
 //! step by at most `facmax` per step. Here instead:
 //!
-//! 1. After a rejected trial step `[t, t + h]` (and after every trial while a
-//!    switch is being approached) the driver evaluates `g` at both ends and
-//!    compares the signs (`g > 0` against `g <= 0`); the values at `t` are
-//!    kept for further trials from `t`. Accepted steps elsewhere cost
-//!    nothing.
-//! 2. A rejected trial step across a sign change is not shrunk by the
-//!    controller: the first crossing `θ*` of any `g_i` on the trial's dense
-//!    output `u(t + θ h)` is located (the vector Illinois method below), and
-//!    the step is retried as `θ⁺ h`, `θ⁺` the end of the final bracket on
-//!    the crossed side, within a few ulp of `t` of `θ*`. The size `h` tried
-//!    first is remembered.
-//! 3. A retried step that still crosses and is rejected is located again on
-//!    its own (shorter, hence more accurate) dense output, at most
-//!    [`MAX_LOCATIONS`] times in a row; after that the controller takes over.
-//!    One that ends short of the switch is accepted as usual (it is smooth),
-//!    and the next trial starts again at the remembered size, crossing the
-//!    switch close to its start, where the location is accurate.
+//! 1. After a trial step `[t, t + h]` rejected by the controller (and after
+//!    every trial while a switch is being approached) the driver evaluates
+//!    `g` at both ends and compares the signs (`g > 0` against `g <= 0`); the
+//!    values at `t` are kept for further trials from `t`. Accepted steps
+//!    elsewhere cost nothing.
+//! 2. Such a trial across a sign change with an error norm above
+//!    [`CROSSING_ACCEPT`] is not shrunk by the controller: the first crossing
+//!    of any `g_i` on the trial's dense output `u(t + θ h)` is bracketed in
+//!    `(lo, hi)` (the vector Illinois method below) and [`Switches::retry`]
+//!    gives the crossing step `h_c` (the error of a step across a jump grows
+//!    like its length past the jump; the trial measured it) and the retry:
+//!    the crossing step `lo h + h_c/2` if the switch is that close, else the
+//!    approach step `lo h − h_c/2`, ending just before the switch, with the
+//!    crossing step `h_c` next. The size `h` tried first is remembered.
+//! 3. A retry that crosses with a large error is located again on its own
+//!    (shorter, hence more accurate) dense output, at most [`MAX_LOCATIONS`]
+//!    times in a row; after that, or after any rejection by the controller,
+//!    the controller takes over and the approach is abandoned.
 //! 4. After the accepted step that crosses the switch the next step starts at
 //!    `max(h_controller, h_remembered)` instead of regrowing from the short
 //!    step (controller memory reset: the PI controller's "no growth after a
 //!    rejection" rule does not apply).
 //!
 //! Accepted steps are never changed: a step across a switch that passes the
-//! error test is kept, as without switching functions. Two crossings of one
-//! `g_i` inside one step cancel and go unnoticed (as for events, §1.7).
+//! error test outside an approach is kept, as without switching functions.
+//! Two crossings of one `g_i` inside one step cancel and go unnoticed (as for
+//! events, §1.7).
 //!
 //! Location (Illinois variant of regula falsi, Dowell & Jarratt 1971, on the
 //! earliest crossing of the vector `g`): the bracket `[lo, hi]` of `θ` starts
@@ -39,8 +41,9 @@
 //! smallest secant root `θ_i = lo + (hi − lo) g_i(lo)/(g_i(lo) − g_i(hi))`
 //! over the components that change sign in the bracket. If some component
 //! changes sign in `[lo, θ]` it becomes `hi`, else `lo`; when the same end
-//! is kept twice in a row the other end's values are halved (Illinois). It
-//! stops when `(hi − lo) h` is within 4 ulp of `t` or after 60 points.
+//! is kept twice in a row the other end's values are halved (Illinois), and a
+//! point that did not halve the bracket is followed by the midpoint. It stops
+//! at a bracket of `1e-10` of the step (or 4 ulp of `t`) or after 40 points.
 
 use crate::dense::DenseStep;
 use crate::tableau::Interpolant;
@@ -53,7 +56,8 @@ const THETA_TOL: f64 = 1e-10;
 /// Most points of `g` evaluated in one location.
 const MAX_POINTS: usize = 40;
 
-/// Largest error norm at which a trial step across a switch is accepted: the
+/// Largest error norm at which a trial step across a switch is accepted
+/// during an approach (and above which a crossing trial is located): the
 /// embedded estimate sees a jump `J` of `f` only through the small error
 /// weights `e_i` of the stages beyond it, while the solution's error is
 /// `J h` times the larger `b_i` (§1.14), so across a switch the estimate
@@ -192,10 +196,9 @@ impl<S: State> Switches<S> {
         }
     }
 
-    /// The first crossing on the trial step's dense output `step`: the
-    /// fraction `θ⁺ ∈ (0, 1]` of the step at the end of the final bracket on
-    /// the crossed side (module docs). `ulp_t` is the spacing of doubles at
-    /// the step's start.
+    /// The first crossing on the trial step's dense output `step`: the final
+    /// bracket `(lo, hi)`, fractions of the step, `hi` on the crossed side
+    /// (module docs). `ulp_t` is the spacing of doubles at the step's start.
     pub(crate) fn locate<Sys: System<S>>(
         &mut self,
         sys: &Sys,
