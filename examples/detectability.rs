@@ -8,8 +8,10 @@
 //! cargo run --release --example detectability -- --figure docs/figures/detectability.svg --json
 //! ```
 //!
-//! Each fault and size is simulated once (the model is deterministic; only the noise is
-//! seeded) and measured `seeds × SNRs` times; the records are diagnosed in parallel.
+//! Each fault, size and seed is simulated once with the rig's random slip drawn from the
+//! seed (`--slip 0`: once per fault and size, the model then being deterministic) and
+//! measured at every SNR with noise from the same seed; the records are diagnosed in
+//! parallel.
 //! Prints the table in Markdown (fraction correct / fraction given a wrong fault).
 //! `--quick`: the 0.007 in size only, 3 seeds, SNR +10, −5 dB (a smoke test).
 
@@ -31,6 +33,10 @@ struct Args {
     /// Noise seeds per SNR
     #[arg(long, default_value_t = 20)]
     seeds: u64,
+    /// Random slip, rms percent of the cage speed (default: the rig's,
+    /// CwruRig::SLIP_PERCENT; 0: each fault simulated once, only the noise seeded)
+    #[arg(long)]
+    slip: Option<f64>,
     /// Simulated duration per record, s (the first 0.1 s is discarded)
     #[arg(long, default_value_t = 1.1)]
     duration: f64,
@@ -64,7 +70,10 @@ fn run(a: Args) -> Result<(), Error> {
         faults.push(CwruFault::Inner { size_in });
         faults.push(CwruFault::Ball { size_in });
     }
-    let rig = CwruRig::new().with_duration_s(a.duration)?;
+    let mut rig = CwruRig::new().with_duration_s(a.duration)?;
+    if let Some(slip) = a.slip {
+        rig = rig.with_slip_percent(slip)?;
+    }
     let t0 = std::time::Instant::now();
     let rows = detection_rates(&rig, &faults, &snrs, seeds)?;
     eprintln!(

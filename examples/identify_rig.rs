@@ -12,12 +12,26 @@
 //! kurtogram's best band, and the resonances the fault excites (natural frequency,
 //! half-power damping ratio, excess over the healthy PSD), then the healthy record's
 //! noise density and RMS.
+//!
+//! `--slip-widths` adds step 5 of `docs/identification.md`: the equivalent widths of the
+//! first `--harmonics` BPFO harmonics in the squared envelope spectrum (2–5 kHz band) of
+//! the first faulty record (default `1797_OR_at6_7_DE12`) against `cwru_rig` simulations
+//! of the same fault (0.007 in at 6:00, or `--slip-fault-size`), the same length, at each
+//! slip of `--slips` (rms percent of the cage speed), and the slip whose widths match
+//! best (least mean square of `log10(w_sim / w_meas)` over the harmonics):
+//!
+//! ```text
+//! cargo run --release --example identify_rig -- --slip-widths
+//! cargo run --release --example identify_rig -- --slip-widths --slips 0,0.05,0.1,0.5,1,1.5,2
+//! ```
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use bearing_vibration::rig::identify::{self, ResonanceSearch};
+use bearing_vibration::rig::identify::{self, LineWidth, ResonanceSearch};
+use bearing_vibration::rig::{CwruFault, CwruRig};
 use bearing_vibration::study::{self, CwruRecord};
+use bearing_vibration::sweep::par_map;
 use bearing_vibration::{io, Error};
 use clap::Parser;
 
@@ -40,6 +54,113 @@ struct Args {
     /// Print JSON
     #[arg(long)]
     json: bool,
+    /// Step 5: BPFO line widths of the first faulty record against simulations at --slips
+    #[arg(long)]
+    slip_widths: bool,
+    /// Slips simulated for --slip-widths, rms percent of the cage speed
+    #[arg(long, value_delimiter = ',', default_values_t = [0.0, 0.5, 1.0, 1.5, 2.0])]
+    slips: Vec<f64>,
+    /// Harmonics of BPFO measured for --slip-widths
+    #[arg(long, default_value_t = 10)]
+    harmonics: usize,
+    /// Seed of the simulations' slip and noise for --slip-widths
+    #[arg(long, default_value_t = 0)]
+    slip_seed: u64,
+}
+
+/// Demodulation band of the line widths, Hz (where the CWRU records hold their power).
+const WIDTH_BAND_HZ: (f64, f64) = (2000.0, 5000.0);
+
+/// Step 5: the widths of the BPFO harmonics of `record` (the 0.007 in outer-race pit at
+/// 6:00) against `cwru_rig` simulations of the same length at each slip of `a.slips`.
+fn slip_widths(a: &Args, record: &std::path::Path) -> Result<serde_json::Value, Error> {
+    let fs = a.fs;
+    let x = load(record, fs)?;
+    let base = CwruRig::new();
+    let bpfo = base.scenario()?.frequencies()?.bpfo;
+    let widths = |x: &[f64]| -> Result<Vec<LineWidth>, Error> {
+        identify::line_widths(x, fs, bpfo, a.harmonics, WIDTH_BAND_HZ.0, WIDTH_BAND_HZ.1)
+    };
+    let measured = widths(&x)?;
+    let duration = base.settle_s() + x.len() as f64 / fs;
+    let fault = CwruFault::Outer {
+        position_deg: 270.0,
+        size_in: 0.007,
+    };
+    eprintln!(
+        "step 5: simulating {} records of {duration:.2} s (slips {:?} %) ...",
+        a.slips.len(),
+        a.slips
+    );
+    let simulated = par_map(&a.slips, |&slip| -> Result<Vec<LineWidth>, Error> {
+        let rec = base
+            .clone()
+            .with_fault(fault)?
+            .with_duration_s(duration)?
+            .with_slip_percent(slip)?
+            .with_slip_seed(a.slip_seed)
+            .with_seed(a.slip_seed)
+            .simulate()?;
+        widths(&rec.sensor_g)
+    })
+    .into_iter()
+    .collect::<Result<Vec<_>, _>>()?;
+    let name = record
+        .file_stem()
+        .and_then(|n| n.to_str())
+        .unwrap_or_default();
+    println!(
+        "\nstep 5: equivalent widths (Hz) of the BPFO harmonics in the squared envelope \
+         spectrum ({:.0}-{:.0} Hz band), bin {:.4} Hz (a sharp line: 1.5 bins = {:.4} Hz)",
+        WIDTH_BAND_HZ.0,
+        WIDTH_BAND_HZ.1,
+        measured[0].bin_hz,
+        1.5 * measured[0].bin_hz
+    );
+    print!("| h | {name} |");
+    for s in &a.slips {
+        print!(" sim {s} % |");
+    }
+    println!();
+    println!("|---|---:|{}", "---:|".repeat(a.slips.len()));
+    for (i, m) in measured.iter().enumerate() {
+        print!("| {} | {:.3} |", m.harmonic, m.width_hz);
+        for sim in &simulated {
+            print!(" {:.3} |", sim[i].width_hz);
+        }
+        println!();
+    }
+    let misfit = |sim: &[LineWidth]| {
+        sim.iter()
+            .zip(&measured)
+            .map(|(s, m)| (s.width_hz / m.width_hz).log10().powi(2))
+            .sum::<f64>()
+            / measured.len() as f64
+    };
+    print!("| mean square of log10(w_sim/w_meas) | |");
+    let misfits: Vec<f64> = simulated.iter().map(|s| misfit(s)).collect();
+    for m in &misfits {
+        print!(" {m:.4} |");
+    }
+    println!();
+    let best = misfits
+        .iter()
+        .enumerate()
+        .min_by(|x, y| x.1.total_cmp(y.1))
+        .map(|(i, _)| a.slips[i]);
+    if let Some(b) = best {
+        println!("best-matching slip: {b} % (rms of the cage speed)");
+    }
+    Ok(serde_json::json!({
+        "record": name,
+        "bpfo_nominal_hz": bpfo,
+        "band_hz": WIDTH_BAND_HZ,
+        "measured": measured,
+        "simulated": a.slips.iter().zip(&simulated).zip(&misfits)
+            .map(|((s, w), m)| serde_json::json!({"slip_percent": s, "widths": w, "misfit": m}))
+            .collect::<Vec<_>>(),
+        "best_slip_percent": best,
+    }))
 }
 
 fn load(path: &std::path::Path, fs: f64) -> Result<Vec<f64>, Error> {
@@ -52,7 +173,10 @@ fn load(path: &std::path::Path, fs: f64) -> Result<Vec<f64>, Error> {
 fn run(a: Args) -> Result<(), Error> {
     let dir = study::default_cwru_dir();
     let extra = dir.with_file_name("cwru-extra");
-    let healthy_path = a.healthy.unwrap_or_else(|| dir.join("1797_Normal.npz"));
+    let healthy_path = a
+        .healthy
+        .clone()
+        .unwrap_or_else(|| dir.join("1797_Normal.npz"));
     let faulty = if a.faulty.is_empty() {
         let mut v: Vec<PathBuf> = [
             "1797_OR_at6_7_DE12",
@@ -75,7 +199,7 @@ fn run(a: Args) -> Result<(), Error> {
         );
         v
     } else {
-        a.faulty
+        a.faulty.clone()
     };
     let fs = a.fs;
     let healthy = load(&healthy_path, fs)?;
@@ -128,10 +252,15 @@ fn run(a: Args) -> Result<(), Error> {
         );
         rows.push(serde_json::json!({"record": name, "summary": s, "resonances": r}));
     }
+    let widths = match (a.slip_widths, faulty.first()) {
+        (true, Some(p)) => Some(slip_widths(&a, p)?),
+        _ => None,
+    };
     if a.json {
         let out = serde_json::json!({
             "healthy": {"summary": h, "noise_density_g_per_sqrt_hz": rho},
             "faulty": rows,
+            "slip_widths": widths,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
     }

@@ -236,6 +236,7 @@ fn run(a: Args) -> Result<(), Error> {
     let dir = a.cwru_dir.unwrap_or_else(study::default_cwru_dir);
     let rig = CwruRig::new()
         .with_duration_s(a.duration)?
+        .with_slip_seed(a.seed)
         .with_seed(a.seed);
     eprintln!("simulating {} records of {} s ...", CASES.len(), a.duration);
     let t0 = std::time::Instant::now();

@@ -20,7 +20,8 @@
 //! `--noise-density RHO` ((m/s²)/√Hz) replace that noise, `--no-noise` removes it;
 //! `--background FILE.npz[:KEY]` adds the response to a healthy recording in g (key `DE`
 //! by default; its rate from a CWRU-style name, e.g. `1797_Normal`: 48 kHz, decimated to
-//! the output rate); `--seed` seeds the noise too.
+//! the output rate); `--seed` seeds the noise too. Its default `--slip` is the rig's
+//! identified slip (`CwruRig::SLIP_PERCENT`); `--slip 0` gives a strictly periodic fault.
 //!
 //! Defects: each `--fault outer|inner|ball` pairs with the `--defect-deg` at the same place
 //! (without `--fault`, every `--defect-deg` is an outer-race defect). `--defect-deg` is,
@@ -55,7 +56,8 @@ use bearing_vibration::io::{self, NpzArray, WavNormalization};
 use bearing_vibration::ode::{BogackiShampine32, CashKarp54, DormandPrince54, Rk4};
 use bearing_vibration::report::STANDARD_GRAVITY_M_S2;
 use bearing_vibration::rig::{
-    edm_pit, is_cwru_rig, measure_g, ChannelOptions, CwruRig, RIG_SAMPLE_RATE_HZ,
+    edm_pit, is_cwru_rig, measure_g, preset_slip_percent, ChannelOptions, CwruRig,
+    RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use clap::{Parser, ValueEnum};
@@ -140,10 +142,11 @@ struct Args {
     /// Speed at the end of the run, rpm: a linear ramp from --rpm
     #[arg(long = "rpm-end")]
     rpm_end: Option<f64>,
-    /// Random slip of the rolling elements, rms percent of the cage speed (e.g. 1)
-    #[arg(long, default_value_t = 0.0)]
-    slip: f64,
-    /// Seed of the slip
+    /// Random slip of the rolling elements, rms percent of the cage speed (e.g. 1; default
+    /// 0, cwru_rig: its identified slip, 0 for none)
+    #[arg(long)]
+    slip: Option<f64>,
+    /// Seed of the slip (and of the noise of a sensor channel)
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Radial load in N, towards 270° (default: the preset's)
@@ -309,7 +312,8 @@ fn run(a: Args) -> Result<(), Error> {
     if let Some(end) = a.rpm_end {
         s = s.with_rpm_ramp(rpm_start, end, a.duration)?;
     }
-    s = s.with_slip_percent(a.slip)?.with_seed(a.seed)?;
+    let slip = preset_slip_percent(&a.preset, a.slip);
+    s = s.with_slip_percent(slip)?.with_seed(a.seed)?;
     if let Some(w) = a.load {
         s = s.with_load_n(w)?;
     }
@@ -330,7 +334,7 @@ fn run(a: Args) -> Result<(), Error> {
         "simulating {} at {speed}, slip {} % (seed {}), load {} N, defects {labels:?}, {} s at \
          {} Hz (oversampling {}, 1 = point-sampled) with {}",
         s.bearing().name(),
-        a.slip,
+        slip,
         a.seed,
         s.load_n(),
         a.duration,

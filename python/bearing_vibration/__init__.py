@@ -125,7 +125,7 @@ def simulate(
     rpm: Optional[float] = None,
     rpm_end: Optional[float] = None,
     load_n: Optional[float] = None,
-    slip_percent: float = 0.0,
+    slip_percent: Optional[float] = None,
     duration_s: float = 1.0,
     fs: Optional[float] = None,
     seed: int = 0,
@@ -162,7 +162,9 @@ def simulate(
             ``t = 0`` to ``rpm_end`` at ``duration_s``. ``None``: constant speed.
         load_n: radial load in N, acting downwards (default: the preset's).
         slip_percent: random slip of the rolling elements, rms in percent of the cage
-            speed, in [0, 10] (the literature's 1-2 % typical; 0 = none).
+            speed, in [0, 10] (the literature's 1-2 % typical; 0 = none). ``None``: 0,
+            and with ``preset="cwru_rig"`` the rig's identified slip (the CLI's default
+            ``--slip``).
         duration_s: simulated time in s, from rest in static equilibrium.
         fs: output sample rate in Hz (``None``: 20 kHz; 12 kHz with ``cwru_rig``).
         seed: seed of the slip and of the sensor noise (same seed, same record to the

@@ -38,7 +38,7 @@ def simulate(
     rpm: Optional[float],
     rpm_end: Optional[float],
     load_n: Optional[float],
-    slip_percent: float,
+    slip_percent: Optional[float],
     duration_s: float,
     fs: Optional[float],
     seed: int,

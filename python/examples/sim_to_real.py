@@ -1,12 +1,16 @@
 """Sim-to-real check: train on simulated records only, test on the real CWRU records.
 
     python python/examples/sim_to_real.py                  # the shipped CWRU-like set (432 records)
+    python python/examples/sim_to_real.py --spec examples/specs/cwru_rig_like.toml   # sensor preset (144)
     python python/examples/sim_to_real.py --quick          # one record per grid point (64 records)
     python python/examples/sim_to_real.py --data DIR ...   # real records elsewhere
 
 1. Generates (or reuses: the engine skips complete shard files) the labelled simulated
    set of ``examples/specs/cwru_like.toml`` with the dataset engine
-   (``bearing_vibration.dataset.generate``) into ``target/sim_to_real/<name>``.
+   (``bearing_vibration.dataset.generate``) into ``target/sim_to_real/<name>``. The
+   records are the spec's ``DE`` channel when it writes one (the ``cwru_rig`` sensor
+   preset: the simulated accelerometer on the housing, in g, as the real records), else
+   ``ay`` (the inner race's vertical acceleration).
 2. Computes envelope features of every record: the envelope spectrum
    (``bearing_vibration.envelope_spectrum``, fixed band ``BAND_HZ``) read at the first
    ``HARMONICS`` harmonics of FTF, BPFO, BPFI and 2 x BSF
@@ -118,11 +122,13 @@ def simulated_set(spec, out: Path, progress: bool = True) -> Tuple[np.ndarray, L
     import pyarrow.parquet as pq
 
     meta = pq.read_table(out / "metadata.parquet").to_pydict()
+    channels = json.loads((out / "dataset.json").read_text(encoding="utf-8"))["channels"]
+    channel = "DE" if "DE" in channels else "ay"
     X, y = [], []
     shards: Dict[int, np.ndarray] = {}
     for i, shard, row in zip(meta["id"], meta["shard"], meta["row"]):
         if shard not in shards:
-            shards[shard] = np.load(out / f"shard-{shard:05d}.npz")["ay"]
+            shards[shard] = np.load(out / f"shard-{shard:05d}.npz")[channel]
         X.append(features(shards[shard][row], meta["sample_rate_hz"][i], meta["rpm"][i]))
         y.append(meta["fault"][i])
     return np.asarray(X), y

@@ -12,7 +12,8 @@ use bearing_vibration::bearing_model::DefectProfile;
 use bearing_vibration::dataset::Fault;
 use bearing_vibration::ode::DormandPrince54;
 use bearing_vibration::rig::{
-    edm_pit, is_cwru_rig, measure_g, ChannelOptions, CwruRig, RIG_SAMPLE_RATE_HZ,
+    edm_pit, is_cwru_rig, measure_g, preset_slip_percent, ChannelOptions, CwruRig,
+    RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use numpy::{IntoPyArray, PyArray1};
@@ -114,7 +115,8 @@ fn base_scenario(preset_name: Option<&str>, bearing: &str) -> Result<Scenario, E
 /// defects, any number; on `cwru_rig` without `shape` the EDM pit of `cwru_size` inches)
 /// for `duration_s` s, output at `fs` Hz (default 20 kHz, `cwru_rig` 12 kHz; anti-alias
 /// decimated from `oversampling · fs`, automatic when `None`), with a random slip of
-/// `slip_percent` % rms of the cage speed drawn from `seed`, Dormand-Prince 5(4) at
+/// `slip_percent` % rms of the cage speed (`None`: 0, on `cwru_rig` its
+/// [`CwruRig::SLIP_PERCENT`]) drawn from `seed`, Dormand-Prince 5(4) at
 /// `rtol`/`atol`. The sensor channel's noise (`noise_snr_db` dB, `noise_density`
 /// (m/s²)/√Hz, `no_noise`) and `background` (`FILE.npz[:KEY]`) as
 /// [`ChannelOptions`], its noise drawn from `seed`. Returns `(t, ax, ay, shaft_angle,
@@ -129,7 +131,7 @@ pub fn simulate<'py>(
     rpm: Option<f64>,
     rpm_end: Option<f64>,
     load_n: Option<f64>,
-    slip_percent: f64,
+    slip_percent: Option<f64>,
     duration_s: f64,
     fs: Option<f64>,
     seed: u64,
@@ -165,6 +167,7 @@ pub fn simulate<'py>(
         if let Some(end) = rpm_end {
             s = s.with_rpm_ramp(rpm_start, end, duration_s)?;
         }
+        let slip_percent = preset_slip_percent(preset.unwrap_or(bearing), slip_percent);
         s = s.with_slip_percent(slip_percent)?.with_seed(seed)?;
         if let Some(load) = load_n {
             s = s.with_load_n(load)?;

@@ -57,9 +57,9 @@ def test_cwru_rig_density_noise_equals_the_cli_record(tmp_path):
 
 
 def test_cwru_rig_seed_decides_the_noise():
-    a = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11)
-    b = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11)
-    c = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=12)
+    a = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11, slip_percent=0.0)
+    b = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11, slip_percent=0.0)
+    c = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=12, slip_percent=0.0)
     np.testing.assert_array_equal(a["DE"], b["DE"])
     np.testing.assert_array_equal(a["sensor"], c["sensor"])  # no slip: the seed only draws the noise
     assert not np.array_equal(a["DE"], c["DE"])
@@ -67,6 +67,19 @@ def test_cwru_rig_seed_decides_the_noise():
     noise = a["DE"][:, 0] * G - a["sensor"]
     sigma = 8.954e-3 * np.sqrt(12_000.0 / 2)
     assert abs(np.std(noise) / sigma - 1) < 0.05  # 3000 samples: 1.3 % standard error
+
+
+def test_cwru_rig_slip_is_the_presets_unless_given(tmp_path):
+    # the rig's identified slip by default, drawn from the seed: the simulated sensor
+    # signal then depends on the seed; slip_percent overrides it, as the CLI's --slip
+    a = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11)
+    c = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=12)
+    assert json.loads(a["meta"])["scenario"]["slip_percent"] == 0.05
+    assert not np.array_equal(a["sensor"], c["sensor"])
+    cli = cli_npz(tmp_path, "--preset", "cwru_rig", "--defect-deg", "270", "--duration", str(T), "--seed", "11", "--slip", "1")
+    sim = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=11, slip_percent=1.0)
+    np.testing.assert_array_equal(sim["DE"], cli["DE"])
+    assert json.loads(sim["meta"])["scenario"]["slip_percent"] == 1.0
 
 
 def test_cwru_rig_without_noise_is_the_sensor_in_g():

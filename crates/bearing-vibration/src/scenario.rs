@@ -179,6 +179,20 @@ pub enum Oversampling {
 /// Largest accepted slip, percent (literature: 1–2 %).
 const MAX_SLIP_PERCENT: f64 = 10.0;
 
+/// `percent` if it is a valid random slip, rms percent of the cage speed: finite and in
+/// `[0, 10]`.
+///
+/// # Errors
+/// [`Error::Parameter`] (`slip_percent`) otherwise.
+pub(crate) fn check_slip_percent(percent: f64) -> Result<f64, Error> {
+    Ok(check::in_range(
+        "slip_percent",
+        percent,
+        0.0..=MAX_SLIP_PERCENT,
+        "a percentage in [0, 10]",
+    )?)
+}
+
 /// A complete simulate-then-analyse description (see the module docs), generic over the
 /// integrator `I` (default Dormand-Prince 5(4)).
 #[derive(Debug, Clone)]
@@ -385,12 +399,7 @@ impl<I: Integrator> Scenario<I> {
     /// # Errors
     /// [`Error::Parameter`] (`slip_percent`) unless finite and in `[0, 10]`.
     pub fn with_slip_percent(mut self, percent: f64) -> Result<Self, Error> {
-        self.slip_percent = check::in_range(
-            "slip_percent",
-            percent,
-            0.0..=MAX_SLIP_PERCENT,
-            "a percentage in [0, 10]",
-        )?;
+        self.slip_percent = check_slip_percent(percent)?;
         Ok(self)
     }
 

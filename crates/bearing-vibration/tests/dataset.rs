@@ -1,7 +1,11 @@
 //! The dataset engine through its public API: the spec's record enumeration against
 //! nested loops written here, shard splits / thread counts / interrupted runs giving the
 //! same bytes, the shard files read back with npyz against direct simulations, the table
-//! read back with parquet's reader, and spec errors that name the field.
+//! read back with parquet's reader, and spec errors that name the field. Groups of the
+//! sensor preset `cwru_rig`: a record of the spec is the record the rig's own API builds
+//! from the same values (bit for bit: the measured channel `DE` in g, the simulated sensor
+//! signal, the inner race's acceleration), split shards give the bytes of one run, the
+//! table holds the sensor settings, and every bad value is an error naming the field.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -9,6 +13,9 @@ use std::path::{Path, PathBuf};
 use bearing_vibration::dataset::{
     generate, DatasetError, FaultType, Options, Selection, Spec, MANIFEST, METADATA,
 };
+use bearing_vibration::measurement::NoiseLevel;
+use bearing_vibration::rig::{ChannelOptions, CwruFault, CwruRig};
+use parquet::record::Field;
 
 const TINY: &str = r#"
 master_seed = 5
@@ -58,6 +65,26 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
             )
         })
         .collect()
+}
+
+/// The rows of a dataset's metadata table, read with parquet's reader.
+fn table(dir: &Path) -> Vec<parquet::record::Row> {
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    let reader =
+        SerializedFileReader::new(std::fs::File::open(dir.join(METADATA)).unwrap()).unwrap();
+    reader
+        .get_row_iter(None)
+        .unwrap()
+        .map(|r| r.unwrap())
+        .collect()
+}
+
+/// The value of column `name` in a table row.
+fn field(r: &parquet::record::Row, name: &str) -> Field {
+    r.get_column_iter()
+        .find(|(n, _)| n.as_str() == name)
+        .map(|(_, v)| v.clone())
+        .unwrap()
 }
 
 #[test]
@@ -216,22 +243,8 @@ fn shard_files_hold_the_records_and_the_table_their_parameters() {
         assert_eq!(&ay[row * 400..(row + 1) * 400], &expect[..]);
     }
 
-    use parquet::file::reader::{FileReader, SerializedFileReader};
-    let reader =
-        SerializedFileReader::new(std::fs::File::open(dir.join(METADATA)).unwrap()).unwrap();
-    assert_eq!(reader.metadata().file_metadata().num_rows(), 5);
-    let rows: Vec<_> = reader
-        .get_row_iter(None)
-        .unwrap()
-        .map(|r| r.unwrap())
-        .collect();
-    use parquet::record::Field;
-    let field = |r: &parquet::record::Row, name: &str| {
-        r.get_column_iter()
-            .find(|(n, _)| n.as_str() == name)
-            .map(|(_, v)| v.clone())
-            .unwrap()
-    };
+    let rows = table(&dir);
+    assert_eq!(rows.len(), 5);
     for (i, r) in rows.iter().enumerate() {
         let rec = spec.record(i as u64).unwrap();
         assert_eq!(field(r, "id"), Field::Long(i as i64));
@@ -379,4 +392,206 @@ fn inner_and_ball_groups_simulate_the_models_defects() {
         let healthy = healthy.simulate().unwrap();
         assert_ne!(rows[1], healthy.ay[from..from + s.samples()], "{fault}");
     }
+}
+
+/// Two rig groups, 0.15 s records (+ the rig's 0.1 s settling): an outer-race pit of two
+/// widths at 6:00 with the preset's noise and slip, and a ball pit at an SNR drawn per
+/// record with a given slip.
+const RIG: &str = r#"
+master_seed = 11
+records_per_shard = 2
+[signal]
+duration_s = 0.15
+sample_rate_hz = 12000.0
+channels = ["DE", "sensor", "ay"]
+dtype = "float64"
+[[group]]
+label = "outer"
+fault = "outer"
+preset = "cwru_rig"
+defect_deg = 270
+cwru_size_in = [0.007, 0.021]
+[[group]]
+label = "ball"
+fault = "ball"
+preset = "cwru_rig"
+rpm = 1772
+cwru_size_in = 0.014
+noise_snr_db = { uniform = [-5.0, 5.0] }
+slip_percent = 0.5
+"#;
+
+fn spec() -> Spec {
+    Spec::from_toml_str(RIG).unwrap()
+}
+
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+#[test]
+fn a_record_of_the_spec_is_the_rigs_record() {
+    let spec = spec();
+    assert_eq!(spec.n_records(), 3);
+    let n = spec.signal().samples();
+    let from = spec.signal().first_sample();
+    for (id, fault, rpm, slip, snr) in [
+        (
+            1u64,
+            CwruFault::Outer {
+                position_deg: 270.0,
+                size_in: 0.021,
+            },
+            1797.0,
+            CwruRig::SLIP_PERCENT,
+            None,
+        ),
+        (2, CwruFault::Ball { size_in: 0.014 }, 1772.0, 0.5, Some(())),
+    ] {
+        let rec = spec.record(id).unwrap();
+        let got = rec.simulate(spec.signal()).unwrap();
+        // the same record through the rig's API, with the record's seed for slip and noise
+        let mut rig = CwruRig::new()
+            .with_fault(fault)
+            .unwrap()
+            .with_duration_s(0.25)
+            .unwrap()
+            .with_shaft_rpm(rpm)
+            .unwrap()
+            .with_slip_percent(slip)
+            .unwrap()
+            .with_slip_seed(rec.seed)
+            .with_seed(rec.seed);
+        if snr.is_some() {
+            let db = rec.sensor.as_ref().unwrap().noise_snr_db.unwrap();
+            assert!((-5.0..5.0).contains(&db), "{db}");
+            rig = rig.with_noise(Some(NoiseLevel::snr_db(db).unwrap()));
+        }
+        let want = rig.simulate().unwrap();
+        assert_eq!(bits(&got[0]), bits(&want.sensor_g[..n]), "record {id}: DE");
+        let sensor = want.signal.sensor.as_ref().unwrap();
+        assert_eq!(bits(&got[1]), bits(&sensor[from..from + n]), "sensor");
+        assert_eq!(bits(&got[2]), bits(&want.signal.ay[from..from + n]), "ay");
+        // the chain the CLI and Python build for the same options is the record's
+        let chain = ChannelOptions::new()
+            .with_noise_snr_db(rec.sensor.as_ref().unwrap().noise_snr_db)
+            .chain("cwru_rig", rec.seed, 12_000.0)
+            .unwrap()
+            .unwrap();
+        assert_eq!(chain.metadata(), rig.chain().metadata());
+    }
+    assert_eq!(spec.record(2).unwrap().slip_percent, 0.5);
+    assert_eq!(spec.record(0).unwrap().slip_percent, CwruRig::SLIP_PERCENT);
+}
+
+#[test]
+fn rig_shards_split_or_not_give_the_same_bytes_and_the_table_its_settings() {
+    let spec = spec();
+    let whole = out("rig-whole");
+    generate(&spec, &whole, &Selection::All, &quiet()).unwrap();
+    let split = out("rig-split");
+    generate(&spec, &split, &"1/2".parse().unwrap(), &quiet()).unwrap();
+    generate(&spec, &split, &"0/2".parse().unwrap(), &quiet()).unwrap();
+    assert_eq!(files(&whole), files(&split));
+
+    let rows = table(&whole);
+    assert_eq!(field(&rows[1], "cwru_size_in"), Field::Double(0.021));
+    assert_eq!(field(&rows[1], "preset"), Field::Str("cwru_rig".into()));
+    assert_eq!(
+        field(&rows[1], "noise_density"),
+        Field::Double(CwruRig::NOISE_DENSITY_M_S2)
+    );
+    assert_eq!(field(&rows[1], "noise_snr_db"), Field::Null);
+    assert_eq!(field(&rows[2], "noise_density"), Field::Null);
+    assert_eq!(field(&rows[2], "slip_percent"), Field::Double(0.5));
+    // the pit as the table describes it: 0.021 in wide, 0.011 in deep, sharp edges
+    assert_eq!(
+        field(&rows[1], "defect_length_m"),
+        Field::Double(0.021 * 0.0254)
+    );
+    assert_eq!(field(&rows[1], "edge_radius_m"), Field::Double(0.0));
+    assert_eq!(field(&rows[2], "defect_deg"), Field::Double(0.0));
+}
+
+#[test]
+fn bad_rig_values_name_the_field_and_value() {
+    let cases: [(&str, &str, &str); 11] = [
+        (
+            "cwru_size_in = 0.014",
+            "cwru_size_in = -0.014",
+            "`group[1].cwru_size_in` = -0.014",
+        ),
+        (
+            "cwru_size_in = [0.007, 0.021]",
+            "cwru_size_in = [0.007, 0.021]\nnoise_density = 0.0",
+            "`group[0].noise_density` = 0",
+        ),
+        (
+            "slip_percent = 0.5",
+            "slip_percent = 12",
+            "`group[1].slip_percent` = 12",
+        ),
+        (
+            "slip_percent = 0.5",
+            "slip_percent = 0.5\nno_noise = true",
+            "`group[1].no_noise`",
+        ),
+        (
+            "sample_rate_hz = 12000.0",
+            "sample_rate_hz = 20000.0",
+            "`signal.sample_rate_hz` = 20000",
+        ),
+        (
+            "duration_s = 0.15",
+            "duration_s = 0.15\nsettle_s = 0.2",
+            "`signal.settle_s` = 0.2",
+        ),
+        (
+            "[[group]]\nlabel = \"ball\"",
+            "[[group]]\nlabel = \"normal\"\n[[group]]\nlabel = \"ball\"",
+            "`signal.channels` = DE: needs the sensor of preset cwru_rig in every group; group[1]",
+        ),
+        (
+            "defect_deg = 270",
+            "defect_deg = 270\ndefect_length_m = 1e-3",
+            "`group[0].defect_length_m`",
+        ),
+        (
+            "cwru_size_in = 0.014",
+            "cwru_size_in = 0.014\ndefect_deg = 90",
+            "`group[1].defect_deg`",
+        ),
+        (
+            "cwru_size_in = 0.014",
+            "cwru_size_in = 0.014\nbackground = \"missing/1797_Normal.npz\"",
+            "`group[1].background` = missing/1797_Normal.npz",
+        ),
+        (
+            "preset = \"cwru_rig\"\nrpm",
+            "preset = \"cwru_rug\"\nrpm",
+            "`group[1].preset` = cwru_rug",
+        ),
+    ];
+    for (from, to, needle) in cases {
+        assert!(RIG.contains(from), "{from}");
+        let e = Spec::from_toml_str(&RIG.replacen(from, to, 1))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(needle), "{from} → {to}: {e}");
+    }
+    // a sensor field on a model preset
+    let model = r#"
+master_seed = 1
+[signal]
+duration_s = 0.1
+sample_rate_hz = 12000.0
+[[group]]
+label = "normal"
+noise_snr_db = 3
+"#;
+    let e = Spec::from_toml_str(model).unwrap_err().to_string();
+    assert!(
+        e.contains("`group[0].noise_snr_db`") && e.contains("cwru_rig"),
+        "{e}"
+    );
 }

@@ -43,4 +43,4 @@ pub use fault::{Fault, Race, Shape};
 pub use generate::{
     finalize, generate, manifest, shard_file_name, Options, Selection, Summary, MANIFEST, METADATA,
 };
-pub use spec::{Channel, Dtype, FaultType, Param, Record, SignalSpec, Spec};
+pub use spec::{Channel, Dtype, FaultType, Param, Record, SensorSettings, SignalSpec, Spec};

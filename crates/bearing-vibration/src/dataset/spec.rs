@@ -15,6 +15,14 @@
 //!
 //! Records are numbered group after group: the records of group 0, then group 1, ...;
 //! within a group, record `j` is grid point `j / repeats`, repetition `j % repeats`.
+//!
+//! A group with `preset = "cwru_rig"` holds records of the sensor preset
+//! ([`crate::rig::CwruRig`]): EDM pits `cwru_size_in` inches wide, the sensor channel
+//! (`DE`, g; `sensor`, the simulated sensor signal in m/s²) with the preset's noise or
+//! `noise_snr_db` / `noise_density` / `no_noise`, an optional `background` recording, and
+//! the rig's slip unless `slip_percent` is given; slip and noise are drawn from the
+//! record's seed. Such a record is exactly the rig's record built with the same values
+//! ([`Record::cwru_rig`]).
 
 use std::path::Path;
 
@@ -27,6 +35,11 @@ use bearing_kinematics::check;
 use super::fault::{Fault, Race, Shape};
 use super::seed::{record_seed, Draws};
 use super::DatasetError;
+use crate::measurement::Background;
+use crate::rig::{
+    is_cwru_rig, preset_slip_percent, ChannelOptions, CwruFault, CwruRig, CWRU_DEPTH_M, INCH_M,
+    RIG_SAMPLE_RATE_HZ,
+};
 use crate::{Bearing, Scenario};
 
 /// One numeric parameter of a group (module docs).
@@ -84,6 +97,27 @@ impl Param {
                 let u = Draws::new(seed, name).uniform();
                 v[((u * v.len() as f64) as usize).min(v.len() - 1)]
             }
+        }
+    }
+
+    /// Checks that every value a record can take satisfies `ok` (the fixed, grid and
+    /// choice values, the bounds of a uniform or log-uniform range; a normal draw is
+    /// checked when its record is built), else an error naming `name` with `reason`.
+    fn check_values(
+        &self,
+        name: &str,
+        ok: impl Fn(f64) -> bool,
+        reason: &str,
+    ) -> Result<(), DatasetError> {
+        let values: &[f64] = match self {
+            Param::Fixed(v) => std::slice::from_ref(v),
+            Param::Grid(v) | Param::Choice(v) => v,
+            Param::Uniform { low, high } | Param::LogUniform { low, high } => &[*low, *high],
+            Param::Normal { .. } => &[],
+        };
+        match values.iter().find(|&&v| !ok(v)) {
+            Some(v) => Err(DatasetError::invalid(name, v, reason)),
+            None => Ok(()),
         }
     }
 
@@ -204,15 +238,28 @@ pub enum Channel {
     Ax,
     /// Vertical acceleration of the inner race, m/s² (positive up).
     Ay,
+    /// `cwru_rig` only: the measured sensor channel, g (noise and background included;
+    /// what a CWRU file's `DE` holds).
+    #[serde(rename = "DE")]
+    De,
+    /// `cwru_rig` only: the simulated sensor signal, m/s² (before the measurement chain).
+    Sensor,
 }
 
 impl Channel {
-    /// The array name in the shard files (`ax`, `ay`).
+    /// The array name in the shard files (`ax`, `ay`, `DE`, `sensor`).
     pub fn name(self) -> &'static str {
         match self {
             Channel::Ax => "ax",
             Channel::Ay => "ay",
+            Channel::De => "DE",
+            Channel::Sensor => "sensor",
         }
+    }
+
+    /// Whether the channel needs the sensor of the `cwru_rig` preset.
+    pub fn needs_sensor(self) -> bool {
+        matches!(self, Channel::De | Channel::Sensor)
     }
 }
 
@@ -364,14 +411,30 @@ impl FaultType {
 }
 
 /// The grid axes of a group, in their fixed order (the last varies fastest).
-const AXES: [&str; 6] = [
+const AXES: [&str; 10] = [
     "rpm",
     "load_n",
     "defect_deg",
     "defect_length_m",
     "defect_depth_m",
     "edge_radius_m",
+    "slip_percent",
+    "cwru_size_in",
+    "noise_snr_db",
+    "noise_density",
 ];
+
+/// Index of each axis in [`AXES`].
+const RPM: usize = 0;
+const LOAD: usize = 1;
+const DEFECT_DEG: usize = 2;
+const SLIP: usize = 6;
+const SIZE: usize = 7;
+const SNR: usize = 8;
+const DENSITY: usize = 9;
+
+/// Width of the `cwru_rig` pits when a group gives no `cwru_size_in`, inches.
+const DEFAULT_CWRU_SIZE_IN: f64 = 0.007;
 
 /// A group of records with one fault type and one bearing preset.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -409,11 +472,31 @@ pub struct Group {
     /// Defect shape.
     #[serde(default)]
     shape: Shape,
+    /// Random slip, rms percent of the cage speed (absent: the preset's, 0; `cwru_rig`:
+    /// [`CwruRig::SLIP_PERCENT`]); drawn from the record's seed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    slip_percent: Option<Param>,
+    /// `cwru_rig`: width of the EDM pits, inches (absent: 0.007).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    cwru_size_in: Option<Param>,
+    /// `cwru_rig`: sensor noise at this SNR, dB relative to the simulated sensor
+    /// signal's RMS (absent: the preset's noise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    noise_snr_db: Option<Param>,
+    /// `cwru_rig`: white sensor noise of this density, (m/s²)/√Hz (absent: the preset's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    noise_density: Option<Param>,
+    /// `cwru_rig`: no noise on the sensor channel.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    no_noise: bool,
+    /// `cwru_rig`: a healthy recording `FILE.npz[:KEY]` in g added to the sensor channel.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    background: Option<String>,
 }
 
 impl Group {
     /// The parameters in [`AXES`] order.
-    fn params(&self) -> [&Option<Param>; 6] {
+    fn params(&self) -> [&Option<Param>; 10] {
         [
             &self.rpm,
             &self.load_n,
@@ -421,7 +504,16 @@ impl Group {
             &self.defect_length_m,
             &self.defect_depth_m,
             &self.edge_radius_m,
+            &self.slip_percent,
+            &self.cwru_size_in,
+            &self.noise_snr_db,
+            &self.noise_density,
         ]
+    }
+
+    /// Whether the group's preset is the sensor preset `cwru_rig`.
+    fn is_rig(&self) -> bool {
+        is_cwru_rig(&self.preset)
     }
 
     fn records(&self) -> Option<u64> {
@@ -476,8 +568,50 @@ pub struct Record {
     pub rpm: f64,
     /// Radial load, N.
     pub load_n: f64,
-    /// The defect, if any.
+    /// The defect, if any (on `cwru_rig` the EDM pit as an `edge_radius` profile of
+    /// length `cwru_size_in · 25.4 mm`, depth 0.011 in, edge radius 0).
     pub fault: Option<Fault>,
+    /// Random slip, rms percent of the cage speed.
+    pub slip_percent: f64,
+    /// The sensor channel of a `cwru_rig` record (`None` for the model presets).
+    pub sensor: Option<SensorSettings>,
+}
+
+/// The sensor settings of one `cwru_rig` record.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorSettings {
+    /// Width of the EDM pit, inches (also for a healthy record: unused).
+    pub cwru_size_in: f64,
+    /// Noise at this SNR, dB (`None`: not this way).
+    pub noise_snr_db: Option<f64>,
+    /// White noise of this density, (m/s²)/√Hz (`None`: not this way).
+    pub noise_density: Option<f64>,
+    /// No noise.
+    pub no_noise: bool,
+    /// The background recording, `FILE.npz[:KEY]`.
+    pub background: Option<String>,
+}
+
+impl SensorSettings {
+    /// The density of the white sensor noise, (m/s²)/√Hz: the one given, the preset's
+    /// ([`CwruRig::NOISE_DENSITY_M_S2`]) when no noise setting is given, `None` with
+    /// `no_noise` or an SNR.
+    pub fn noise_density_m_s2(&self) -> Option<f64> {
+        match (self.noise_snr_db, self.no_noise) {
+            (None, false) => Some(self.noise_density.unwrap_or(CwruRig::NOISE_DENSITY_M_S2)),
+            _ => None,
+        }
+    }
+
+    /// The options of the sensor channel ([`ChannelOptions`], as the `simulate` tools
+    /// build them).
+    pub fn channel_options(&self) -> ChannelOptions {
+        ChannelOptions::new()
+            .with_noise_snr_db(self.noise_snr_db)
+            .with_noise_density(self.noise_density)
+            .with_no_noise(self.no_noise)
+            .with_background(self.background.clone())
+    }
 }
 
 impl Spec {
@@ -537,16 +671,38 @@ impl Spec {
             if g.repeats == 0 {
                 return Err(DatasetError::invalid(field("repeats"), 0, "must be >= 1"));
             }
+            let defaults = if g.is_rig() {
+                let r = CwruRig::new();
+                (r.shaft_rpm(), r.load_n())
+            } else {
+                let s = Scenario::new(Bearing::from_name(&g.preset).map_err(|e| {
+                    DatasetError::invalid(
+                        field("preset"),
+                        &g.preset,
+                        format!("{e}, or the sensor preset cwru_rig"),
+                    )
+                })?)?;
+                (s.shaft_rpm(), s.load_n())
+            };
+            self.preset_defaults.push(defaults);
             for (name, p) in AXES.iter().zip(g.params()) {
                 if let Some(p) = p {
                     p.validate(&field(name))?;
                 }
             }
+            if let Some(p) = &g.slip_percent {
+                p.check_values(
+                    &field("slip_percent"),
+                    |v| (0.0..=10.0).contains(&v),
+                    "a percentage in [0, 10]",
+                )?;
+            }
+            self.validate_sensor(gi)?;
             match g.fault.race() {
                 None => {
-                    if let Some(name) = AXES[2..]
+                    if let Some(name) = AXES[DEFECT_DEG..SLIP]
                         .iter()
-                        .zip(&g.params()[2..])
+                        .zip(&g.params()[DEFECT_DEG..SLIP])
                         .find_map(|(n, p)| p.as_ref().map(|_| n))
                     {
                         return Err(DatasetError::invalid(
@@ -556,8 +712,19 @@ impl Spec {
                         ));
                     }
                 }
-                Some(_) => {
-                    if g.defect_deg.is_none() {
+                Some(race) => {
+                    // the rig places its inner and ball pits itself (`CwruFault`)
+                    let positioned = !g.is_rig() || race == Race::Outer;
+                    if g.defect_deg.is_some() && !positioned {
+                        return Err(DatasetError::invalid(
+                            field("defect_deg"),
+                            "given",
+                            "preset cwru_rig places an inner-race pit at 270° and a ball \
+                             pit facing the outer race at t = 0; only an outer-race pit \
+                             takes a position",
+                        ));
+                    }
+                    if g.defect_deg.is_none() && positioned {
                         return Err(DatasetError::invalid(
                             field("defect_deg"),
                             "missing",
@@ -577,14 +744,123 @@ impl Spec {
             starts.push(last.checked_add(n).ok_or_else(|| {
                 DatasetError::invalid("group", gi, "the record count overflows 64 bits")
             })?);
-            let s =
-                Scenario::new(Bearing::from_name(&g.preset).map_err(|e| {
-                    DatasetError::invalid(field("preset"), &g.preset, e.to_string())
-                })?)?;
-            self.preset_defaults.push((s.shaft_rpm(), s.load_n()));
+        }
+        if let Some(c) = self.signal.channels.iter().find(|c| c.needs_sensor()) {
+            if let Some((gi, g)) = self.groups.iter().enumerate().find(|(_, g)| !g.is_rig()) {
+                return Err(DatasetError::invalid(
+                    "signal.channels",
+                    c.name(),
+                    format!(
+                        "needs the sensor of preset cwru_rig in every group; group[{gi}] \
+                         has preset `{}`",
+                        g.preset
+                    ),
+                ));
+            }
         }
         self.starts = starts;
         Ok(self)
+    }
+
+    /// Checks the sensor fields of group `gi`: only on `cwru_rig`, which takes no
+    /// defect sizes, runs at 12 kHz with its own settling time and oversampling, and
+    /// takes at most one of the noise settings.
+    fn validate_sensor(&self, gi: usize) -> Result<(), DatasetError> {
+        let g = &self.groups[gi];
+        let field = |f: &str| format!("group[{gi}].{f}");
+        let sensor_fields = [
+            ("cwru_size_in", g.cwru_size_in.is_some()),
+            ("noise_snr_db", g.noise_snr_db.is_some()),
+            ("noise_density", g.noise_density.is_some()),
+            ("no_noise", g.no_noise),
+            ("background", g.background.is_some()),
+        ];
+        if !g.is_rig() {
+            return match sensor_fields.iter().find(|(_, given)| *given) {
+                Some((name, _)) => Err(DatasetError::invalid(
+                    field(name),
+                    "given",
+                    format!(
+                        "needs the sensor of preset = \"cwru_rig\", not `{}`",
+                        g.preset
+                    ),
+                )),
+                None => Ok(()),
+            };
+        }
+        let params = g.params();
+        let mut sizes = AXES[DEFECT_DEG + 1..SLIP]
+            .iter()
+            .zip(&params[DEFECT_DEG + 1..SLIP]);
+        if let Some((name, _)) = sizes.find(|(_, p)| p.is_some()) {
+            return Err(DatasetError::invalid(
+                field(name),
+                "given",
+                "preset cwru_rig's defects are EDM pits of cwru_size_in inches",
+            ));
+        }
+        if g.shape != Shape::EdgeRadius {
+            return Err(DatasetError::invalid(
+                field("shape"),
+                g.shape.name(),
+                "preset cwru_rig's defects are EDM pits of cwru_size_in inches",
+            ));
+        }
+        let fs = self.signal.sample_rate_hz;
+        if fs != RIG_SAMPLE_RATE_HZ {
+            return Err(DatasetError::invalid(
+                "signal.sample_rate_hz",
+                fs,
+                format!("preset cwru_rig (group[{gi}]) records at {RIG_SAMPLE_RATE_HZ} Hz"),
+            ));
+        }
+        let settle = CwruRig::new().settle_s();
+        if self.signal.settle_s != settle {
+            return Err(DatasetError::invalid(
+                "signal.settle_s",
+                self.signal.settle_s,
+                format!("preset cwru_rig (group[{gi}]) settles for {settle} s"),
+            ));
+        }
+        if let Some(q) = self.signal.oversampling {
+            return Err(DatasetError::invalid(
+                "signal.oversampling",
+                q,
+                format!("preset cwru_rig (group[{gi}]) uses its automatic oversampling"),
+            ));
+        }
+        if let Some(p) = &g.cwru_size_in {
+            p.check_values(
+                &field("cwru_size_in"),
+                |v| v > 0.0,
+                "must be positive (inches)",
+            )?;
+        }
+        if let Some(p) = &g.noise_density {
+            p.check_values(
+                &field("noise_density"),
+                |v| v > 0.0,
+                "must be positive ((m/s²)/√Hz)",
+            )?;
+        }
+        let noises = [
+            ("noise_snr_db", g.noise_snr_db.is_some()),
+            ("noise_density", g.noise_density.is_some()),
+            ("no_noise", g.no_noise),
+        ];
+        let given: Vec<&str> = noises.iter().filter(|n| n.1).map(|n| n.0).collect();
+        if given.len() > 1 {
+            return Err(DatasetError::invalid(
+                field(given[1]),
+                "given",
+                format!("conflicts with `{}`: give one noise setting", given[0]),
+            ));
+        }
+        if let Some(b) = &g.background {
+            Background::read_cwru_spec(b, fs)
+                .map_err(|e| DatasetError::invalid(field("background"), b, e.to_string()))?;
+        }
+        Ok(())
     }
 
     /// The spec's name.
@@ -640,7 +916,7 @@ impl Spec {
         let seed = record_seed(self.master_seed, id);
         // Grid indices, the last axis fastest.
         let mut point = (id - self.starts[gi]) / g.repeats;
-        let mut index = [0u64; 6];
+        let mut index = [0u64; AXES.len()];
         for (i, p) in g.params().iter().enumerate().rev() {
             let len = p.as_ref().map_or(1, Param::grid_len);
             index[i] = point % len;
@@ -652,16 +928,38 @@ impl Spec {
                 .map_or(default, |p| p.value(index[i], seed, AXES[i]))
         };
         let (rpm0, load0) = self.preset_defaults[gi];
-        let fault = g.fault.race().map(|race| {
-            let paper = Fault::paper(race, 0.0);
-            Fault::new(
+        let sensor = g.is_rig().then(|| SensorSettings {
+            cwru_size_in: value(SIZE, DEFAULT_CWRU_SIZE_IN),
+            noise_snr_db: g.noise_snr_db.as_ref().map(|_| value(SNR, f64::NAN)),
+            noise_density: g.noise_density.as_ref().map(|_| value(DENSITY, f64::NAN)),
+            no_noise: g.no_noise,
+            background: g.background.clone(),
+        });
+        let fault = g.fault.race().map(|race| match &sensor {
+            // the rig's EDM pit (`rig::edm_pit`) and positions (`CwruRig::scenario`)
+            Some(r) => Fault::new(
                 race,
-                value(2, f64::NAN),
-                g.shape,
-                value(3, paper.defect_length_m()),
-                value(4, paper.defect_depth_m()),
-                value(5, paper.edge_radius_m().unwrap_or(f64::NAN)),
-            )
+                match race {
+                    Race::Outer => value(DEFECT_DEG, f64::NAN),
+                    Race::Inner => 270.0,
+                    Race::Ball => 0.0,
+                },
+                Shape::EdgeRadius,
+                r.cwru_size_in * INCH_M,
+                CWRU_DEPTH_M,
+                0.0,
+            ),
+            None => {
+                let paper = Fault::paper(race, 0.0);
+                Fault::new(
+                    race,
+                    value(DEFECT_DEG, f64::NAN),
+                    g.shape,
+                    value(3, paper.defect_length_m()),
+                    value(4, paper.defect_depth_m()),
+                    value(5, paper.edge_radius_m().unwrap_or(f64::NAN)),
+                )
+            }
         });
         Ok(Record {
             id,
@@ -670,23 +968,74 @@ impl Spec {
             label: g.label.clone(),
             fault_type: g.fault,
             preset: g.preset.clone(),
-            rpm: value(0, rpm0),
-            load_n: value(1, load0),
+            rpm: value(RPM, rpm0),
+            load_n: value(LOAD, load0),
             fault,
+            slip_percent: value(SLIP, preset_slip_percent(&g.preset, None)),
+            sensor,
         })
     }
 }
 
 impl Record {
+    /// The `cwru_rig` record as the rig's API builds it: fault and pit width, speed,
+    /// load, the slip and the sensor channel (noise or its replacement, background)
+    /// seeded with the record's seed, the settling time plus the spec's duration. `None`
+    /// for a model preset.
+    ///
+    /// # Errors
+    /// [`crate::Error`] for a value the rig rejects (a drawn width ≤ 0, ...), and the
+    /// errors of [`ChannelOptions::chain`] (a background that cannot be read).
+    pub fn cwru_rig(&self, signal: &SignalSpec) -> Result<Option<CwruRig>, crate::Error> {
+        let Some(sensor) = &self.sensor else {
+            return Ok(None);
+        };
+        let size_in = sensor.cwru_size_in;
+        let fault = match &self.fault {
+            None => CwruFault::None,
+            Some(f) => match f.race() {
+                Race::Outer => CwruFault::Outer {
+                    position_deg: f.defect_deg(),
+                    size_in,
+                },
+                Race::Inner => CwruFault::Inner { size_in },
+                Race::Ball => CwruFault::Ball { size_in },
+            },
+        };
+        let chain = sensor
+            .channel_options()
+            .chain(&self.preset, self.seed, signal.sample_rate_hz)?
+            .ok_or_else(|| crate::Error::InvalidParameter {
+                name: "preset",
+                value: self.preset.clone(),
+                reason: "has no sensor channel".into(),
+            })?;
+        let rig = CwruRig::new()
+            .with_fault(fault)?
+            .with_duration_s(signal.settle_s + signal.duration_s)?
+            .with_shaft_rpm(self.rpm)?
+            .with_load_n(self.load_n)?
+            .with_slip_percent(self.slip_percent)?
+            .with_slip_seed(self.seed)
+            .with_chain(chain);
+        Ok(Some(rig))
+    }
+
     /// The scenario of this record under the spec's signal settings: the settling time
-    /// plus the record's duration, at the spec's sample rate.
+    /// plus the record's duration, at the spec's sample rate (a `cwru_rig` record: its
+    /// rig's scenario, [`Record::cwru_rig`]).
     ///
     /// # Errors
     /// [`crate::Error`] for a value the scenario rejects (e.g. a drawn speed ≤ 0).
     pub fn scenario(&self, signal: &SignalSpec) -> Result<Scenario, crate::Error> {
+        if let Some(rig) = self.cwru_rig(signal)? {
+            return rig.scenario();
+        }
         let mut s = Scenario::new(Bearing::from_name(&self.preset)?)?
             .with_shaft_rpm(self.rpm)?
             .with_load_n(self.load_n)?
+            .with_slip_percent(self.slip_percent)?
+            .with_seed(self.seed)?
             .with_duration_s(signal.settle_s + signal.duration_s)?
             .with_sample_rate_hz(signal.sample_rate_hz)?;
         if let Some(q) = signal.oversampling {
@@ -702,11 +1051,18 @@ impl Record {
     /// settling time.
     ///
     /// # Errors
-    /// As [`Record::scenario`] and [`Scenario::simulate`].
+    /// As [`Record::scenario`] and [`Scenario::simulate`] (and [`CwruRig::simulate`]).
     pub fn simulate(&self, signal: &SignalSpec) -> Result<Vec<Vec<f64>>, crate::Error> {
-        let sim = self.scenario(signal)?.simulate()?;
         let (from, n) = (signal.first_sample(), signal.samples());
-        let cut = |v: &[f64]| -> Result<Vec<f64>, crate::Error> {
+        let (sim, de) = match self.cwru_rig(signal)? {
+            Some(rig) => {
+                // `sensor_g` starts after the rig's settling time, the spec's (validated)
+                let r = rig.simulate()?;
+                (r.signal, Some(r.sensor_g))
+            }
+            None => (self.scenario(signal)?.simulate()?, None),
+        };
+        let cut = |v: &[f64], from: usize| -> Result<Vec<f64>, crate::Error> {
             v.get(from..from + n).map(<[f64]>::to_vec).ok_or_else(|| {
                 crate::Error::InvalidParameter {
                     name: "duration_s",
@@ -715,12 +1071,23 @@ impl Record {
                 }
             })
         };
+        let no_sensor = || crate::Error::InvalidParameter {
+            name: "channels",
+            value: "DE, sensor".into(),
+            reason: format!("preset `{}` has no sensor channel", self.preset),
+        };
         signal
             .channels
             .iter()
             .map(|c| match c {
-                Channel::Ax => cut(&sim.ax),
-                Channel::Ay => cut(&sim.ay),
+                Channel::Ax => cut(&sim.ax, from),
+                Channel::Ay => cut(&sim.ay, from),
+                Channel::De => de.as_deref().ok_or_else(no_sensor).and_then(|d| cut(d, 0)),
+                Channel::Sensor => sim
+                    .sensor
+                    .as_deref()
+                    .ok_or_else(no_sensor)
+                    .and_then(|d| cut(d, from)),
             })
             .collect()
     }

@@ -6,7 +6,10 @@
 //! `fault` (`none`, `outer`, `inner`, `ball`), `preset`, `rpm`, `shaft_hz`, `load_n`, `defect_deg`,
 //! `shape`, `defect_length_m`, `defect_depth_m`, `edge_radius_m` (null where a record has
 //! no defect, or `edge_radius_m` for a shape without one), the kinematic `ftf_hz`,
-//! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, and `sample_rate_hz`, `duration_s`, `settle_s`.
+//! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, the sensor settings of a `cwru_rig`
+//! record (`cwru_size_in`, `noise_snr_db`, `noise_density` in (m/s²)/√Hz — the preset's
+//! when neither is given, null without noise — and `background`; null for the model
+//! presets), and `sample_rate_hz`, `duration_s`, `settle_s`.
 
 use std::io::Write;
 use std::sync::Arc;
@@ -117,6 +120,32 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
         ("bpfo_hz", float(&|r| r.lines_hz[1])),
         ("bpfi_hz", float(&|r| r.lines_hz[2])),
         ("bsf_hz", float(&|r| r.lines_hz[3])),
+        ("slip_percent", float(&|r| r.record.slip_percent)),
+        (
+            "cwru_size_in",
+            opt(&|r| r.record.sensor.as_ref().map(|x| x.cwru_size_in)),
+        ),
+        (
+            "noise_snr_db",
+            opt(&|r| r.record.sensor.as_ref().and_then(|x| x.noise_snr_db)),
+        ),
+        (
+            "noise_density",
+            opt(&|r| {
+                r.record
+                    .sensor
+                    .as_ref()
+                    .and_then(|x| x.noise_density_m_s2())
+            }),
+        ),
+        (
+            "background",
+            Values::OptText(
+                rows.iter()
+                    .map(|r| r.record.sensor.as_ref().and_then(|x| x.background.clone()))
+                    .collect(),
+            ),
+        ),
         ("sample_rate_hz", float(&|_| s.sample_rate_hz())),
         ("duration_s", float(&|_| s.duration_s())),
         ("settle_s", float(&|_| s.settle_s())),

@@ -3,7 +3,8 @@
 //! sensor, the measurement chain built from the noise and background options, and the
 //! record in g.
 //!
-//! Only the `cwru_rig` preset has a sensor. Its chain is [`CwruRig::default_chain`]
+//! The `cwru_rig` preset runs with its identified random slip unless a slip is given
+//! ([`preset_slip_percent`]). Only the `cwru_rig` preset has a sensor. Its chain is [`CwruRig::default_chain`]
 //! (white noise of `1797_Normal`'s RMS, density [`CwruRig::NOISE_DENSITY_M_S2`]
 //! (m/s²)/√Hz) seeded with the record's seed; `noise_snr_db` (σ = RMS(s) · 10^(−SNR/20),
 //! dB relative to the simulated sensor signal `s`) or `noise_density` (σ = ρ · √(fs/2),
@@ -20,6 +21,17 @@ use crate::Error;
 /// preset with a housing, a sensor and a measurement chain.
 pub fn is_cwru_rig(preset: &str) -> bool {
     preset.replace('-', "_").eq_ignore_ascii_case("cwru_rig")
+}
+
+/// The random slip (rms percent of the cage speed) of a run of `preset`: `slip` if given,
+/// else the preset's default, [`CwruRig::SLIP_PERCENT`] for `cwru_rig` and 0 for the
+/// model presets (validated by `Scenario::with_slip_percent`).
+pub fn preset_slip_percent(preset: &str, slip: Option<f64>) -> f64 {
+    slip.unwrap_or(if is_cwru_rig(preset) {
+        CwruRig::SLIP_PERCENT
+    } else {
+        0.0
+    })
 }
 
 /// The noise and background options of a sensor channel (module docs); the default is

@@ -29,6 +29,13 @@
 //!   the motor housing.
 //! * **Noise**: white Gaussian noise with the RMS of `1797_Normal`
 //!   ([`CwruRig::NOISE_DENSITY_M_S2`]).
+//! * **Slip** [`CwruRig::SLIP_PERCENT`]: the random cage-speed fluctuation of
+//!   `bearing_model::slip`, rms 0.05 %, the best match of the BPFO harmonics' widths in
+//!   the squared envelope spectrum of `1797_OR_at6_7_DE12` among simulations at 0–2 %
+//!   ([`crate::rig::identify::line_widths`], `identify_rig --slip-widths`). The record's
+//!   lines are as sharp as the window allows up to the 10th harmonic: slips of 0.2 % and
+//!   more widen them several times beyond the measured, so the 1–2 % of the literature
+//!   does not hold for this rig.
 
 use bearing_model::{EdgeRadius, Housing, Race, Resonance};
 
@@ -149,6 +156,10 @@ pub struct CwruRig {
     fault: CwruFault,
     duration_s: f64,
     settle_s: f64,
+    shaft_rpm: f64,
+    load_n: f64,
+    slip_percent: f64,
+    slip_seed: u64,
     chain: MeasurementChain,
 }
 
@@ -174,18 +185,29 @@ impl Default for CwruRig {
 }
 
 impl CwruRig {
+    /// Default random slip of the rolling elements, rms percent of the cage speed
+    /// (module docs; `docs/identification.md`, step 5: the widths of the BPFO harmonics
+    /// in the squared envelope spectrum of `1797_OR_at6_7_DE12` against simulations at
+    /// 0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 1.5 and 2 %: 0.05 % matches best).
+    pub const SLIP_PERCENT: f64 = 0.05;
+
     /// Noise density of the default chain, (m/s²)/√Hz: white noise up to 6 kHz with the
     /// RMS of `1797_Normal` decimated to 12 kHz, 0.070 727 g: `ρ = RMS/√(fs/2)` =
     /// 9.1309e-4 g/√Hz ([`crate::rig::identify::noise_density`], `identify_rig`).
     pub const NOISE_DENSITY_M_S2: f64 = 8.954e-3;
 
     /// A healthy bearing, 1.1 s simulated of which the first 0.1 s is discarded
-    /// (start-up from the static equilibrium), the default noise, seed 0.
+    /// (start-up from the static equilibrium), the default slip
+    /// ([`CwruRig::SLIP_PERCENT`], slip seed 0), the default noise, seed 0.
     pub fn new() -> Self {
         Self {
             fault: CwruFault::None,
             duration_s: 1.1,
             settle_s: 0.1,
+            shaft_rpm: RIG_RPM,
+            load_n: RIG_LOAD_N,
+            slip_percent: Self::SLIP_PERCENT,
+            slip_seed: 0,
             chain: Self::default_chain(),
         }
     }
@@ -243,6 +265,43 @@ impl CwruRig {
         Ok(self)
     }
 
+    /// Sets the shaft speed, rpm (default [`RIG_RPM`], the 0 HP records'; CWRU's 1, 2,
+    /// 3 HP records run at 1772, 1750, 1730 rpm). The transmission path and the noise
+    /// were identified at 0 HP.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`shaft_rpm`) unless finite and positive.
+    pub fn with_shaft_rpm(mut self, rpm: f64) -> Result<Self, Error> {
+        self.shaft_rpm = bearing_kinematics::check::positive("shaft_rpm", rpm)?;
+        Ok(self)
+    }
+
+    /// Sets the radial load, N (default [`RIG_LOAD_N`], the 0 HP estimate).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`load_n`) unless finite and ≥ 0.
+    pub fn with_load_n(mut self, load_n: f64) -> Result<Self, Error> {
+        self.load_n = bearing_kinematics::check::non_negative("load_n", load_n)?;
+        Ok(self)
+    }
+
+    /// Sets the random slip of the rolling elements, rms percent of the cage speed
+    /// (default [`CwruRig::SLIP_PERCENT`]; `0`: none, a strictly periodic fault).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`slip_percent`) unless finite and in `[0, 10]`.
+    pub fn with_slip_percent(mut self, percent: f64) -> Result<Self, Error> {
+        self.slip_percent = crate::scenario::check_slip_percent(percent)?;
+        Ok(self)
+    }
+
+    /// Sets the seed of the slip (the noise has its own, [`CwruRig::with_seed`]; the
+    /// `simulate` tools and the dataset engine give both the record's seed).
+    pub fn with_slip_seed(mut self, seed: u64) -> Self {
+        self.slip_seed = seed;
+        self
+    }
+
     /// Sets the measurement chain (noise, band limit, background, seed).
     pub fn with_chain(mut self, chain: MeasurementChain) -> Self {
         self.chain = chain;
@@ -264,7 +323,7 @@ impl CwruRig {
         self
     }
 
-    /// Sets the seed of the noise.
+    /// Sets the seed of the noise (the slip has its own, [`CwruRig::with_slip_seed`]).
     pub fn with_seed(mut self, seed: u64) -> Self {
         self.chain = self.chain.with_seed(seed);
         self
@@ -286,6 +345,22 @@ impl CwruRig {
     pub fn settle_s(&self) -> f64 {
         self.settle_s
     }
+    /// Shaft speed, rpm.
+    pub fn shaft_rpm(&self) -> f64 {
+        self.shaft_rpm
+    }
+    /// Radial load, N.
+    pub fn load_n(&self) -> f64 {
+        self.load_n
+    }
+    /// Random slip, rms percent of the cage speed.
+    pub fn slip_percent(&self) -> f64 {
+        self.slip_percent
+    }
+    /// Seed of the slip.
+    pub fn slip_seed(&self) -> u64 {
+        self.slip_seed
+    }
 
     /// The deterministic part: the scenario of this rig and fault (noise-free).
     ///
@@ -294,11 +369,13 @@ impl CwruRig {
     pub fn scenario(&self) -> Result<Scenario, Error> {
         let s = Scenario::new(Bearing::Cwru6205)?
             .with_housing(cwru_housing()?)?
-            .with_shaft_rpm(RIG_RPM)?
-            .with_load_n(RIG_LOAD_N)?
+            .with_shaft_rpm(self.shaft_rpm)?
+            .with_load_n(self.load_n)?
             .with_duration_s(self.duration_s)?
             .with_settle_s(self.settle_s)?
-            .with_sample_rate_hz(RIG_SAMPLE_RATE_HZ)?;
+            .with_sample_rate_hz(RIG_SAMPLE_RATE_HZ)?
+            .with_slip_percent(self.slip_percent)?
+            .with_seed(self.slip_seed)?;
         Ok(match self.fault {
             CwruFault::None => s,
             CwruFault::Outer {
@@ -361,8 +438,10 @@ impl CwruRig {
             "fault": self.fault,
             "duration_s": self.duration_s,
             "settle_s": self.settle_s,
-            "load_n": RIG_LOAD_N,
-            "shaft_rpm": RIG_RPM,
+            "slip_percent": self.slip_percent,
+            "slip_seed": self.slip_seed,
+            "load_n": self.load_n,
+            "shaft_rpm": self.shaft_rpm,
             "sample_rate_hz": RIG_SAMPLE_RATE_HZ,
             "measurement": self.chain.metadata(),
         })

@@ -1,15 +1,16 @@
 //! Detection rates of the project's diagnosis on simulated `cwru_rig` records against
 //! the signal-to-noise ratio.
 //!
-//! For each fault (outer race at 6:00, inner race, ball) and size, the noise-free sensor
-//! response is simulated **once**: the model is deterministic (no slip), and the noise is
-//! the only seeded part of a record, so the records at every SNR and seed share it. Each
-//! record is then `y = s + σ g` ([`crate::measurement`], SNR relative to `RMS(s)`, seeds
-//! `0..seeds`), diagnosed by [`diagnostics::diagnosis::diagnose`] with its default
-//! settings at the nominal 1797 rpm, and counted as **correct** (verdict = the fault),
-//! **wrong fault** (another fault named) or **missed** (`none`). Records are measured and
-//! diagnosed in parallel ([`crate::sweep::par_map`]); each is a pure function of
-//! (fault, size, SNR, seed), so the counts do not depend on the number of threads.
+//! For each fault (outer race at 6:00, inner race, ball), size and seed `0..seeds`, the
+//! noise-free sensor response `s` is simulated with the rig's random slip drawn from the
+//! seed (without slip the model is deterministic and the response is simulated **once**
+//! per fault, shared by every seed). Each record is then `y = s + σ g`
+//! ([`crate::measurement`], SNR relative to `RMS(s)`, the noise drawn from the same
+//! seed), diagnosed by [`diagnostics::diagnosis::diagnose`] with its default settings at
+//! the nominal 1797 rpm, and counted as **correct** (verdict = the fault), **wrong
+//! fault** (another fault named) or **missed** (`none`). Responses and records are
+//! computed in parallel ([`crate::sweep::par_map`]); each is a pure function of (fault,
+//! size, SNR, seed), so the counts do not depend on the number of threads.
 
 use diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 
@@ -82,19 +83,26 @@ pub fn detection_rates(
         .collect::<Result<Vec<_>, _>>()?;
     let geometry = cwru_drive_end()?;
     let config = DiagnosisConfig::default();
-    // the deterministic part, once per fault (in parallel)
-    let responses = par_map(faults, |f| -> Result<Vec<f64>, Error> {
-        let (signal, from) = rig.clone().with_fault(*f)?.response()?;
+    // the simulated part: once per fault without slip, else once per fault and seed
+    let slip_seeds = if rig.slip_percent() > 0.0 { seeds } else { 1 };
+    let runs: Vec<(usize, u64)> = (0..faults.len())
+        .flat_map(|f| (0..slip_seeds).map(move |s| (f, s)))
+        .collect();
+    let responses = par_map(&runs, |&(f, seed)| -> Result<Vec<f64>, Error> {
+        let r = rig.clone().with_fault(faults[f])?.with_slip_seed(seed);
+        let (signal, from) = r.response()?;
         Ok(sensor_channel(&signal, from).to_vec())
     })
     .into_iter()
     .collect::<Result<Vec<_>, _>>()?;
+    let response =
+        |f: usize, seed: u64| &responses[f * slip_seeds as usize + (seed % slip_seeds) as usize];
     let jobs: Vec<(usize, usize, u64)> = (0..faults.len())
         .flat_map(|f| (0..levels.len()).flat_map(move |l| (0..seeds).map(move |s| (f, l, s))))
         .collect();
     let verdicts = par_map(&jobs, |&(f, l, seed)| -> Result<Verdict, Error> {
         let r = rig.clone().with_noise(Some(levels[l])).with_seed(seed);
-        let (x, _) = r.measure(&responses[f])?;
+        let (x, _) = r.measure(response(f, seed))?;
         Ok(diagnose_signal(&x, RIG_SAMPLE_RATE_HZ, RIG_RPM, &geometry, &config)?.verdict)
     })
     .into_iter()

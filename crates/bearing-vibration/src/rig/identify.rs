@@ -35,6 +35,20 @@
 //!    2–5 kHz, the structure's resonances excited by the running machine — so white
 //!    noise of that RMS is above the measured floor between the resonances and below it
 //!    on them; `docs/identification.md` discusses it.)
+//! 4. **Line widths** ([`line_widths`], for the slip): the squared envelope spectrum
+//!    (SES) of the record band-passed to `[f_lo, f_hi]` (order-4 Butterworth, zero
+//!    phase; `|a|²` of the analytic signal, mean removed, Hann window over the whole
+//!    record, bin `Δf = fs/N`), as power `P = S²`. For each harmonic `h` of a fault
+//!    frequency `f₀` (Hz): the peak bin `k*` of `P` within `h f₀ (1 ± `[`LINE_SEARCH`]`)`,
+//!    the background `B` = median of `P` at `W < |f − f*| ≤ 2W` (`W` =
+//!    [`LINE_HALF_WINDOW`]` · f₀`), and the **equivalent width**
+//!    `w_h = Δf Σ_{|f − f*| ≤ W} (P − B) / (P* − B)` (Hz): the width of a rectangle of the
+//!    peak's height holding the line's power. A line narrower than a bin gives the
+//!    window's noise bandwidth, `1.5 Δf` for the Hann window; a line spread by a random
+//!    slip of rms `σ` (the model's cage-speed fluctuation, `bearing_model::slip`) has an
+//!    rms width `h f₀ σ`, and a Gaussian of rms `s ≫ Δf` has `w = √(2π) s`. The
+//!    figure is compared between a measured record and simulations of it at several
+//!    slips (`identify_rig --slip-widths`).
 
 use diagnostics::indicators::Indicators;
 use diagnostics::kurtogram::{fast_kurtogram, max_level, KurtogramBand};
@@ -287,6 +301,103 @@ pub fn decay_damping(faulty: &[f64], healthy: &[f64], fs: f64, f_n: f64) -> Resu
     Ok(slopes[slopes.len() / 2] / (2.0 * std::f64::consts::PI * f_n))
 }
 
+/// Relative half-width of the search for the peak of harmonic `h` around `h f₀`: the
+/// measured speed may differ from the nominal by a few rpm (CWRU: "±2 %").
+pub const LINE_SEARCH: f64 = 0.02;
+
+/// Half-width `W` of the window summed around a line's peak, in units of `f₀`; the
+/// background is taken between `W` and `2W` (module docs, step 4).
+pub const LINE_HALF_WINDOW: f64 = 0.2;
+
+/// One harmonic of a fault line in the squared envelope spectrum (step 4).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LineWidth {
+    /// Harmonic order `h`.
+    pub harmonic: usize,
+    /// Frequency of the peak bin, Hz.
+    pub frequency_hz: f64,
+    /// Peak power over the background, `P* / B`.
+    pub peak_over_background: f64,
+    /// Equivalent width `w_h`, Hz (module docs).
+    pub width_hz: f64,
+    /// The bin `Δf`, Hz (a line narrower than a bin gives `1.5 Δf`).
+    pub bin_hz: f64,
+}
+
+/// The equivalent widths of the first `harmonics` harmonics of `f0_hz` in the squared
+/// envelope spectrum of `x` (at `fs` Hz) band-passed to `[low_hz, high_hz]` (module docs,
+/// step 4).
+///
+/// # Errors
+/// [`Error::InvalidParameter`] (`harmonics`) for zero harmonics or a window beyond
+/// `fs/2`; [`Error::Parameter`] (`f0_hz`) unless finite and positive; the filter's and
+/// the spectrum's errors (a band outside `(0, fs/2)`, bad samples).
+pub fn line_widths(
+    x: &[f64],
+    fs: f64,
+    f0_hz: f64,
+    harmonics: usize,
+    low_hz: f64,
+    high_hz: f64,
+) -> Result<Vec<LineWidth>, Error> {
+    use diagnostics::filter::{butter, sosfiltfilt, BandType};
+    use diagnostics::spectrum::Window;
+    let f0 = bearing_kinematics::check::positive("f0_hz", f0_hz)?;
+    let top = (harmonics as f64 * (1.0 + LINE_SEARCH) + 2.0 * LINE_HALF_WINDOW) * f0;
+    if harmonics == 0 || top >= fs / 2.0 {
+        return Err(Error::InvalidParameter {
+            name: "harmonics",
+            value: harmonics.to_string(),
+            reason: format!(
+                "needs 1 ..= n with the windows below fs/2 = {} Hz",
+                fs / 2.0
+            ),
+        });
+    }
+    let sos = butter(4, BandType::Bandpass(low_hz, high_hz), fs)?;
+    let s = SpectrumPlanner::new().squared_envelope_spectrum(
+        &sosfiltfilt(&sos, x)?,
+        fs,
+        Window::Hann,
+    )?;
+    let p: Vec<f64> = s.values.iter().map(|v| v * v).collect();
+    let df = s.frequency_step_hz;
+    let w = LINE_HALF_WINDOW * f0;
+    (1..=harmonics)
+        .map(|h| {
+            let c = h as f64 * f0;
+            let search = s.bin_range(c * (1.0 - LINE_SEARCH), c * (1.0 + LINE_SEARCH));
+            let k = search
+                .clone()
+                .max_by(|&a, &b| p[a].total_cmp(&p[b]).then(b.cmp(&a)))
+                .unwrap_or(search.start);
+            let fk = s.frequency(k);
+            let mut flank: Vec<f64> = s
+                .bin_range(fk - 2.0 * w, fk + 2.0 * w)
+                .filter(|&j| (s.frequency(j) - fk).abs() > w)
+                .map(|j| p[j])
+                .collect();
+            flank.sort_by(f64::total_cmp);
+            let b = flank.get(flank.len() / 2).copied().unwrap_or(0.0);
+            let area: f64 = s.bin_range(fk - w, fk + w).map(|j| p[j] - b).sum();
+            if p[k].partial_cmp(&b) != Some(std::cmp::Ordering::Greater) {
+                return Err(Error::InvalidParameter {
+                    name: "x",
+                    value: format!("harmonic {h} of {f0} Hz"),
+                    reason: "no line above the background in the squared envelope spectrum".into(),
+                });
+            }
+            Ok(LineWidth {
+                harmonic: h,
+                frequency_hz: fk,
+                peak_over_background: p[k] / b,
+                width_hz: df * area / (p[k] - b),
+                bin_hz: df,
+            })
+        })
+        .collect()
+}
+
 /// The density `ρ = RMS(x) / √(fs/2)` of white noise with the RMS of record `x` at `fs`
 /// Hz, in the record's unit per √Hz (step 3): white noise of this density up to `fs/2`
 /// has the healthy record's RMS.
@@ -301,6 +412,45 @@ pub fn noise_density(x: &[f64], fs: f64) -> Result<f64, Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Amplitude modulation of a 3 kHz carrier at the frequency `f_m(t)`: constant (a
+    /// line narrower than a bin: the Hann window's noise bandwidth, 1.5 bins), or swept
+    /// linearly over `Δ` = 8 Hz around 107 Hz during the record (time-bandwidth product
+    /// 80: the sweep maps time to frequency, so the line's power density follows the
+    /// squared window `w(t)²` over the band and its equivalent width is
+    /// `Δ ∫₀¹ w² / max w² = (3/8) Δ` = 3 Hz for the Hann window).
+    #[test]
+    fn line_widths_of_a_sharp_and_of_a_swept_line() {
+        let (fs, n, f0) = (12_000.0, 120_000, 107.0);
+        let t = |k: usize| k as f64 / fs;
+        let duration = n as f64 / fs;
+        let modulated = |sweep_hz: f64| -> Vec<f64> {
+            (0..n)
+                .map(|k| {
+                    let tk = t(k);
+                    // phase of f_m(t) = f0 + sweep (t/T - 1/2)
+                    let phase = f0 * tk + sweep_hz * (tk * tk / (2.0 * duration) - tk / 2.0);
+                    let m = 1.0 + 0.5 * (std::f64::consts::TAU * phase).cos();
+                    m * (std::f64::consts::TAU * 3000.0 * tk).sin()
+                })
+                .collect()
+        };
+        let bin = fs / n as f64;
+        let sharp = line_widths(&modulated(0.0), fs, f0, 1, 2000.0, 4000.0).unwrap();
+        assert!(
+            (sharp[0].width_hz / (1.5 * bin) - 1.0).abs() < 0.05,
+            "{sharp:?}"
+        );
+        assert!((sharp[0].frequency_hz - f0).abs() <= bin);
+        let swept = line_widths(&modulated(8.0), fs, f0, 1, 2000.0, 4000.0).unwrap();
+        assert!(
+            (swept[0].width_hz / (3.0 / 8.0 * 8.0) - 1.0).abs() < 0.05,
+            "{swept:?}"
+        );
+        assert!(line_widths(&modulated(0.0), fs, f0, 0, 2000.0, 4000.0).is_err());
+        assert!(line_widths(&modulated(0.0), fs, f0, 100, 2000.0, 4000.0).is_err());
+        assert!(line_widths(&modulated(0.0), fs, -1.0, 1, 2000.0, 4000.0).is_err());
+    }
 
     /// A single-degree-of-freedom oscillator (f_n = 3 kHz, ζ = 0.03) hit by periodic
     /// impulses, over white noise, against the noise alone: f_n within half the line
