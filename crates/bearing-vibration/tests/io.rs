@@ -150,6 +150,33 @@ fn npy_header_longer_than_numpys_limit_is_refused() {
     }
 }
 
+/// A header whose brackets nest deeper than 8 is refused before `npyz`'s literal parser
+/// sees it: the `npy` fuzz target found a 145-byte file opening 16 dicts on which that
+/// parser backtracked for minutes (`fuzz/artifacts/npy/slow-…`). A plain header (2 deep)
+/// and brackets inside quotes are not affected.
+#[test]
+fn npy_header_nesting_is_bounded() {
+    let npy = |dict: &str| {
+        let mut bytes = b"\x93NUMPY\x01\x00".to_vec();
+        bytes.extend((dict.len() as u16).to_le_bytes());
+        bytes.extend(dict.as_bytes());
+        bytes.extend(1.5f64.to_le_bytes());
+        bytes
+    };
+    let plain = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }\n";
+    assert_eq!(io::read_npy_from(Cursor::new(npy(plain))).unwrap(), [1.5]);
+    let quoted = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), '{{{{{{{{{{': 0}\n";
+    assert!(!matches!(
+        io::read_npy_from(Cursor::new(npy(quoted))),
+        Err(Error::Format(FormatError::Npy(m))) if m.contains("nest")
+    ));
+    let deep = format!("{}{}\n", "{".repeat(16), &plain[1..plain.len() - 1]);
+    match io::read_npy_from(Cursor::new(npy(&deep))) {
+        Err(Error::Format(FormatError::Npy(msg))) => assert!(msg.contains("nest 17 deep"), "{msg}"),
+        other => panic!("{other:?}"),
+    }
+}
+
 #[test]
 fn npy_roundtrip_1d_and_columns() {
     let x: Vec<f64> = (0..1000).map(|i| (i as f64 * 0.37).sin() * 1e3).collect();

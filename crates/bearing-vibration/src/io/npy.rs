@@ -32,11 +32,20 @@ pub fn read_npy_from<R: Read>(reader: R) -> Result<Vec<f64>, Error> {
 /// NumPy ≥ 1.24 refuses longer ones unless told otherwise).
 const MAX_HEADER_BYTES: usize = 10_000;
 
-/// Checks the header length in the preamble (magic, version, then the length as `u16`
-/// for version 1 or `u32` for versions 2 and 3) before `npyz` allocates a buffer of that
-/// size, and gives back a reader that replays the preamble. Found by the `npy` fuzz
-/// target: a 12-byte file claiming a 3.6 GB header made `npyz` allocate 3.6 GB. Anything
-/// that is not a readable preamble is passed through for `npyz` to report.
+/// The deepest bracket nesting accepted in a header. A plain dtype's header nests 2 deep
+/// (the dict and the shape tuple), a structured one with sub-array fields 4.
+const MAX_HEADER_NESTING: usize = 8;
+
+/// Checks the header before `npyz` sees it, and gives back a reader that replays what
+/// was read. Two inputs found by the `npy` fuzz target made `npyz` misbehave:
+/// - a 12-byte file claiming a 3.6 GB header made it allocate 3.6 GB, so the length in
+///   the preamble (magic, version, then the length as `u16` for version 1 or `u32` for
+///   versions 2 and 3) must be within NumPy's limit;
+/// - a header opening 16 dicts (`{{{{…`) ran its literal parser (`py_literal`, which
+///   backtracks exponentially in the nesting) for minutes, so the header's brackets
+///   outside quotes may nest at most [`MAX_HEADER_NESTING`] deep.
+///
+/// Anything that is not a readable preamble is passed through for `npyz` to report.
 fn bounded_header<R: Read>(mut reader: R) -> Result<impl Read, Error> {
     let mut preamble = [0u8; 12];
     let mut filled = 0;
@@ -57,12 +66,45 @@ fn bounded_header<R: Read>(mut reader: R) -> Result<impl Read, Error> {
         }
         _ => None,
     };
-    if let Some(len) = header_len.filter(|&len| len > MAX_HEADER_BYTES) {
-        return Err(npy_err(format!(
-            "header length {len} bytes exceeds NumPy's limit of {MAX_HEADER_BYTES}"
-        )));
+    let mut header = Vec::new();
+    if let Some(len) = header_len {
+        if len > MAX_HEADER_BYTES {
+            return Err(npy_err(format!(
+                "header length {len} bytes exceeds NumPy's limit of {MAX_HEADER_BYTES}"
+            )));
+        }
+        reader.by_ref().take(len as u64).read_to_end(&mut header)?;
+        let depth = bracket_nesting(&header);
+        if depth > MAX_HEADER_NESTING {
+            return Err(npy_err(format!(
+                "header brackets nest {depth} deep, more than {MAX_HEADER_NESTING}"
+            )));
+        }
     }
-    Ok(Cursor::new(preamble).take(filled as u64).chain(reader))
+    let replay = Cursor::new(preamble)
+        .take(filled as u64)
+        .chain(Cursor::new(header));
+    Ok(replay.chain(reader))
+}
+
+/// The deepest nesting of `{`, `[` and `(` outside quoted strings (closing brackets
+/// beyond the opened ones count as depth 0).
+fn bracket_nesting(text: &[u8]) -> usize {
+    let (mut depth, mut deepest, mut quote) = (0usize, 0usize, None);
+    for &c in text {
+        match (quote, c) {
+            (Some(q), _) if c == q => quote = None,
+            (Some(_), _) => {}
+            (None, b'\'' | b'"') => quote = Some(c),
+            (None, b'{' | b'[' | b'(') => {
+                depth += 1;
+                deepest = deepest.max(depth);
+            }
+            (None, b'}' | b']' | b')') => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    deepest
 }
 
 /// Reads a `.npy` file as `f64` samples (see the module docs for the conversion rule).
