@@ -166,10 +166,11 @@ fn npy_header_nesting_is_bounded() {
     let plain = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }\n";
     assert_eq!(io::read_npy_from(Cursor::new(npy(plain))).unwrap(), [1.5]);
     let quoted = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), '{{{{{{{{{{': 0}\n";
-    assert!(!matches!(
-        io::read_npy_from(Cursor::new(npy(quoted))),
-        Err(Error::Format(FormatError::Npy(m))) if m.contains("nest")
-    ));
+    let r = io::read_npy_from(Cursor::new(npy(quoted)));
+    assert!(
+        !matches!(&r, Err(Error::Format(FormatError::Npy(m))) if m.contains("nest")),
+        "{r:?}"
+    );
     let deep = format!("{}{}\n", "{".repeat(16), &plain[1..plain.len() - 1]);
     match io::read_npy_from(Cursor::new(npy(&deep))) {
         Err(Error::Format(FormatError::Npy(msg))) => assert!(msg.contains("nest 17 deep"), "{msg}"),

@@ -47,23 +47,20 @@ const MAX_HEADER_NESTING: usize = 8;
 ///
 /// Anything that is not a readable preamble is passed through for `npyz` to report.
 fn bounded_header<R: Read>(mut reader: R) -> Result<impl Read, Error> {
+    // the preamble: magic and version (8 bytes), then 2 (version 1) or 4 length bytes
     let mut preamble = [0u8; 12];
-    let mut filled = 0;
-    while filled < preamble.len() {
-        match reader.read(&mut preamble[filled..])? {
-            0 => break,
-            k => filled += k,
-        }
-    }
-    let header_len = match (filled, &preamble[..6], preamble[6]) {
-        (10.., b"\x93NUMPY", 1) => {
-            Some(usize::from(u16::from_le_bytes([preamble[8], preamble[9]])))
-        }
-        (12, b"\x93NUMPY", 2 | 3) => {
-            Some(
-                u32::from_le_bytes([preamble[8], preamble[9], preamble[10], preamble[11]]) as usize,
-            )
-        }
+    let mut filled = fill(&mut reader, &mut preamble[..8])?;
+    let length_bytes = match (filled, &preamble[..6], preamble[6]) {
+        (8, b"\x93NUMPY", 1) => 2,
+        (8, b"\x93NUMPY", 2 | 3) => 4,
+        _ => 0,
+    };
+    filled += fill(&mut reader, &mut preamble[8..8 + length_bytes])?;
+    let header_len = match (length_bytes, filled) {
+        (2, 10) => Some(usize::from(u16::from_le_bytes([preamble[8], preamble[9]]))),
+        (4, 12) => Some(
+            u32::from_le_bytes([preamble[8], preamble[9], preamble[10], preamble[11]]) as usize,
+        ),
         _ => None,
     };
     let mut header = Vec::new();
@@ -85,6 +82,20 @@ fn bounded_header<R: Read>(mut reader: R) -> Result<impl Read, Error> {
         .take(filled as u64)
         .chain(Cursor::new(header));
     Ok(replay.chain(reader))
+}
+
+/// Reads into `buf` until it is full or the stream ends; the count read.
+fn fill(reader: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut filled = 0;
+    while filled < buf.len() {
+        match reader.read(&mut buf[filled..]) {
+            Ok(0) => break,
+            Ok(k) => filled += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(filled)
 }
 
 /// The deepest nesting of `{`, `[` and `(` outside quoted strings (closing brackets
