@@ -48,19 +48,20 @@ const MAX_HEADER_NESTING: usize = 8;
 /// Anything that is not a readable preamble is passed through for `npyz` to report.
 fn bounded_header<R: Read>(mut reader: R) -> Result<impl Read, Error> {
     // the preamble: magic and version (8 bytes), then 2 (version 1) or 4 length bytes
-    let mut preamble = [0u8; 12];
-    let mut filled = fill(&mut reader, &mut preamble[..8])?;
-    let length_bytes = match (filled, &preamble[..6], preamble[6]) {
-        (8, b"\x93NUMPY", 1) => 2,
-        (8, b"\x93NUMPY", 2 | 3) => 4,
+    let mut preamble = Vec::with_capacity(12);
+    reader.by_ref().take(8).read_to_end(&mut preamble)?;
+    let length_bytes = match (preamble.get(..6), preamble.get(6)) {
+        (Some(b"\x93NUMPY"), Some(1)) if preamble.len() == 8 => 2,
+        (Some(b"\x93NUMPY"), Some(2 | 3)) if preamble.len() == 8 => 4,
         _ => 0,
     };
-    filled += fill(&mut reader, &mut preamble[8..8 + length_bytes])?;
-    let header_len = match (length_bytes, filled) {
-        (2, 10) => Some(usize::from(u16::from_le_bytes([preamble[8], preamble[9]]))),
-        (4, 12) => Some(
-            u32::from_le_bytes([preamble[8], preamble[9], preamble[10], preamble[11]]) as usize,
-        ),
+    reader
+        .by_ref()
+        .take(length_bytes)
+        .read_to_end(&mut preamble)?;
+    let header_len = match preamble.get(8..) {
+        Some(&[a, b]) if length_bytes == 2 => Some(usize::from(u16::from_le_bytes([a, b]))),
+        Some(&[a, b, c, d]) if length_bytes == 4 => Some(u32::from_le_bytes([a, b, c, d]) as usize),
         _ => None,
     };
     let mut header = Vec::new();
@@ -78,24 +79,8 @@ fn bounded_header<R: Read>(mut reader: R) -> Result<impl Read, Error> {
             )));
         }
     }
-    let replay = Cursor::new(preamble)
-        .take(filled as u64)
-        .chain(Cursor::new(header));
+    let replay = Cursor::new(preamble).chain(Cursor::new(header));
     Ok(replay.chain(reader))
-}
-
-/// Reads into `buf` until it is full or the stream ends; the count read.
-fn fill(reader: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
-    let mut filled = 0;
-    while filled < buf.len() {
-        match reader.read(&mut buf[filled..]) {
-            Ok(0) => break,
-            Ok(k) => filled += k,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-            Err(e) => return Err(e),
-        }
-    }
-    Ok(filled)
 }
 
 /// The deepest nesting of `{`, `[` and `(` outside quoted strings (closing brackets
