@@ -93,6 +93,51 @@ impl Window {
     }
 }
 
+/// The `n`-point symmetric Tukey (tapered cosine) window with taper fraction
+/// `alpha`, SciPy's `scipy.signal.windows.tukey(n, alpha)`: flat in the middle, a
+/// half cosine over `⌊alpha (n − 1)/2⌋ + 1` samples at each end,
+///
+/// ```text
+/// w[i] = ½ (1 + cos(π (2i / (alpha (n − 1)) − 1)))             i ≤ alpha (n − 1)/2
+/// w[i] = 1                                                     in between
+/// w[i] = w[n − 1 − i]                                          at the other end
+/// ```
+///
+/// `alpha = 0` is the rectangular window, `alpha = 1` the symmetric Hann window. A
+/// taper makes a record's ends meet smoothly when it is treated as one period of a
+/// periodic signal (the DFT's view), so that lines not periodic in the record leak
+/// like `1/k³` instead of `1/k` away from their bins (F. J. Harris, *Proc. IEEE* 66
+/// (1978) 51, §V.E).
+///
+/// # Errors
+/// [`DiagnosticsError::EmptyInput`] for `n = 0`, [`DiagnosticsError::Parameter`] for
+/// `alpha` outside `[0, 1]`.
+pub fn tukey(n: usize, alpha: f64) -> Result<Vec<f64>> {
+    let alpha = check::in_range("alpha", alpha, 0.0..=1.0, "must be in [0, 1]")?;
+    if n == 0 {
+        return Err(DiagnosticsError::EmptyInput { name: "n" });
+    }
+    let m = (n - 1) as f64;
+    let width = (alpha * m / 2.0).floor() as usize;
+    let rise = |i: usize| {
+        if alpha == 0.0 || n == 1 {
+            1.0
+        } else {
+            0.5 * (1.0 + (core::f64::consts::PI * (2.0 * i as f64 / (alpha * m) - 1.0)).cos())
+        }
+    };
+    Ok((0..n)
+        .map(|i| {
+            let j = i.min(n - 1 - i);
+            if j <= width {
+                rise(j)
+            } else {
+                1.0
+            }
+        })
+        .collect())
+}
+
 /// A one-sided spectrum on the frequency grid `f[k] = k · frequency_step_hz`.
 #[derive(Debug, Clone, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

@@ -36,6 +36,12 @@
 //! log-magnitude is taken as `ln(ε M)` in the lifter. An all-zero `x` (`M = 0`) is an
 //! error.
 //!
+//! **Finite records.** A line that is not periodic in the record (a shaft harmonic
+//! of a measured signal, almost always) leaks into every bin; where its leakage
+//! exceeds the noise, `X/|X|` gives the bins the phase of the jump between the last
+//! and the first sample, and `x_w` bursts at both ends. Taper the record first, as
+//! [`crate::diagnosis::Prewhitening::Cepstrum`] does ([`crate::spectrum::tukey`]).
+//!
 //! The FFTs are the crate's complex plans (any length, Good–Thomas + Bluestein for a
 //! large prime factor). Golden vectors from NumPy (`tests/data/make_whiten_golden.py`)
 //! agree to `1e-12` of the largest output sample.

@@ -205,3 +205,32 @@ fn decimate_matches_scipy() {
         assert_close(&format!("decimate q{q}"), &got, want, 1e-12, max_abs(want));
     }
 }
+
+/// `scipy.signal.windows.tukey(n, alpha)` (symmetric) for lengths 1 to 257 and
+/// taper fractions 0 (rectangular) to 1 (Hann): every coefficient within 1e-14
+/// (SciPy forms the right-hand taper by its own expression, this crate mirrors the
+/// left one: the two differ by rounding, 2e-15 at most);
+/// a fraction outside [0, 1] and an empty window are errors naming the parameter.
+#[test]
+fn tukey_matches_scipy() {
+    let g = golden();
+    for (n, alpha) in [
+        (1usize, 0.5),
+        (2, 0.5),
+        (11, 0.0),
+        (11, 0.3),
+        (64, 0.1),
+        (101, 0.1),
+        (100, 1.0),
+        (257, 0.77),
+    ] {
+        let want = &g[&format!("tukey/n{n}_a{alpha:?}")];
+        let got = diagnostics::spectrum::tukey(n, alpha).unwrap();
+        assert_close(&format!("tukey n{n} a{alpha}"), &got, want, 1e-14, 1.0);
+    }
+    let e = diagnostics::spectrum::tukey(10, 1.5)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("alpha") && e.contains("1.5"), "{e}");
+    assert!(diagnostics::spectrum::tukey(0, 0.1).is_err());
+}

@@ -161,6 +161,32 @@ proptest! {
 }
 
 proptest! {
+    /// The Tukey window: coefficients in [0, 1], symmetric to the bit, all ones for
+    /// `alpha = 0`, else 0 at the ends; a fraction outside [0, 1] an error naming
+    /// `alpha`.
+    #[test]
+    fn tukey_is_a_symmetric_taper(n in 1usize..600, alpha in -0.5f64..1.5) {
+        match diagnostics::spectrum::tukey(n, alpha) {
+            Ok(w) => {
+                prop_assert!((0.0..=1.0).contains(&alpha));
+                prop_assert_eq!(w.len(), n);
+                prop_assert!(w.iter().all(|v| (0.0..=1.0).contains(v)));
+                prop_assert!(w.iter().zip(w.iter().rev()).all(|(a, b)| a == b));
+                if alpha == 0.0 || n == 1 {
+                    prop_assert!(w.iter().all(|&v| v == 1.0));
+                } else {
+                    prop_assert!(w[0] == 0.0 && w[n - 1] == 0.0);
+                }
+            }
+            Err(e) => {
+                prop_assert!(!(0.0..=1.0).contains(&alpha));
+                prop_assert!(e.to_string().contains("alpha"));
+            }
+        }
+    }
+}
+
+proptest! {
     #![proptest_config(ProptestConfig::with_cases(40))]
 
     /// No panic through the whole diagnosis on arbitrary *finite* signals, which

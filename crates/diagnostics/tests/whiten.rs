@@ -79,3 +79,36 @@ fn whitening_flattens_known_harmonics() {
     assert!(after.iter().all(|&l| l <= 3.0));
     assert!(top_after <= 3.0);
 }
+
+/// The diagnosis's cepstrum step tapers the record first
+/// ([`diagnostics::diagnosis::CEPSTRUM_TAPER_ALPHA`]). Ten shaft harmonics that are
+/// not periodic in the record (59.86 periods of 29.93 Hz in 2 s) over white noise:
+/// whitened as they are, the leakage of the jump between the record's last and first
+/// samples becomes a burst at both ends, larger than any interior sample; tapered,
+/// the first and last 1 % stay below the largest sample of the middle half.
+#[test]
+fn the_diagnosis_tapers_before_whitening_so_the_ends_do_not_burst() {
+    use diagnostics::diagnosis::Prewhitening;
+    let (fs, n, fr) = (12_000.0, 24_000, 29.93);
+    let mut rng = SplitMix64::new(7);
+    let phases: Vec<f64> = (0..10).map(|_| 2.0 * PI * rng.uniform()).collect();
+    let w = noise(n, 1.0, 3);
+    let lines = shaft_harmonics(n, fs, fr, 30.0, &phases);
+    let x: Vec<f64> = (0..n).map(|i| lines[i] + w[i]).collect();
+    let ends_over_interior = |y: &[f64]| {
+        let edge = n / 100;
+        let peak = |s: &[f64]| s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        peak(&y[..edge]).max(peak(&y[n - edge..])) / peak(&y[n / 4..3 * n / 4])
+    };
+    let plain = ends_over_interior(&WhitenPlanner::new().whiten(&x).unwrap());
+    let tapered = ends_over_interior(&Prewhitening::Cepstrum.apply(&x, fs).unwrap().unwrap());
+    println!(
+        "largest end sample / largest interior sample: plain {plain:.2}, tapered {tapered:.2}"
+    );
+    assert!(
+        plain > 2.0,
+        "the untapered record should burst at its ends ({plain})"
+    );
+    assert!(tapered < 1.0, "{tapered}");
+    assert_eq!(Prewhitening::None.apply(&x, fs).unwrap(), None);
+}

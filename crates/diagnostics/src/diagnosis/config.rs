@@ -7,10 +7,12 @@ use crate::band::{
 };
 use crate::demodulation::{Demodulation, EnvelopeKind};
 use crate::discount::{check_mains, check_speed_tolerance};
+use crate::drs::{DrsConfig, DrsPlanner};
 use crate::error::Result;
 use crate::filter::check_order;
 use crate::frequencies::{check_harmonics, check_slip, FaultFrequencies, FaultKind};
-use crate::spectrum::Window;
+use crate::spectrum::{tukey, Window};
+use crate::whiten::WhitenPlanner;
 
 use super::speed::SpeedSource;
 
@@ -64,6 +66,11 @@ pub enum Prewhitening {
     /// Cepstrum pre-whitening, `x_w = Re IFFT(X / |X|)` (Borghesani et al. 2013,
     /// [`crate::whiten`]): shaft harmonics and other discrete lines, and the
     /// resonances' spectral shape, flattened before the kurtogram and the band-pass.
+    /// The record is first tapered by a Tukey window of [`CEPSTRUM_TAPER_ALPHA`]
+    /// ([`crate::spectrum::tukey`]): a line that is not periodic in the record leaks
+    /// into every bin, and whitening gives those bins the phase of the jump between
+    /// the record's last and first samples, a burst at the record's ends that the
+    /// kurtogram would take for the most impulsive band.
     Cepstrum,
     /// Discrete/random separation (Antoni & Randall 2004, [`crate::drs`]) with the
     /// defaults for the record, [`crate::drs::DrsConfig::for_record`]: the random
@@ -83,6 +90,26 @@ impl Prewhitening {
         }
     }
 
+    /// The signal that replaces `x` (sampled at `fs` Hz) in the diagnosis: `None`
+    /// for [`Prewhitening::None`], else the pre-whitened record of the same length.
+    ///
+    /// # Errors
+    /// Those of [`crate::whiten::WhitenPlanner::whiten_into`] and
+    /// [`crate::drs::DrsPlanner::random_part`].
+    pub fn apply(self, x: &[f64], fs: f64) -> Result<Option<Vec<f64>>> {
+        Ok(match self {
+            Prewhitening::None => None,
+            Prewhitening::Cepstrum => {
+                let taper = tukey(x.len().max(1), CEPSTRUM_TAPER_ALPHA)?;
+                let tapered: Vec<f64> = x.iter().zip(&taper).map(|(v, w)| v * w).collect();
+                Some(WhitenPlanner::new().whiten(&tapered)?)
+            }
+            Prewhitening::Drs => {
+                Some(DrsPlanner::new().random_part(x, &DrsConfig::for_record(fs, x.len())?)?)
+            }
+        })
+    }
+
     /// The option of a label ([`Prewhitening::name`]), `None` for another text.
     pub fn from_name(name: &str) -> Option<Self> {
         [
@@ -94,6 +121,13 @@ impl Prewhitening {
         .find(|p| p.name() == name)
     }
 }
+
+/// Taper fraction of the Tukey window applied before cepstrum pre-whitening
+/// ([`Prewhitening::Cepstrum`]): a half cosine over 5 % of the record at each end.
+/// Without it the whitened CWRU records carry a burst of 6–57 RMS at their ends
+/// (2.5 times their largest interior sample, median of the 19 shared records);
+/// with it their ends stay below the interior's largest sample (`docs/diagnostics.md`).
+pub const CEPSTRUM_TAPER_ALPHA: f64 = 0.1;
 
 /// Default relative uncertainty of the stated shaft speed (0.2 %).
 const SPEED_TOLERANCE: f64 = 0.002;

@@ -7,7 +7,8 @@
 //! reproducible rule in place of visual inspection:
 //!
 //! 0. **Pre-whitening** (optional, [`Prewhitening`]; default none): cepstrum
-//!    pre-whitening `x_w = Re IFFT(X/|X|)` ([`crate::whiten`]), or the random part
+//!    pre-whitening `x_w = Re IFFT(X/|X|)` of the record tapered by a Tukey window
+//!    ([`crate::whiten`], [`CEPSTRUM_TAPER_ALPHA`]), or the random part
 //!    of the discrete/random separation ([`crate::drs`], defaults for the record),
 //!    replaces the signal in the steps below (the indicators stay those of the raw
 //!    signal).
@@ -136,7 +137,7 @@ mod verdict;
 
 use bearing_kinematics::check;
 
-pub use config::{DiagnosisConfig, Prewhitening};
+pub use config::{DiagnosisConfig, Prewhitening, CEPSTRUM_TAPER_ALPHA};
 pub use evidence::{FaultEvidence, HarmonicEvidence, SidebandEvidence};
 pub use grading::{Grade, Support, MODULATION_LINES, MODULATION_ORDER};
 pub use speed::{DiagnosisSpeed, SpeedSource, SpeedSpectrum, SPEED_HARMONICS, SPEED_MIN_LINES};
@@ -148,13 +149,11 @@ pub use crate::discount::{DeterministicLine, DeterministicLines, Discount};
 
 use crate::band::{select_band, BandChoice};
 use crate::demodulation::Demodulated;
-use crate::drs::{DrsConfig, DrsPlanner};
 use crate::error::{check_signal, Result};
 use crate::frequencies::{FaultFrequencies, FaultKind, Geometry};
 use crate::indicators::Indicators;
 use crate::kurtogram::Kurtogram;
 use crate::spectrum::{Spectrum, SpectrumPlanner};
-use crate::whiten::WhitenPlanner;
 
 /// Result of [`diagnose`].
 #[derive(Debug, Clone, PartialEq)]
@@ -224,13 +223,7 @@ pub fn diagnose(
     check::positive("fs", fs)?;
     let given = geometry.fault_frequencies_hz(shaft_hz)?;
     let indicators = Indicators::compute(x)?;
-    let whitened = match config.prewhitening() {
-        Prewhitening::None => None,
-        Prewhitening::Cepstrum => Some(WhitenPlanner::new().whiten(x)?),
-        Prewhitening::Drs => {
-            Some(DrsPlanner::new().random_part(x, &DrsConfig::for_record(fs, x.len())?)?)
-        }
-    };
+    let whitened = config.prewhitening().apply(x, fs)?;
     let raw = x;
     let x = whitened.as_deref().unwrap_or(x);
     let BandChoice { band, kurtogram } =

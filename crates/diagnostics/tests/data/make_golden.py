@@ -199,6 +199,11 @@ for q, n in ((2, 101), (5, 203), (8, 400)):
     put(f"decimate/q{q}/x", x)
     put(f"decimate/q{q}/y", y)
 
+# --- tukey ---------------------------------------------------------------------
+# diagnostics::spectrum::tukey(n, alpha) = scipy.signal.windows.tukey(n, alpha) (sym).
+for n, alpha in ((1, 0.5), (2, 0.5), (11, 0.0), (11, 0.3), (64, 0.1), (101, 0.1), (100, 1.0), (257, 0.77)):
+    put(f"tukey/n{n}_a{alpha}", sig.windows.tukey(n, alpha))
+
 with open(OUT, "w") as fh:
     fh.write("\n".join(lines) + "\n")
 print(f"wrote {len(lines)} records to {OUT} ({os.path.getsize(OUT)} bytes)", file=sys.stderr)
