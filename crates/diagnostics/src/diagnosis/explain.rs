@@ -5,7 +5,9 @@ use core::fmt::Write;
 use crate::discount::Discount;
 use crate::frequencies::{FaultKind, LineKey};
 
-use super::{Diagnosis, FaultEvidence, Grade, HarmonicEvidence, Verdict, DOMINANCE};
+use super::{
+    Diagnosis, FaultEvidence, Grade, HarmonicEvidence, Verdict, DOMINANCE, MODULATION_LINES,
+};
 
 impl Diagnosis {
     /// A multi-line explanation of the verdict from the returned evidence, by the rule
@@ -21,7 +23,9 @@ impl Diagnosis {
         let _ = writeln!(
             out,
             "rule: a line counts if it is {:.1} dB over its local median, not shared with a stronger family and not a \
-             deterministic line; a family is clear with its principal line at {:.1} dB and 2 counted harmonics, \
+             deterministic line; a comb lying on the lattice of another family whose modulation is present ({MODULATION_LINES} of its \
+             modulation lines detected, not discounted) is that family's image, taken from a stronger family, and from a weaker one \
+             when an inner comb shows no shaft sidebands of its own; a family is clear with its principal line at {:.1} dB and 2 counted harmonics, \
              probable with 2 counted harmonics or 1 and 2 counted modulation lines; a lone line gives no verdict; \
              a clear verdict needs {DOMINANCE} times the score of every other probable family; with ball evidence \
              present a race is named only if its comb is clear",
