@@ -19,7 +19,10 @@
 //! (`*_FE`) selects the `FE` channel and the 6203 unless `--key`/`--bearing` say
 //! otherwise. The shaft speed is refined from the shaft harmonics (`speed` in the JSON,
 //! `shaft speed estimated` in the text). A `.npz` holding a `shaft_angle` array (as
-//! `simulate` writes) is order-tracked: its figures show the envelope order spectrum.
+//! `simulate` writes) is order-tracked: it is diagnosed over shaft orders
+//! (`diagnose_in_orders`, `"domain": {"orders": …}` in the JSON), so that a run-up is
+//! diagnosed as a constant-speed record is, and its figures show the envelope order
+//! spectrum.
 //!
 //! Where `--fs` or `--rpm` is not given and the file states the value (a `.wav` header,
 //! a `.mat` file's `sr`/`rate`/`X097RPM`), the file's value is used, else the value a
@@ -33,7 +36,9 @@ use std::process::ExitCode;
 
 use bearing_vibration::batch::{BatchRow, BatchTable};
 use bearing_vibration::bearing_kinematics::{catalogue, Geometry};
-use bearing_vibration::diagnostics::diagnosis::{BandSelection, DiagnosisConfig, Prewhitening};
+use bearing_vibration::diagnostics::diagnosis::{
+    BandSelection, DiagnosisConfig, Domain, Prewhitening,
+};
 use bearing_vibration::diagnostics::order::ShaftAngle;
 use bearing_vibration::io;
 use bearing_vibration::report::{self, DiagnosedRecord, FigureOptions, Recording, Report};
@@ -372,7 +377,13 @@ fn diagnose_file(
             let _ = writeln!(t, "{what} from the {} ({flag} not given)", s.source);
         }
     }
+    let unit = d.domain.unit();
     let _ = match &d.speed.estimate {
+        _ if d.domain != Domain::Time => writeln!(
+            t,
+            "order-tracked by the record's shaft_angle: mean shaft speed {:.2} rpm; every line below in orders",
+            d.speed.rpm()
+        ),
         Some(e) => writeln!(
             t,
             "shaft speed estimated {:.2} rpm from {} shaft harmonics (given {})",
@@ -384,7 +395,7 @@ fn diagnose_file(
     };
     let _ = writeln!(
         t,
-        "fault frequencies (Hz): shaft {:.2}, FTF {:.2}, BPFO {:.2}, BPFI {:.2}, BSF {:.2}",
+        "fault frequencies ({unit}): shaft {:.2}, FTF {:.2}, BPFO {:.2}, BPFI {:.2}, BSF {:.2}",
         f.shaft, f.ftf, f.bpfo, f.bpfi, f.bsf
     );
     let _ = writeln!(
@@ -395,7 +406,7 @@ fn diagnose_file(
     for e in &d.evidence {
         let _ = write!(
             t,
-            "{:<6} nominal {:>7.2} Hz, estimated {:>7.2} Hz, harmonics detected {}, sidebands {}, score {:>5.1} dB, grade {}:",
+            "{:<6} nominal {:>7.2} {unit}, estimated {:>7.2} {unit}, harmonics detected {}, sidebands {}, score {:>5.1} dB, grade {}:",
             format!("{:?}", e.kind).to_lowercase(),
             e.nominal_hz,
             e.estimated_hz,

@@ -12,7 +12,8 @@
 //!
 //! `S` is in the signal's unit (envelope) or its square (squared envelope), on bins
 //! `k fs / N` Hz; scaling in [`crate::spectrum`]. The planner keeps the FFT plans and
-//! buffers between calls.
+//! buffers between calls. [`Demodulation::apply_in_orders`] resamples `e` to the
+//! shaft angle first, so that `S` is over shaft orders ([`crate::order`]).
 //!
 //! ```
 //! use diagnostics::band::{BandSource, SelectedBand};
@@ -41,6 +42,7 @@
 use crate::band::SelectedBand;
 use crate::error::Result;
 use crate::filter::{butter, check_order, sosfiltfilt, BandType};
+use crate::order::{OrderPlanner, ShaftAngle};
 use crate::spectrum::{Spectrum, SpectrumPlanner, Window};
 
 /// Which envelope is transformed.
@@ -148,12 +150,7 @@ impl Demodulation {
         fs: f64,
         band: &SelectedBand,
     ) -> Result<Demodulated> {
-        let sos = butter(
-            self.filter_order,
-            BandType::Bandpass(band.low_hz, band.high_hz),
-            fs,
-        )?;
-        let filtered = sosfiltfilt(&sos, x)?;
+        let filtered = self.band_pass(x, fs, band)?;
         let spectrum = match self.envelope {
             EnvelopeKind::Envelope => planner.envelope_spectrum(&filtered, fs, self.window)?,
             EnvelopeKind::Squared => {
@@ -161,5 +158,49 @@ impl Demodulation {
             }
         };
         Ok(Demodulated { filtered, spectrum })
+    }
+
+    /// The band-pass of [`Demodulation::apply`] alone: `x` (`fs` Hz) filtered
+    /// zero-phase in `band`.
+    ///
+    /// # Errors
+    /// As [`Demodulation::apply`].
+    pub fn band_pass(&self, x: &[f64], fs: f64, band: &SelectedBand) -> Result<Vec<f64>> {
+        let sos = butter(
+            self.filter_order,
+            BandType::Bandpass(band.low_hz, band.high_hz),
+            fs,
+        )?;
+        sosfiltfilt(&sos, x)
+    }
+
+    /// [`Demodulation::apply`] over shaft orders: `x`, sampled at `angle.fs()` Hz, is
+    /// band-passed in time (the resonance is fixed in Hz), its envelope (or squared
+    /// envelope) taken in time and resampled to `planner`'s samples per revolution,
+    /// and the spectrum's axis is in orders ([`crate::order`]): `frequency_step_hz`
+    /// holds the order step, frequencies read as orders.
+    ///
+    /// # Errors
+    /// As [`Demodulation::apply`] and [`OrderPlanner::resample_into`].
+    pub fn apply_in_orders(
+        &self,
+        planner: &mut OrderPlanner,
+        x: &[f64],
+        angle: &ShaftAngle,
+        band: &SelectedBand,
+    ) -> Result<Demodulated> {
+        let filtered = self.band_pass(x, angle.fs(), band)?;
+        let orders = match self.envelope {
+            EnvelopeKind::Envelope => {
+                planner.envelope_order_spectrum(&filtered, angle, self.window)?
+            }
+            EnvelopeKind::Squared => {
+                planner.squared_envelope_order_spectrum(&filtered, angle, self.window)?
+            }
+        };
+        Ok(Demodulated {
+            filtered,
+            spectrum: orders.as_spectrum().clone(),
+        })
     }
 }

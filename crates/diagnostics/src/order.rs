@@ -105,6 +105,31 @@ use crate::spectrum::{Spectrum, SpectrumPlanner, Window};
 /// Half-width `A` of the interpolation kernel, in input samples.
 pub const INTERPOLATION_HALF_WIDTH: usize = 16;
 
+/// Orders up to `PASSBAND · R · f_min / f_max` (`R` samples per revolution, `f_min`
+/// and `f_max` the slowest and fastest shaft speed) pass the anti-alias filter within
+/// 0.12 dB over the whole record: it is flat to `0.7 × ρ fs / 2` (module docs).
+pub const PASSBAND: f64 = 0.35;
+
+/// The samples per revolution `R` for orders up to `top_order` over `speed`: the
+/// smallest power of two, at least 64, with `top_order ≤ PASSBAND · R · f_min / f_max`.
+///
+/// # Errors
+/// [`DiagnosticsError::Parameter`] if `top_order` is not finite and positive, or if
+/// `R` would exceed 65 536.
+pub fn samples_per_rev_for(top_order: f64, speed: &SpeedRange) -> Result<usize> {
+    let top = positive("top_order", top_order)?;
+    let need = top * speed.max_hz / (PASSBAND * speed.min_hz);
+    if need.is_nan() || need > 65_536.0 {
+        return Err(ParameterError::new(
+            "top_order",
+            top_order,
+            "needs more than 65536 samples per revolution over this speed range",
+        )
+        .into());
+    }
+    Ok((need.ceil() as usize).next_power_of_two().max(64))
+}
+
 /// Output samples at most per input sample (guards against absurd resampling).
 const MAX_UPSAMPLING: usize = 64;
 
@@ -313,6 +338,39 @@ impl ShaftAngle {
         self.fs
     }
 
+    /// The shaft speed over the tracked samples of a signal of `len` samples: the
+    /// slowest and fastest sample-to-sample speed `(θ[n+1] − θ[n]) fs / 2π` and the
+    /// mean `(θ_last − θ_first) fs / (2π (count − 1))`, Hz.
+    ///
+    /// # Errors
+    /// As [`OrderPlanner::resample_into`] for the angle; [`DiagnosticsError::TooShort`]
+    /// if fewer than two samples are tracked.
+    pub fn speed_range_hz(&self, len: usize) -> Result<SpeedRange> {
+        let mut theta = Vec::new();
+        self.sample_angles(len, &mut theta)?;
+        if theta.len() < 2 {
+            return Err(DiagnosticsError::TooShort {
+                name: "x",
+                len,
+                required: 2,
+                reason: "the shaft speed needs two tracked samples",
+            });
+        }
+        let per_step = self.fs / (2.0 * PI);
+        let (lo, hi) = theta
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), d| {
+                (lo.min(d), hi.max(d))
+            });
+        let span = theta[theta.len() - 1] - theta[0];
+        Ok(SpeedRange {
+            min_hz: lo * per_step,
+            mean_hz: span * per_step / (theta.len() - 1) as f64,
+            max_hz: hi * per_step,
+        })
+    }
+
     /// Writes `θ[n]` of the tracked samples of a signal of `len` samples into
     /// `theta`; returns the index of the first tracked sample.
     fn sample_angles(&self, len: usize, theta: &mut Vec<f64>) -> Result<usize> {
@@ -355,6 +413,18 @@ impl ShaftAngle {
         }
         Ok(first)
     }
+}
+
+/// The shaft speed over a record ([`ShaftAngle::speed_range_hz`]), Hz.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SpeedRange {
+    /// The slowest sample-to-sample speed, Hz.
+    pub min_hz: f64,
+    /// The mean speed, Hz.
+    pub mean_hz: f64,
+    /// The fastest sample-to-sample speed, Hz.
+    pub max_hz: f64,
 }
 
 /// A signal sampled at equal steps of shaft angle.

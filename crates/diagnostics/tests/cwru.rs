@@ -18,7 +18,7 @@ use common::rule::assert_verdict_follows_from_evidence;
 use common::{cwru_dir, cwru_extra_dir, read_npz};
 use diagnostics::diagnosis::{diagnose, Diagnosis, DiagnosisConfig, Grade, Verdict};
 use diagnostics::filter::{butter, sosfiltfilt, BandType};
-use diagnostics::frequencies::FaultKind;
+use diagnostics::frequencies::{FaultKind, Geometry};
 use diagnostics::spectrum::{SpectrumPlanner, Window};
 
 const SHAFT_HZ: f64 = 1797.0 / 60.0;
@@ -29,8 +29,10 @@ fn diagnose_record(dir: &Path, file: &str) -> Diagnosis {
     diagnose_with(dir, file, &DiagnosisConfig::default())
 }
 
-/// As [`diagnose_record`] with `config`.
-fn diagnose_with(dir: &Path, file: &str, config: &DiagnosisConfig) -> Diagnosis {
+/// The samples, rate and bearing of `file` of `dir`, from its name: the `FE` channel
+/// and the 6203 for a fan-end record, else `DE` and the 6205; 48 kHz for the healthy
+/// record, else 12 kHz.
+fn record_inputs(dir: &Path, file: &str) -> (Vec<f64>, f64, Geometry) {
     let fan_end = file.contains("_FE");
     let x = read_npz(&dir.join(file), if fan_end { "FE" } else { "DE" });
     let fs = if file.contains("Normal") {
@@ -43,14 +45,13 @@ fn diagnose_with(dir: &Path, file: &str, config: &DiagnosisConfig) -> Diagnosis 
     } else {
         "6205-2RS JEM"
     };
-    let d = diagnose(
-        &x,
-        fs,
-        SHAFT_HZ,
-        &catalogue::lookup(bearing).unwrap(),
-        config,
-    )
-    .unwrap();
+    (x, fs, catalogue::lookup(bearing).unwrap())
+}
+
+/// As [`diagnose_record`] with `config`.
+fn diagnose_with(dir: &Path, file: &str, config: &DiagnosisConfig) -> Diagnosis {
+    let (x, fs, geometry) = record_inputs(dir, file);
+    let d = diagnose(&x, fs, SHAFT_HZ, &geometry, config).unwrap();
     println!(
         "== {file}: {} / {} — band {:.0}–{:.0} Hz ({:?}); {}\n{}",
         d.verdict,
@@ -321,4 +322,74 @@ fn prewhitening_is_not_the_default_because_it_does_not_help() {
             );
         }
     }
+}
+
+/// Over orders, a constant-speed record is diagnosed as over frequency. Every shared
+/// record is tracked by a constant shaft speed at the speed its own diagnosis
+/// estimated (`ShaftAngle::from_speed_profile`) and diagnosed by `diagnose_in_orders`:
+/// each verdict graded clear over frequency is the same over orders, each `none` stays
+/// `none`, and the named family's counted lines lie at the same multiples of the shaft
+/// speed within one bin (`1/revolutions` orders; the two spectra are of the same
+/// record, one over `1/T` Hz bins, the other over orders after resampling). A
+/// *probable* verdict rests on lines near the 10 and 16 dB thresholds, where the
+/// resampling's fraction of a dB can move it: those that change are printed with the
+/// explanation over orders (docs/diagnostics.md, "Diagnosis over orders").
+#[test]
+fn constant_speed_records_get_the_same_verdict_over_orders() {
+    use diagnostics::diagnosis::diagnose_in_orders;
+    use diagnostics::order::ShaftAngle;
+    let folders = [cwru_dir(), cwru_extra_dir()];
+    let (mut same, mut all) = (0, 0);
+    for dir in folders.iter().flatten() {
+        for f in records(dir) {
+            let over_time = diagnose_record(dir, &f);
+            let (x, fs, geometry) = record_inputs(dir, &f);
+            let rpm = over_time.speed.rpm();
+            let t_end = (x.len() - 1) as f64 / fs;
+            let angle = ShaftAngle::from_speed_profile(&[0.0, t_end], &[rpm, rpm], fs).unwrap();
+            let config = DiagnosisConfig::default();
+            let over_orders = diagnose_in_orders(&x, &angle, &geometry, &config).unwrap();
+            println!(
+                "{f}: over time {} ({}), over orders {} ({}); {}",
+                over_time.verdict,
+                over_time.grade,
+                over_orders.verdict,
+                over_orders.grade,
+                over_orders.summary
+            );
+            assert_verdict_follows_from_evidence(&f, &over_orders);
+            all += 1;
+            if over_orders.verdict != over_time.verdict {
+                println!("{}", over_orders.explanation());
+                assert!(
+                    over_time.grade == Grade::Probable,
+                    "{f}: a {} verdict over time changed over orders",
+                    over_time.grade
+                );
+                continue;
+            }
+            same += 1;
+            let named = |d: &Diagnosis| {
+                d.verdict
+                    .fault_kind()
+                    .and_then(|k| d.evidence_for(k).cloned())
+            };
+            if let (Some(a), Some(b)) = (named(&over_time), named(&over_orders)) {
+                let bin = over_orders.spectrum.frequency_step_hz;
+                for (ha, hb) in a.harmonics.iter().zip(&b.harmonics) {
+                    if ha.counted() && hb.counted() {
+                        let (fa, fb) =
+                            (ha.frequency_hz / over_time.speed.shaft_hz, hb.frequency_hz);
+                        assert!(
+                            (fa - fb).abs() <= bin,
+                            "{f} {:?} {}: {fa} vs {fb} orders",
+                            a.kind,
+                            ha.order
+                        );
+                    }
+                }
+            }
+        }
+    }
+    println!("same verdict over orders as over frequency: {same} of {all}");
 }

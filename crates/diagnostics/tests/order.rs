@@ -237,3 +237,51 @@ fn bad_inputs_give_typed_errors() {
         Err(DiagnosticsError::TooShort { .. })
     ));
 }
+
+/// The diagnosis over orders on a run-up. A BPFO impulse train of the 6205 (order
+/// 3.5848) through a 3 kHz resonance, speed ramping 24 → 36 Hz (±20 %) over 10 s,
+/// white noise: [`diagnose_in_orders`] calls it outer race with its three harmonics
+/// within 0.1 % of `h × 3.5848` orders, by each of the three angle sources; the
+/// diagnosis over frequency at the mean speed (30 Hz) finds no outer comb: the line
+/// is smeared over 40 % of its frequency.
+#[test]
+fn a_run_up_is_diagnosed_over_orders() {
+    use bearing_kinematics::catalogue;
+    use diagnostics::diagnosis::{diagnose, diagnose_in_orders, DiagnosisConfig, Domain, Verdict};
+    let geometry = catalogue::lookup("6205").unwrap();
+    let bpfo_order = geometry.fault_frequencies_hz(1.0).unwrap().bpfo;
+    let impacts: Vec<f64> = (0..)
+        .map(|i| time_of(2.0 * PI * i as f64 / bpfo_order))
+        .take_while(|&t| t < T)
+        .collect();
+    let ring = ring_at(&impacts, FS, N, 3000.0, 800.0);
+    let w = noise(N, 0.3, 9);
+    let x: Vec<f64> = ring.iter().zip(&w).map(|(r, w)| r + w).collect();
+    let config = DiagnosisConfig::default();
+    for (name, angle) in angles() {
+        let d = diagnose_in_orders(&x, &angle, &geometry, &config).unwrap();
+        assert!(matches!(d.domain, Domain::Orders { .. }), "{name}");
+        assert_eq!(d.verdict, Verdict::Outer, "{name}: {}", d.summary);
+        let outer = &d.evidence[0];
+        for h in &outer.harmonics {
+            let want = h.order as f64 * bpfo_order;
+            println!(
+                "{name}: {}×BPFO at {:.5} orders ({:.1} dB)",
+                h.order, h.frequency_hz, h.level_db
+            );
+            assert!(
+                h.counted() && (h.frequency_hz - want).abs() / want < 1e-3,
+                "{name}: {h:?}"
+            );
+        }
+        assert!(
+            (d.speed.shaft_hz - F0).abs() / F0 < 1e-3,
+            "{name}: mean speed {}",
+            d.speed.shaft_hz
+        );
+    }
+    let over_time = diagnose(&x, FS, F0, &geometry, &config).unwrap();
+    println!("over frequency at the mean speed: {}", over_time.summary);
+    assert_ne!(over_time.verdict, Verdict::Outer);
+    assert_eq!(over_time.domain, Domain::Time);
+}

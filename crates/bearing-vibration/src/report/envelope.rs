@@ -11,13 +11,13 @@
 
 use diagnostics::background::BackgroundWindow;
 use diagnostics::demodulation::EnvelopeKind;
-use diagnostics::diagnosis::{BandSource, Diagnosis, FaultEvidence};
+use diagnostics::diagnosis::{BandSource, Diagnosis, Domain, FaultEvidence};
 use diagnostics::frequencies::{FaultKind, Line, LineKey};
 use plotters::prelude::*;
 
 use super::figures::{
-    draw_axes, family_colour, level_label, pixel, plot_box, squared, verdict_family, verdict_text,
-    FigureOptions, GREY, INK, LABEL_PX, SUBTITLE_PX, TITLE_PX, WIDTH,
+    draw_axes, family_colour, level_label, pixel, plot_box, squared, verdict_text, FigureOptions,
+    GREY, INK, LABEL_PX, SUBTITLE_PX, TITLE_PX, WIDTH,
 };
 use super::overlay::{lanes, Anchor, Overlay, Stroke};
 use super::record::DiagnosedRecord;
@@ -77,6 +77,8 @@ struct Frame<'c, 'a> {
     top_hz: f64,
     y_range: (f64, f64),
     scale: Scale,
+    /// The axis unit, `Hz` or `orders` ([`diagnostics::diagnosis::Domain::unit`]).
+    unit: &'static str,
 }
 
 impl Frame<'_, '_> {
@@ -116,7 +118,7 @@ impl Frame<'_, '_> {
                 ("data-label", label.to_owned()),
                 ("data-hz", format!("{hz}")),
             ],
-            Some(&format!("{label} = {hz:.2} Hz ({note})")),
+            Some(&format!("{label} = {hz:.2} {} ({note})", self.unit)),
         );
     }
 }
@@ -182,7 +184,11 @@ pub(super) fn figure(
             .y_label_area_size(92)
             .build_cartesian_2d(TickAxis::new(0.0, top_hz, 10), TickAxis::new(y0, y1, 6))
             .map_err(plot_err)?;
-        draw_axes(&mut chart, "frequency (Hz)", &y_desc)?;
+        let axis = match d.domain {
+            Domain::Time => "frequency (Hz)",
+            Domain::Orders { .. } => "order (cycles per shaft revolution)",
+        };
+        draw_axes(&mut chart, axis, &y_desc)?;
         let (left, top, right, bottom) = plot_box(&chart);
         let grey = match scale {
             Scale::Linear => RGBColor(60, 60, 60),
@@ -203,6 +209,7 @@ pub(super) fn figure(
             top_hz,
             y_range: (y0, y1),
             scale,
+            unit: d.domain.unit(),
         };
         let mut labels = Vec::new();
         overlay.open("markers reference", &[]);
@@ -232,7 +239,7 @@ pub(super) fn figure(
             }
         }
         overlay.close();
-        let verdict = verdict_family(d.verdict);
+        let verdict = d.verdict.fault_kind();
         let mut families: Vec<&FaultEvidence> = d.evidence.iter().collect();
         families.sort_by_key(|e| Some(e.kind) == verdict);
         for e in families {
@@ -326,7 +333,8 @@ fn family(
                 class,
                 &[("data-label", name.clone())],
                 Some(&format!(
-                    "{name}: {class} {value:.3e} over {a:.1}-{b:.1} Hz"
+                    "{name}: {class} {value:.3e} over {a:.1}-{b:.1} {}",
+                    frame.unit
                 )),
             );
         }
@@ -340,7 +348,7 @@ fn family(
                 Some(colour),
                 solid(1.0),
                 "marker estimated",
-                Some(&format!("{name} estimated {est:.2} Hz")),
+                Some(&format!("{name} estimated {est:.2} {}", frame.unit)),
             );
         }
         // The peak found.
@@ -371,8 +379,8 @@ fn family(
             },
             class,
             Some(&format!(
-                "{name}: peak at {:.2} Hz, {:.1} dB over the background ({note})",
-                h.frequency_hz, h.level_db
+                "{name}: peak at {:.2} {}, {:.1} dB over the background ({note})",
+                h.frequency_hz, frame.unit, h.level_db
             )),
         );
     }
@@ -428,9 +436,10 @@ fn family(
                 "sideband not-detected"
             },
             Some(&format!(
-                "{} {sign} {k}{spacing} sideband: {:.2} Hz, {:.1} dB{}",
+                "{} {sign} {k}{spacing} sideband: {:.2} {}, {:.1} dB{}",
                 line_name(line, s.harmonic),
                 s.frequency_hz,
+                frame.unit,
                 s.level_db,
                 if s.detected { " (detected)" } else { "" }
             )),
@@ -475,9 +484,13 @@ fn subtitle(d: &Diagnosis, quantity: &str) -> String {
         BandSource::Fixed => "fixed band".to_owned(),
         BandSource::Fallback { reason } => format!("fallback band: {reason}"),
     };
+    let shaft = match d.domain {
+        Domain::Time => format!("f_r {:.2} Hz", d.fault_frequencies.shaft),
+        Domain::Orders { .. } => format!("over shaft orders, mean f_r {:.2} Hz", d.speed.shaft_hz),
+    };
     format!(
-        "{quantity} spectrum of the {:.0}–{:.0} Hz band ({source}); f_r {:.2} Hz",
-        d.band.low_hz, d.band.high_hz, d.fault_frequencies.shaft
+        "{quantity} spectrum of the {:.0}–{:.0} Hz band ({source}); {shaft}",
+        d.band.low_hz, d.band.high_hz
     )
 }
 

@@ -46,16 +46,6 @@ pub(super) fn family_colour(kind: FaultKind) -> (u8, u8, u8) {
     (r, g, b)
 }
 
-/// The verdict's family, if it names one.
-pub(super) fn verdict_family(v: Verdict) -> Option<FaultKind> {
-    match v {
-        Verdict::Outer => Some(FaultKind::Outer),
-        Verdict::Inner => Some(FaultKind::Inner),
-        Verdict::Ball => Some(FaultKind::Ball),
-        _ => None,
-    }
-}
-
 /// `"outer (clear)"`: the verdict and grade as the command line prints them.
 pub(super) fn verdict_text(v: Verdict, g: Grade) -> String {
     format!("{} ({})", v.name(), g.name())
@@ -274,11 +264,7 @@ impl Figures {
             envelope_spectrum_db: envelope::figure(record, options, envelope::Scale::Decibel)?,
             kurtogram: kurtogram_map::figure(record)?,
             time_signal: time_signal::figure(record, options)?,
-            order_spectrum: record
-                .recording()
-                .shaft_angle()
-                .map(|a| order_spectrum::figure(record, a))
-                .transpose()?,
+            order_spectrum: order_spectrum::figure(record)?,
         })
     }
 

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use diagnostics::diagnosis::{BandSource, Diagnosis, FaultEvidence, Grade};
 
-use super::figures::{verdict_family, verdict_text, FigureOptions, Figures};
+use super::figures::{verdict_text, FigureOptions, Figures};
 use super::overlay::escape;
 use super::record::DiagnosedRecord;
 use crate::batch::{confusion_table, VERDICTS};
@@ -295,7 +295,9 @@ fn band_source(s: &BandSource) -> String {
 /// best grade and score), e.g. `BPFO 107.02 Hz (nominal 107.36): 3 of 3 harmonics, 1×
 /// at 28.1 dB, score 62.3 dB`.
 fn top_evidence(d: &Diagnosis) -> String {
-    let best = verdict_family(d.verdict)
+    let best = d
+        .verdict
+        .fault_kind()
         .and_then(|k| d.evidence_for(k))
         .or_else(|| {
             d.evidence.iter().max_by(|a, b| {

@@ -1,7 +1,7 @@
 //! A recording and its diagnosis: what a report row and its figures are drawn from.
 
 use bearing_kinematics::check;
-use diagnostics::diagnosis::{Diagnosis, DiagnosisConfig, Verdict};
+use diagnostics::diagnosis::{diagnose_in_orders, Diagnosis, DiagnosisConfig, Verdict};
 use diagnostics::frequencies::Geometry;
 use diagnostics::order::ShaftAngle;
 
@@ -152,8 +152,9 @@ impl Recording {
     }
 
     /// Order-tracks the recording by `angle`, the shaft angle of its samples (an angle
-    /// array such as the simulation's `shaft_angle`, a tacho or a speed profile): its
-    /// figures show the envelope order spectrum instead of the envelope spectrum.
+    /// array such as the simulation's `shaft_angle`, a tacho or a speed profile): it is
+    /// diagnosed over shaft orders ([`diagnose_in_orders`]) and its figures show the
+    /// envelope order spectrum instead of the envelope spectrum.
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] if the angle's sample rate is not the recording's.
@@ -212,22 +213,28 @@ pub struct DiagnosedRecord {
 }
 
 impl DiagnosedRecord {
-    /// Diagnoses `recording` for a bearing of `geometry` with `config`.
+    /// Diagnoses `recording` for a bearing of `geometry` with `config`: over shaft
+    /// orders ([`diagnose_in_orders`]) when it is order-tracked
+    /// ([`Recording::with_shaft_angle`]), else over frequency.
     ///
     /// # Errors
-    /// [`Error::Diagnostics`] as [`diagnostics::diagnosis::diagnose`].
+    /// [`Error::Diagnostics`] as [`diagnostics::diagnosis::diagnose`] and
+    /// [`diagnose_in_orders`].
     pub fn new(
         recording: Recording,
         geometry: &Geometry,
         config: &DiagnosisConfig,
     ) -> Result<Self, Error> {
-        let diagnosis = diagnose_signal(
-            &recording.samples,
-            recording.sample_rate_hz,
-            recording.rpm,
-            geometry,
-            config,
-        )?;
+        let diagnosis = match &recording.shaft_angle {
+            Some(angle) => diagnose_in_orders(&recording.samples, angle, geometry, config)?,
+            None => diagnose_signal(
+                &recording.samples,
+                recording.sample_rate_hz,
+                recording.rpm,
+                geometry,
+                config,
+            )?,
+        };
         Ok(Self {
             recording,
             config: *config,

@@ -8,8 +8,8 @@ use diagnostics::spectrum::SpectrumPlanner;
 use plotters::prelude::*;
 
 use super::figures::{
-    draw_axes, family_colour, pixel, plot_box, verdict_family, verdict_text, FigureOptions, INK,
-    LABEL_PX, SUBTITLE_PX, TITLE_PX, WIDTH,
+    draw_axes, family_colour, pixel, plot_box, verdict_text, FigureOptions, INK, LABEL_PX,
+    SUBTITLE_PX, TITLE_PX, WIDTH,
 };
 use super::overlay::{Anchor, Overlay, Stroke};
 use super::record::DiagnosedRecord;
@@ -33,7 +33,7 @@ pub(super) fn figure(r: &DiagnosedRecord, opts: &FigureOptions) -> Result<String
     let t_ms: Vec<f64> = (0..n).map(|i| 1e3 * i as f64 / fs).collect();
     let t_end = t_ms[n - 1];
     // Impact period of the verdict's family and the first impact.
-    let period = verdict_family(d.verdict).and_then(|kind| {
+    let period = d.verdict.fault_kind().and_then(|kind| {
         let e = d.evidence_for(kind)?;
         let t_ms = 1e3 / e.estimated_hz;
         let first = (t_ms * 1e-3 * fs).ceil() as usize;

@@ -111,9 +111,10 @@ impl Diagnosis {
     }
 
     fn write_family(&self, out: &mut String, e: &FaultEvidence) {
+        let unit = self.domain.unit();
         let _ = writeln!(
             out,
-            "    comb {:.2} Hz (nominal {:.2} Hz): {} harmonics and {} modulation lines counted",
+            "    comb {:.2} {unit} (nominal {:.2} {unit}): {} harmonics and {} modulation lines counted",
             e.estimated_hz,
             e.nominal_hz,
             e.detected_harmonics,
@@ -139,7 +140,7 @@ impl Diagnosis {
             };
             let _ = writeln!(
                 out,
-                "    {name} {:.1} dB at {:.2} Hz: {state}",
+                "    {name} {:.1} dB at {:.2} {unit}: {state}",
                 s.level_db, s.frequency_hz
             );
         }
@@ -162,8 +163,10 @@ impl Diagnosis {
             "counted".to_string()
         };
         format!(
-            "{name} {:.1} dB at {:.2} Hz: {state}",
-            h.level_db, h.frequency_hz
+            "{name} {:.1} dB at {:.2} {}: {state}",
+            h.level_db,
+            h.frequency_hz,
+            self.domain.unit()
         )
     }
 
@@ -183,7 +186,12 @@ impl Diagnosis {
                     Discount::Shaft => "f_r",
                     Discount::Mains => "f_mains",
                 };
-                format!("{d} ({}×{base} = {:.2} Hz)", l.harmonic, l.expected_hz)
+                format!(
+                    "{d} ({}×{base} = {:.2} {})",
+                    l.harmonic,
+                    l.expected_hz,
+                    self.domain.unit()
+                )
             }
             None => d.to_string(),
         }

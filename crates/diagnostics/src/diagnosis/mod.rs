@@ -132,6 +132,7 @@ mod config;
 mod evidence;
 mod explain;
 mod grading;
+mod orders;
 mod speed;
 mod verdict;
 
@@ -140,6 +141,7 @@ use bearing_kinematics::check;
 pub use config::{DiagnosisConfig, Prewhitening, CEPSTRUM_TAPER_ALPHA};
 pub use evidence::{FaultEvidence, HarmonicEvidence, SidebandEvidence};
 pub use grading::{Grade, Support, MODULATION_LINES, MODULATION_ORDER};
+pub use orders::{diagnose_in_orders, Domain};
 pub use speed::{DiagnosisSpeed, SpeedSource, SpeedSpectrum, SPEED_HARMONICS, SPEED_MIN_LINES};
 pub use verdict::{Coexistence, Finding, Verdict, DOMINANCE};
 // Defined in their own modules; re-exported because the settings and the result hold them.
@@ -159,11 +161,16 @@ use crate::spectrum::{Spectrum, SpectrumPlanner};
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Diagnosis {
-    /// Fault frequencies in Hz at the shaft speed used ([`Diagnosis::speed`]).
+    /// Fault frequencies in Hz at the shaft speed used ([`Diagnosis::speed`]); in
+    /// orders (cycles per shaft revolution, `shaft` = 1) in [`Domain::Orders`].
     pub fault_frequencies: FaultFrequencies,
     /// The shaft speed: given, estimated from the signal, and the one used
-    /// ([`SpeedSource`]).
+    /// ([`SpeedSource`]); over orders, the record's mean speed.
     pub speed: DiagnosisSpeed,
+    /// Time ([`diagnose`]: the spectrum and every line in Hz) or shaft orders
+    /// ([`diagnose_in_orders`]).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub domain: Domain,
     /// Demodulation band.
     pub band: SelectedBand,
     /// Indicators of the raw signal.
@@ -222,65 +229,119 @@ pub fn diagnose(
     check_signal("x", x)?;
     check::positive("fs", fs)?;
     let given = geometry.fault_frequencies_hz(shaft_hz)?;
-    let indicators = Indicators::compute(x)?;
-    let whitened = config.prewhitening().apply(x, fs)?;
-    let raw = x;
-    let x = whitened.as_deref().unwrap_or(x);
-    let BandChoice { band, kurtogram } =
-        select_band(x, fs, &config.band(), &config.kurtogram_rule(&given)?)?;
+    let front = Front::compute(x, fs, &given, config)?;
     let demodulation = config.demodulation();
-    let Demodulated { filtered, spectrum } =
-        demodulation.apply(&mut SpectrumPlanner::new(), x, fs, &band)?;
+    let demodulated = demodulation.apply(
+        &mut SpectrumPlanner::new(),
+        front.signal(x),
+        fs,
+        &front.band,
+    )?;
     let inputs = speed::SpeedInputs {
-        envelope: (&spectrum, demodulation.window()),
-        signal: (raw, fs),
+        envelope: (&demodulated.spectrum, demodulation.window()),
+        signal: (x, fs),
         given_shaft_hz: shaft_hz,
         detection_db: config.detection_db(),
         tolerance: config.speed_tolerance(),
     };
     let speed = speed::shaft_speed(&inputs, config.speed())?;
     let freqs = geometry.fault_frequencies_hz(speed.shaft_hz)?;
-    let filtered_kurtosis = Indicators::compute(&filtered)
-        .map(|i| i.kurtosis)
-        .unwrap_or(0.0);
+    front.assess(demodulated, freqs, speed, Domain::Time, config)
+}
 
-    let deterministic_lines = DeterministicLines::find(
-        &spectrum,
-        freqs.shaft,
-        config.mains_hz(),
-        config.speed_tolerance(),
-        config.detection_db(),
-        config.search_top_hz(&freqs),
-    )?;
-    let mut evidence = FaultKind::ALL
-        .iter()
-        .map(|&k| evidence::family_evidence(&spectrum, k, &freqs, &deterministic_lines, config))
-        .collect::<Result<Vec<FaultEvidence>>>()?;
-    grading::attribute_shared_lines(&mut evidence, &freqs, spectrum.frequency_step_hz, config);
-    let verdict::Decision {
-        verdict,
-        grade,
-        findings,
-        coexistence,
-        summary,
-    } = verdict::decide(&evidence, config);
-    Ok(Diagnosis {
-        fault_frequencies: freqs,
-        speed,
-        band,
-        indicators,
-        filtered_kurtosis,
-        evidence,
-        findings,
-        coexistence,
-        deterministic_lines,
-        verdict,
-        grade,
-        summary,
-        config: *config,
-        spectrum,
-        kurtogram,
-    })
+/// The steps before the spectrum: the raw signal's indicators, the pre-whitening and
+/// the band (steps 0 and 1 of the module docs).
+struct Front {
+    indicators: Indicators,
+    whitened: Option<Vec<f64>>,
+    band: SelectedBand,
+    kurtogram: Option<Kurtogram>,
+}
+
+impl Front {
+    /// Steps 0 and 1 for `x` at `fs` Hz, the kurtogram's width floor from `given`.
+    fn compute(
+        x: &[f64],
+        fs: f64,
+        given: &FaultFrequencies,
+        config: &DiagnosisConfig,
+    ) -> Result<Self> {
+        let indicators = Indicators::compute(x)?;
+        let whitened = config.prewhitening().apply(x, fs)?;
+        let signal = whitened.as_deref().unwrap_or(x);
+        let BandChoice { band, kurtogram } =
+            select_band(signal, fs, &config.band(), &config.kurtogram_rule(given)?)?;
+        Ok(Self {
+            indicators,
+            whitened,
+            band,
+            kurtogram,
+        })
+    }
+
+    /// The signal the band-pass takes: the pre-whitened one, if any, else `x`.
+    fn signal<'a>(&'a self, x: &'a [f64]) -> &'a [f64] {
+        self.whitened.as_deref().unwrap_or(x)
+    }
+
+    /// Steps 4 to 8 on the demodulated spectrum, with fault frequencies `freqs` in
+    /// the spectrum's unit (Hz, or orders in [`Domain::Orders`]).
+    fn assess(
+        self,
+        demodulated: Demodulated,
+        freqs: FaultFrequencies,
+        speed: DiagnosisSpeed,
+        domain: Domain,
+        config: &DiagnosisConfig,
+    ) -> Result<Diagnosis> {
+        let Demodulated { filtered, spectrum } = demodulated;
+        let filtered_kurtosis = Indicators::compute(&filtered)
+            .map(|i| i.kurtosis)
+            .unwrap_or(0.0);
+        // Mains lines are fixed in Hz: over orders they are not lines.
+        let mains = match domain {
+            Domain::Time => config.mains_hz(),
+            Domain::Orders { .. } => None,
+        };
+        let deterministic_lines = DeterministicLines::find(
+            &spectrum,
+            freqs.shaft,
+            mains,
+            config.speed_tolerance(),
+            config.detection_db(),
+            config.search_top_hz(&freqs),
+        )?;
+        let mut evidence = FaultKind::ALL
+            .iter()
+            .map(|&k| evidence::family_evidence(&spectrum, k, &freqs, &deterministic_lines, config))
+            .collect::<Result<Vec<FaultEvidence>>>()?;
+        grading::attribute_shared_lines(&mut evidence, &freqs, spectrum.frequency_step_hz, config);
+        let verdict::Decision {
+            verdict,
+            grade,
+            findings,
+            coexistence,
+            summary,
+        } = verdict::decide(&evidence, config, domain);
+        Ok(Diagnosis {
+            fault_frequencies: freqs,
+            speed,
+            domain,
+            band: self.band,
+            indicators: self.indicators,
+            filtered_kurtosis,
+            evidence,
+            findings,
+            coexistence,
+            deterministic_lines,
+            verdict,
+            grade,
+            summary,
+            config: *config,
+            spectrum,
+            kurtogram: self.kurtogram,
+        })
+    }
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ use core::fmt;
 use crate::frequencies::FaultKind;
 
 use super::grading::grade_family;
-use super::{DiagnosisConfig, FaultEvidence, Grade, HarmonicEvidence, Support};
+use super::{DiagnosisConfig, Domain, FaultEvidence, Grade, HarmonicEvidence, Support};
 
 /// The fault the spectrum points to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -23,6 +23,16 @@ pub enum Verdict {
 }
 
 impl Verdict {
+    /// The family a fault verdict names; `None` for [`Verdict::None`].
+    pub fn fault_kind(self) -> Option<FaultKind> {
+        match self {
+            Verdict::Outer => Some(FaultKind::Outer),
+            Verdict::Inner => Some(FaultKind::Inner),
+            Verdict::Ball => Some(FaultKind::Ball),
+            Verdict::None => None,
+        }
+    }
+
     /// The lower-case name shown by the JSON and the command line: `outer`, `inner`,
     /// `ball`, `none`.
     pub fn name(self) -> &'static str {
@@ -175,7 +185,11 @@ fn race_on_ball_lines(
 
 /// Ranks the families (grade, then score) and names the verdict (step 8 of the
 /// module docs of [`super`]).
-pub(super) fn decide(evidence: &[FaultEvidence], cfg: &DiagnosisConfig) -> Decision {
+pub(super) fn decide(
+    evidence: &[FaultEvidence],
+    cfg: &DiagnosisConfig,
+    domain: Domain,
+) -> Decision {
     let mut findings: Vec<Finding> = evidence
         .iter()
         .map(|e| Finding {
@@ -247,12 +261,13 @@ pub(super) fn decide(evidence: &[FaultEvidence], cfg: &DiagnosisConfig) -> Decis
         Some(_) if named.grade == Grade::Clear => Grade::Probable,
         _ => named.grade,
     };
+    let unit = domain.unit();
     let mut summary = evidence
         .iter()
         .find(|e| e.kind == named.kind)
         .map(|e| {
             format!(
-                "{} fault: {} of {} harmonics counted at {:.2} Hz (nominal {:.2} Hz), {} modulation lines, score {:.1} dB",
+                "{} fault: {} of {} harmonics counted at {:.2} {unit} (nominal {:.2} {unit}), {} modulation lines, score {:.1} dB",
                 named.kind,
                 e.detected_harmonics,
                 e.harmonics.len(),
