@@ -7,11 +7,12 @@
 //!
 //! The rows "switch location" step onto the contact switches
 //! (`with_switch_location(true)`, `docs/numerics.md` §1.14); `switches` runs only the
-//! default, those rows and Tsit5.
+//! default, those rows and Tsit5. The rows "Vern6" run Verner's 6(5) pair (`ode::Verner65`,
+//! `docs/numerics.md` §1.17); `vern6` runs only the default and those rows.
 //!
-//! `cargo run --release -p bearing-model --example integrator_compare [-- duration_s] [switches]`
+//! `cargo run --release -p bearing-model --example integrator_compare [-- duration_s] [switches|vern6]`
 use bearing_model::{presets, simulate, simulate_with, BearingModel, SimulationSettings};
-use ode::{Controller, DormandPrince54, Integrator, Tsitouras54};
+use ode::{Controller, DormandPrince54, Integrator, Tsitouras54, Verner65};
 use std::time::Instant;
 
 const FS: f64 = 48_000.0;
@@ -64,6 +65,7 @@ fn main() {
         .next()
         .unwrap_or(0.3);
     let switches_only = std::env::args().any(|a| a == "switches");
+    let vern6_only = std::env::args().any(|a| a == "vern6");
     let m = presets::cwru_6205_builder()
         .unwrap()
         .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
@@ -92,6 +94,16 @@ fn main() {
     println!("| method | accepted | rejected | rhs evals | sim s / wall s | rel. RMS diff |");
     println!("|---|---:|---:|---:|---:|---:|");
     row("DP54 (default)", &m, &dp, duration, &reference);
+    let vn = Verner65::new()
+        .with_rtol(1e-6)
+        .and_then(|d| d.with_atol_vec(atol.clone()))
+        .unwrap();
+    row("Vern6", &m, &vn, duration, &reference);
+    let vn_sw = vn.clone().with_switch_location(true).unwrap();
+    row("Vern6, switch location", &m, &vn_sw, duration, &reference);
+    if vern6_only {
+        return;
+    }
     let dp_sw = dp.clone().with_switch_location(true).unwrap();
     row("DP54, switch location", &m, &dp_sw, duration, &reference);
     let ts_sw = ts.clone().with_switch_location(true).unwrap();

@@ -4,10 +4,11 @@
 //! robust on a shared machine) — also a target for `perf record` and `valgrind`.
 //! `tsit5` runs Tsitouras 5(4) at the same tolerances instead; `switch` steps onto the
 //! contact switches (`with_switch_location(true)`, `docs/numerics.md` §1.14), with either.
+//! `vern6` runs Verner's 6(5) pair (`ode::Verner65`, §1.17) instead, also with `switch`.
 //! `qs` makes the balls quasi-static (massless, `RollingElements::QuasiStatic`,
 //! `docs/model.md` §15) instead of inertial.
 //!
-//! `cargo run --release -p bearing-model --example profile_run [-- duration_s [resonances]] [tsit5] [switch] [qs]`
+//! `cargo run --release -p bearing-model --example profile_run [-- duration_s [resonances]] [tsit5|vern6] [switch] [qs]`
 //!
 //! With a second number `R` (0, 1 or 2) the bearing sits in a moving housing (5 kg on
 //! 2e8 N/m, ζ ≈ 3 %) with the first `R` of a 3 kHz (0.05 kg, ζ 3 %) and an 8 kHz (0.01 kg,
@@ -22,6 +23,7 @@ fn main() {
     let numbers: Vec<f64> = std::env::args().filter_map(|a| a.parse().ok()).collect();
     let duration = numbers.first().copied().unwrap_or(1.0);
     let tsit5 = std::env::args().any(|a| a == "tsit5");
+    let vern6 = std::env::args().any(|a| a == "vern6");
     let switch = std::env::args().any(|a| a == "switch");
     let rolling = if std::env::args().any(|a| a == "qs") {
         RollingElements::QuasiStatic
@@ -45,7 +47,14 @@ fn main() {
     let mut stats = None;
     for _ in 0..5 {
         let t0 = Instant::now();
-        let out = if tsit5 {
+        let out = if vern6 {
+            let method = ode::Verner65::new()
+                .with_rtol(settings.rtol())
+                .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
+                .and_then(|m| m.with_switch_location(switch))
+                .unwrap();
+            simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
+        } else if tsit5 {
             let method = ode::Tsitouras54::new()
                 .with_rtol(settings.rtol())
                 .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))

@@ -17,7 +17,10 @@
 //!   `t_end`), [`Rk4StepDoubling::new()`](Rk4StepDoubling::new),
 //!   [`DormandPrince54::new()`](DormandPrince54::new),
 //!   [`BogackiShampine32::new()`](BogackiShampine32::new),
-//!   [`CashKarp54::new()`](CashKarp54::new). Adaptive settings:
+//!   [`CashKarp54::new()`](CashKarp54::new),
+//!   [`Tsitouras54::new()`](Tsitouras54::new),
+//!   [`Verner65::new()`](Verner65::new) (Verner's 6(5) pair, 8 evaluations
+//!   per step, Hermite dense output). Adaptive settings:
 //!   `with_rtol(f64)` (default 1e-6), `with_atol(f64)` (default 1e-9),
 //!   `with_rtol_vec(Vec<f64>)`, `with_atol_vec(Vec<f64>)`, `with_h_init(f64)`
 //!   (default: automatic, Hairer's starting step), `with_h_min(f64)`,
@@ -110,7 +113,7 @@ pub use events::{Direction, Event, EventHit, EventSolution};
 pub use ext::{IntegratorExt, Solution};
 pub use methods::{
     AdaptiveRk, BogackiShampine32, CashKarp54, DormandPrince54, FixedRk, Integrator, Rk4,
-    Rk4StepDoubling, Tsitouras54,
+    Rk4StepDoubling, Tsitouras54, Verner65,
 };
 pub use settings::{AdaptiveSettings, Controller, Tolerance};
 pub use stats::Stats;

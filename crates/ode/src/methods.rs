@@ -6,6 +6,7 @@
 //! | [`Rk4StepDoubling`] | RK4 ×3 | 5 (4, Hermite) | Richardson | 11 |
 //! | [`DormandPrince54`] | [`DOPRI5`] | 5 (4) | embedded 4 | 6 (FSAL) |
 //! | [`Tsitouras54`] | [`TSIT5`] | 5 (4) | embedded 4 | 6 (FSAL) |
+//! | [`Verner65`] | [`VERN6`] | 6 (3, Hermite) | embedded 5 | 8 (FSAL) |
 //! | [`BogackiShampine32`] | [`BS32`] | 3 (3) | embedded 2 | 3 (FSAL) |
 //! | [`CashKarp54`] | [`CASH_KARP`] | 5 (4, Hermite) | embedded 4 | 6 |
 //! | [`FixedRk`] | yours | yours | fixed `h` | `s` (`s - 1` if FSAL) |
@@ -26,7 +27,7 @@ use crate::engine::scheme::Scheme;
 use crate::error::{positive, OdeError, TableauError};
 use crate::settings::{adaptive_builders, AdaptiveSettings, Controller};
 use crate::stats::Stats;
-use crate::tableau::{ButcherTableau, BS32, CASH_KARP, DOPRI5, RK4, TSIT5};
+use crate::tableau::{ButcherTableau, BS32, CASH_KARP, DOPRI5, RK4, TSIT5, VERN6};
 use crate::{State, System};
 
 /// An integration method: advances `y' = f(t, y)` from `(t0, y0)` to `t_end`,
@@ -138,6 +139,16 @@ adaptive_method!(
     /// `Tsit5`.
     Tsitouras54,
     Scheme::Embedded(&TSIT5)
+);
+adaptive_method!(
+    /// Verner's "most efficient" 6(5) pair ([`VERN6`]; OrdinaryDiffEq.jl's
+    /// `Vern6`): FSAL, 8 evaluations per step, 6th-order solution with a
+    /// 5th-order embedded estimate; cubic Hermite dense output (Verner's
+    /// own interpolants need extra stages, which the engine does not
+    /// evaluate). Fewer steps than the 5(4) pairs where the step is set by
+    /// accuracy at tight tolerances.
+    Verner65,
+    Scheme::Embedded(&VERN6)
 );
 adaptive_method!(
     /// Bogacki-Shampine 3(2) ([`BS32`]): MATLAB's

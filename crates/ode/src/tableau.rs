@@ -36,7 +36,7 @@
 mod validate;
 
 /// Largest number of stages `s` the engine runs.
-pub const MAX_STAGES: usize = 8;
+pub const MAX_STAGES: usize = 9;
 
 /// Absolute tolerance of the coefficient conditions checked by
 /// [`ButcherTableau::validate`].
@@ -320,6 +320,115 @@ pub const TSIT5: ButcherTableau = ButcherTableau {
     ]),
 };
 
+/// Verner's "most efficient" 6(5) pair, FSAL (9 stages, 8 evaluations per
+/// step), propagating the 6th-order solution, with cubic Hermite dense
+/// output.
+///
+/// Source: J. H. Verner, *Numerically optimal Runge-Kutta pairs with
+/// interpolants*, Numer. Algorithms 53 (2010) 383-396; the coefficients of
+/// the pair as rational numbers from Verner's own list, as transcribed in
+/// OrdinaryDiffEq.jl (`lib/OrdinaryDiffEqVerner/src/verner_tableaus.jl`,
+/// `Vern6Tableau(T, T2)`, its exact-rational branch), rounded here to the
+/// nearest `f64` (`c`, `a`; `b` is the last row of `a`, the 6th-order
+/// weights; `e` is OrdinaryDiffEq's `btilde` = `b̂ - b` with `b̂` the
+/// 5th-order weights, which use the FSAL stage).
+///
+/// Dense output: Verner's interpolants of order 5 and 6 need one and three
+/// extra stages per step, which the engine's dense output (a function of
+/// the step's own stages) does not evaluate; this method uses the cubic
+/// Hermite interpolant from the end values and slopes instead (local order
+/// 3, as for Cash-Karp).
+pub const VERN6: ButcherTableau = ButcherTableau {
+    name: "Verner 6(5) efficient",
+    source:
+        "Verner 2010, Numer. Algorithms 53:383; rational coefficients as in OrdinaryDiffEq.jl Vern6",
+    c: &[
+        0.0,
+        0.06,
+        0.095_933_333_333_333_33,
+        0.1439,
+        0.4973,
+        0.9725,
+        0.9995,
+        1.0,
+        1.0,
+    ],
+    a: &[
+        &[],
+        &[0.06],
+        &[0.019_239_962_962_962_962, 0.076_693_370_370_370_37],
+        &[0.035_975, 0.0, 0.107_925],
+        &[
+            1.318_683_415_233_148_4,
+            0.0,
+            -5.042_058_063_628_562,
+            4.220_674_648_395_414,
+        ],
+        &[
+            -41.872_591_664_327_516,
+            0.0,
+            159.432_562_163_137_5,
+            -122.119_213_565_010_03,
+            5.531_743_066_200_054,
+        ],
+        &[
+            -54.430_156_935_316_504,
+            0.0,
+            207.067_251_365_018_48,
+            -158.610_813_784_59,
+            6.991_816_585_950_242,
+            -0.018_597_231_062_203_234,
+        ],
+        &[
+            -54.663_741_787_281_98,
+            0.0,
+            207.952_806_255_389_36,
+            -159.288_957_474_499_5,
+            7.018_743_740_796_944,
+            -0.018_338_785_905_045_722,
+            -0.000_511_948_499_788_209_9,
+        ],
+        &[
+            0.034_389_578_683_570_36,
+            0.0,
+            0.0,
+            0.258_262_455_563_350_3,
+            0.420_937_118_967_353_7,
+            4.405_396_469_669_31,
+            -176.483_119_024_298_65,
+            172.364_133_401_415_07,
+        ],
+    ],
+    b: &[
+        0.034_389_578_683_570_36,
+        0.0,
+        0.0,
+        0.258_262_455_563_350_3,
+        0.420_937_118_967_353_7,
+        4.405_396_469_669_31,
+        -176.483_119_024_298_65,
+        172.364_133_401_415_07,
+        0.0,
+    ],
+    // OrdinaryDiffEq's btilde = b̂ - b (b̂ the 5th-order weights; the sign
+    // does not matter)
+    e: Some(&[
+        0.008_623_404_282_200_852,
+        0.0,
+        0.0,
+        -0.019_434_029_953_152_708,
+        0.028_450_072_588_037_983,
+        -2.109_711_061_065_291,
+        103.458_542_899_963_99,
+        -101.399_804_619_149_11,
+        1.0 / 30.0,
+    ]),
+    order: 6,
+    error_order: 5,
+    fsal: true,
+    interpolant: Interpolant::Hermite,
+};
+
 /// Bogacki-Shampine 3(2), FSAL, propagating the 3rd-order solution, with its
 /// cubic Hermite continuous extension written as stage weights.
 ///
@@ -485,6 +594,111 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// The rooted trees up to order `n_max` (Butcher 2016, Sec. 30–31): each
+    /// tree is the multiset of its children, stored as indices of earlier
+    /// (smaller) trees in non-increasing order, so every tree appears once.
+    /// Returns `(children, order)` per tree; 1, 1, 2, 4, 9, 20, 48 trees of
+    /// orders 1 to 7.
+    fn rooted_trees(n_max: usize) -> Vec<(Vec<usize>, usize)> {
+        fn forests(
+            trees: &[(Vec<usize>, usize)],
+            remaining: usize,
+            max_index: usize,
+            prefix: &mut Vec<usize>,
+            out: &mut Vec<Vec<usize>>,
+        ) {
+            if remaining == 0 {
+                out.push(prefix.clone());
+                return;
+            }
+            for i in (0..=max_index.min(trees.len() - 1)).rev() {
+                if trees[i].1 <= remaining {
+                    prefix.push(i);
+                    forests(trees, remaining - trees[i].1, i, prefix, out);
+                    prefix.pop();
+                }
+            }
+        }
+        let mut trees: Vec<(Vec<usize>, usize)> = vec![(vec![], 1)];
+        for n in 2..=n_max {
+            let mut new = Vec::new();
+            forests(&trees, n - 1, trees.len() - 1, &mut Vec::new(), &mut new);
+            trees.extend(new.into_iter().map(|ch| (ch, n)));
+        }
+        trees
+    }
+
+    /// Largest residual `|Σ_i w_i Φ_i(τ) − 1/γ(τ)|` over the trees `τ` of
+    /// order `n` (Butcher 2016, Sec. 31: elementary weights `Φ_i(τ) =
+    /// Π_{children u} Σ_j a_ij Φ_j(u)`, density `γ(τ) = |τ| Π γ(u)`).
+    fn worst_residual(t: &ButcherTableau, w: &[f64], n: usize) -> f64 {
+        let s = t.stages();
+        let trees = rooted_trees(n);
+        let mut phi: Vec<Vec<f64>> = Vec::with_capacity(trees.len());
+        let mut gamma: Vec<f64> = Vec::with_capacity(trees.len());
+        let mut worst = 0.0f64;
+        for (children, order) in &trees {
+            let mut p = vec![1.0; s];
+            let mut g = *order as f64;
+            for &u in children {
+                for (i, pi) in p.iter_mut().enumerate() {
+                    *pi *= (0..i).map(|j| t.a[i][j] * phi[u][j]).sum::<f64>();
+                }
+                g *= gamma[u];
+            }
+            if *order == n {
+                let r = w.iter().zip(&p).map(|(wi, pi)| wi * pi).sum::<f64>() - 1.0 / g;
+                worst = worst.max(r.abs());
+            }
+            phi.push(p);
+            gamma.push(g);
+        }
+        worst
+    }
+
+    /// Every order condition from the rooted trees, for the propagated
+    /// weights `b` up to `order` and the embedded weights `b̂ = b ∓ e` up to
+    /// `error_order`; and that neither meets all conditions of the next
+    /// order (so `order` and `error_order` are the orders, not lower
+    /// bounds). Tolerance: the coefficients are `f64` roundings of exact
+    /// rationals (which meet the conditions exactly), and each level of a
+    /// tree multiplies their rounding errors by the coefficients' size:
+    /// `n · 1e-15 · Σ_i |b_i| · max_i Σ_j |a_ij|` at order `n` (for VERN6,
+    /// `|b_7|, |b_8| ≈ 175` and rows of `Σ|a| ≈ 430`, 1.5e-10 n; observed
+    /// 6.5e-12 (n - 1); for DOPRI5 4e-14 n, observed 4e-16).
+    #[test]
+    fn order_conditions_from_rooted_trees() {
+        let counts: Vec<usize> = (1..=7)
+            .map(|n| rooted_trees(7).iter().filter(|(_, o)| *o == n).count())
+            .collect();
+        assert_eq!(counts, [1, 1, 2, 4, 9, 20, 48]);
+        for t in [&RK4, &DOPRI5, &TSIT5, &VERN6, &BS32, &CASH_KARP] {
+            let row_abs = |i: usize| t.a[i].iter().map(|x| x.abs()).sum::<f64>();
+            let a_max = (0..t.stages()).map(row_abs).fold(1.0, f64::max);
+            let b_abs: f64 = t.b.iter().map(|x| x.abs()).sum();
+            let tol = |n: usize| n as f64 * 1e-15 * b_abs * a_max;
+            let p = t.order as usize;
+            for n in 1..=p {
+                let r = worst_residual(t, t.b, n);
+                assert!(r < tol(n), "{} b, order {n}: residual {r:e}", t.name);
+            }
+            let r = worst_residual(t, t.b, p + 1);
+            assert!(r > 1e-9, "{} b meets order {}: {r:e}", t.name, p + 1);
+            let Some(e) = t.e else { continue };
+            let q = t.error_order as usize;
+            // `e` is b - b̂ or b̂ - b: one of the two signs gives b̂
+            let hats: Vec<Vec<f64>> = [1.0, -1.0]
+                .iter()
+                .map(|sg| t.b.iter().zip(e).map(|(b, e)| b + sg * e).collect())
+                .collect();
+            let ok = hats.iter().any(|bh| {
+                (1..=q).all(|n| worst_residual(t, bh, n) < tol(n))
+                    && worst_residual(t, bh, q + 1) > 1e-9
+            });
+            assert!(ok, "{} b̂ is not of order exactly {q}", t.name);
         }
     }
 }

@@ -13,6 +13,7 @@ mod common;
 use common::{local_errors, order, problems, run_errors, Problem};
 use ode::{
     BogackiShampine32, CashKarp54, DormandPrince54, Integrator, Rk4, Rk4StepDoubling, Tsitouras54,
+    Verner65,
 };
 
 fn assert_order(what: &str, got: f64, expected: f64) {
@@ -81,6 +82,46 @@ fn tsitouras_is_order_5_with_dense_output_of_local_order_4() {
             &format!("Tsit5 dense local {}", p.name),
             order(d1, d2) - 1.0,
             4.0,
+        );
+    }
+}
+
+/// Verner 6(5): a solution of order at least 6 and cubic Hermite dense
+/// output (HNW I eq. II.6.7) of global order 4 and local order 3.
+///
+/// Verner chose the pair's principal (7th-order) error coefficients small:
+/// from the exact rational coefficients the largest residual of the 48
+/// order-7 conditions is 1.0e-6 (`Σ b_i Φ_i(τ) - 1/γ(τ)`), and the method
+/// is of order 7 on linear problems. At every step size above round-off the
+/// 8th-order terms still dominate, so the observed orders lie between 6 and
+/// 8 (global: 6.7 on the Kepler orbit at n = 80, 6.9-7.7 on the scalar and
+/// linear problems at n = 10): the test asks for at least 6 (`> 5.7`), which
+/// a wrong coefficient (order 5 or less) fails.
+#[test]
+fn verner_is_at_least_order_6_with_hermite_dense_output() {
+    let vn = |h| at_fixed_step!(Verner65::new(), h);
+    for (p, n) in problems()
+        .into_iter()
+        .map(|p| (p, 10.0))
+        .chain([(common::kepler_orbit(), 80.0)])
+    {
+        let (end, dense) = global(vn, &p, n);
+        assert!(end > 5.7, "Vern6 {}: observed order {end:.3}", p.name);
+        if p.name == "oscillator" || p.name == "kepler" {
+            // as for RK4: the Hermite error O(h^4) per step is the global order
+            assert_order(&format!("Vern6 dense {}", p.name), dense, 4.0);
+        }
+    }
+    // local: one step from exact data, Hermite error O(h^4); at these steps
+    // the solution's own local error is at round-off (1e-13)
+    let hs = [0.1, 0.05];
+    for p in problems().iter().filter(|p| p.name != "logistic") {
+        let (_, d1) = local_errors(&vn(hs[0]), p, hs[0]);
+        let (_, d2) = local_errors(&vn(hs[1]), p, hs[1]);
+        assert_order(
+            &format!("Vern6 dense local {}", p.name),
+            order(d1, d2) - 1.0,
+            3.0,
         );
     }
 }

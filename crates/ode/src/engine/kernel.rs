@@ -89,6 +89,7 @@ macro_rules! with_term_count {
             5 => $f::<5>($($arg),*),
             6 => $f::<6>($($arg),*),
             7 => $f::<7>($($arg),*),
+            8 => $f::<8>($($arg),*),
             _ => $f::<{ $crate::tableau::MAX_STAGES }>($($arg),*),
         }
     };
@@ -170,6 +171,7 @@ pub(crate) fn rk_stages<S: State, Sys: System<S>>(
     rk_stage(5, tab, sys, t, y, h, k, y_out, y_stage);
     rk_stage(6, tab, sys, t, y, h, k, y_out, y_stage);
     rk_stage(7, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(8, tab, sys, t, y, h, k, y_out, y_stage);
     if !tab.fsal {
         combine(y_out.as_mut_slice(), y.as_slice(), h, tab.b, k);
     }
@@ -177,4 +179,4 @@ pub(crate) fn rk_stages<S: State, Sys: System<S>>(
 }
 
 // `rk_stages` writes one call per stage: it covers exactly `MAX_STAGES`.
-const _: () = assert!(MAX_STAGES == 8);
+const _: () = assert!(MAX_STAGES == 9);

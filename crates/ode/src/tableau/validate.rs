@@ -184,12 +184,12 @@ impl ButcherTableau {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{BS32, CASH_KARP, DOPRI5, RK4, TSIT5};
+    use super::super::{BS32, CASH_KARP, DOPRI5, RK4, TSIT5, VERN6};
     use super::*;
 
     #[test]
     fn the_crate_tableaux_are_valid() {
-        for t in [&RK4, &DOPRI5, &TSIT5, &BS32, &CASH_KARP] {
+        for t in [&RK4, &DOPRI5, &TSIT5, &VERN6, &BS32, &CASH_KARP] {
             assert_eq!(t.validate(), Ok(()), "{}", t.name);
         }
     }
@@ -200,7 +200,7 @@ mod tests {
         let cases: [(ButcherTableau, TableauError); 8] = [
             (
                 ButcherTableau { c: &[], ..RK4 },
-                TableauError::Stages { stages: 0, max: 8 },
+                TableauError::Stages { stages: 0, max: 9 },
             ),
             (
                 ButcherTableau {

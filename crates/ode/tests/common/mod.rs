@@ -73,6 +73,53 @@ pub fn problems() -> Vec<Problem> {
     ]
 }
 
+fn kepler(_t: f64, y: &Vec<f64>, d: &mut Vec<f64>) {
+    let r3 = (y[0] * y[0] + y[1] * y[1]).powf(1.5);
+    d[0] = y[2];
+    d[1] = y[3];
+    d[2] = -y[0] / r3;
+    d[3] = -y[1] / r3;
+}
+
+/// Eccentricity of [`kepler_orbit`].
+const KEPLER_E: f64 = 0.5;
+
+/// The Kepler orbit of eccentricity `e = 0.5` (semi-major axis 1, period
+/// 2π) at time `t` from the pericentre: Kepler's equation `E - e sin E = t`
+/// solved by Newton's method to round-off, then `x = cos E - e`,
+/// `y = √(1-e²) sin E`, `ẋ = -sin E / (1 - e cos E)`,
+/// `ẏ = √(1-e²) cos E / (1 - e cos E)` (HNW I Sec. I.16 and II.10).
+fn kepler_exact(t: f64) -> Vec<f64> {
+    let e = KEPLER_E;
+    let mut big_e = t;
+    for _ in 0..50 {
+        let step = (big_e - e * big_e.sin() - t) / (1.0 - e * big_e.cos());
+        big_e -= step;
+        if step.abs() < 1e-16 {
+            break;
+        }
+    }
+    let (s, c) = big_e.sin_cos();
+    let w = (1.0 - e * e).sqrt();
+    let den = 1.0 - e * c;
+    vec![c - e, w * s, -s / den, w * c / den]
+}
+
+/// A nonlinear system with a closed-form solution, for methods whose error
+/// on the scalar and linear problems of [`problems`] is of higher order
+/// than their order (Verner 6(5) is of order 7 on linear problems): the
+/// Kepler orbit `x'' = -x/|x|^3` of eccentricity 0.5 over one period
+/// `[0, 2π]`, from the pericentre (HNW I Sec. II.10).
+pub fn kepler_orbit() -> Problem {
+    Problem {
+        name: "kepler",
+        f: kepler,
+        exact: kepler_exact,
+        t0: 0.0,
+        t_end: 2.0 * std::f64::consts::PI,
+    }
+}
+
 /// Max-norm distance.
 pub fn max_err(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
