@@ -36,14 +36,18 @@ impl<'a> Terms<'a> {
             k: [&[]; MAX_STAGES],
         };
         // `k` cut to the weight count (a constant for a tableau), also where
-        // it is the whole, run-time-length stage list
+        // it is the whole, run-time-length stage list; the count is a local
+        // (a register), not the field, so that it folds to a constant for a
+        // constant tableau
+        let mut m = 0;
         for (&wj, kj) in w.iter().zip(&k[..w.len()]) {
-            if wj != 0.0 && t.m < MAX_STAGES {
-                t.c[t.m] = h * wj;
-                t.k[t.m] = &kj.as_slice()[..n];
-                t.m += 1;
+            if wj != 0.0 && m < MAX_STAGES {
+                t.c[m] = h * wj;
+                t.k[m] = &kj.as_slice()[..n];
+                m += 1;
             }
         }
+        t.m = m;
         t
     }
 

@@ -102,11 +102,19 @@ impl<const M: usize> ScaledSquare<'_, M> {
     }
 }
 
+/// Components per block of [`norm_n`] (a multiple of 4).
+const BLOCK: usize = 32;
+
 /// [`Tol::norm`] with `M` error terms known at compile time. Four partial
-/// sums: independent chains the compiler can vectorise. Each term carries
-/// `y_new_i * 0`, which is 0 for finite `y_new_i` and NaN otherwise, so the
-/// finiteness check of `y_new` costs no extra pass (`f64::max` in the scale
-/// would ignore a NaN).
+/// sums (`acc[j]` takes the components `i ≡ j mod 4` in increasing order,
+/// the last `n mod 4` go to `acc[0]`), then `(acc0 + acc1) + (acc2 + acc3)`.
+/// The scaled squares are formed a block of [`BLOCK`] components at a time
+/// into a stack buffer, a plain loop over the components which the
+/// compiler vectorises like a stage combination, and then summed; the
+/// order of every addition is that of a direct four-way sum. Each term
+/// carries `y_new_i * 0`, which is 0 for finite `y_new_i` and NaN
+/// otherwise, so the finiteness check of `y_new` costs no extra pass
+/// (`f64::max` in the scale would ignore a NaN).
 #[inline(always)]
 fn norm_n<const M: usize>(tol: &Tol, terms: &Terms<'_>, y: &[f64], yn: &[f64]) -> Option<f64> {
     let n = y.len();
@@ -124,10 +132,20 @@ fn norm_n<const M: usize>(tol: &Tol, terms: &Terms<'_>, y: &[f64], yn: &[f64]) -
     };
     let mut acc = [0.0f64; 4];
     let body = n - n % 4;
-    for i in (0..body).step_by(4) {
-        for (j, a) in acc.iter_mut().enumerate() {
-            *a += sq.at(i + j);
+    let mut buf = [0.0f64; BLOCK];
+    let mut start = 0;
+    while start < body {
+        let len = (body - start).min(BLOCK);
+        let block = &mut buf[..len];
+        for (i, q) in block.iter_mut().enumerate() {
+            *q = sq.at(start + i);
         }
+        for quad in block.chunks_exact(4) {
+            for (a, q) in acc.iter_mut().zip(quad) {
+                *a += q;
+            }
+        }
+        start += len;
     }
     for i in body..n {
         acc[0] += sq.at(i);
@@ -173,6 +191,46 @@ mod tests {
                 yb[i] = bad;
                 assert_eq!(tol.norm(h, &w, &k, &y, &yb), None, "y_new[{i}] = {bad}");
             }
+        }
+    }
+
+    /// The blocked norm sums in the order of a direct four-way sum
+    /// (`acc[i % 4]` in increasing `i`, the last `n mod 4` into `acc[0]`,
+    /// then `(acc0 + acc1) + (acc2 + acc3)`), bit for bit, for every length
+    /// up to three blocks and beyond, so that no result of a run moves.
+    #[test]
+    fn blocked_norm_is_bit_identical_to_the_direct_four_way_sum() {
+        for n in 1..=3 * super::BLOCK + 7 {
+            let x = |i: usize, s: f64| ((i as f64 + 1.0) * s).sin();
+            let tol = Tol {
+                rtol: (0..n).map(|i| 1e-6 * (1.0 + x(i, 0.3).abs())).collect(),
+                atol: (0..n).map(|i| 1e-9 * (1.0 + x(i, 0.7).abs())).collect(),
+            };
+            let y: Vec<f64> = (0..n).map(|i| x(i, 1.1)).collect();
+            let yn: Vec<f64> = (0..n).map(|i| x(i, 1.3)).collect();
+            let k: Vec<Vec<f64>> = (0..3)
+                .map(|j| (0..n).map(|i| x(i, 2.0 + j as f64)).collect())
+                .collect();
+            let (h, w) = (1e-3, [0.25, -0.5, 0.125]);
+            let sq = |i: usize| {
+                let mut e = 0.0;
+                for j in 0..3 {
+                    e += h * w[j] * k[j][i];
+                }
+                let q = e / (tol.atol[i] + tol.rtol[i] * y[i].abs().max(yn[i].abs()));
+                q * q + yn[i] * 0.0
+            };
+            let mut acc = [0.0f64; 4];
+            let body = n - n % 4;
+            for i in 0..body {
+                acc[i % 4] += sq(i);
+            }
+            for i in body..n {
+                acc[0] += sq(i);
+            }
+            let want = (((acc[0] + acc[1]) + (acc[2] + acc[3])) / n as f64).sqrt();
+            let got = tol.norm(h, &w, &k, &y, &yn).unwrap();
+            assert_eq!(got.to_bits(), want.to_bits(), "n = {n}: {got} vs {want}");
         }
     }
 }
