@@ -10,7 +10,7 @@
 //!
 //! * Dormand-Prince 5(4) and Bogacki-Shampine 3(2): the method's continuous
 //!   extension `u = y + h Σ_i k_i Σ_j P_ij θ^(j+1)` (degree 4, resp. 3);
-//! * RK4, RK4 step doubling and Cash-Karp: cubic Hermite through
+//! * RK4, RK4 step doubling, Cash-Karp and Verner 6(5): cubic Hermite through
 //!   `(y_prev, f_prev)` and `(y_new, f_new)`:
 //!   `u = (1-θ) y0 + θ y1 + θ(θ-1) [(1-2θ)(y1-y0) + (θ-1) h f0 + θ h f1]`;
 //! * a user tableau ([`FixedRk`](crate::FixedRk),
