@@ -6,9 +6,9 @@
 //! the default's own error is the accuracy to keep.
 //!
 //! The rows "switch location" step onto the contact switches
-//! (`with_switch_location(true)`, `docs/numerics.md` §1.14); `switches` runs only the
-//! default, those rows and Tsit5. The rows "Vern6" run Verner's 6(5) pair (`ode::Verner65`,
-//! `docs/numerics.md` §1.17); `vern6` runs only the default and those rows.
+//! (`with_switch_location(true)`, `docs/numerics.md` §1.14). The rows "Vern6" run
+//! Verner's 6(5) pair (`ode::Verner65`, `docs/numerics.md` §1.17) and follow the default;
+//! `vern6` stops after them, `switches` after the switch-location rows and Tsit5.
 //!
 //! `cargo run --release -p bearing-model --example integrator_compare [-- duration_s] [switches|vern6]`
 use bearing_model::{presets, simulate, simulate_with, BearingModel, SimulationSettings};
