@@ -36,14 +36,18 @@ impl<'a> Terms<'a> {
             k: [&[]; MAX_STAGES],
         };
         // `k` cut to the weight count (a constant for a tableau), also where
-        // it is the whole, run-time-length stage list
+        // it is the whole, run-time-length stage list; the count is a local
+        // (a register), not the field, so that it folds to a constant for a
+        // constant tableau
+        let mut m = 0;
         for (&wj, kj) in w.iter().zip(&k[..w.len()]) {
-            if wj != 0.0 && t.m < MAX_STAGES {
-                t.c[t.m] = h * wj;
-                t.k[t.m] = &kj.as_slice()[..n];
-                t.m += 1;
+            if wj != 0.0 && m < MAX_STAGES {
+                t.c[m] = h * wj;
+                t.k[m] = &kj.as_slice()[..n];
+                m += 1;
             }
         }
+        t.m = m;
         t
     }
 
@@ -89,6 +93,7 @@ macro_rules! with_term_count {
             5 => $f::<5>($($arg),*),
             6 => $f::<6>($($arg),*),
             7 => $f::<7>($($arg),*),
+            8 => $f::<8>($($arg),*),
             _ => $f::<{ $crate::tableau::MAX_STAGES }>($($arg),*),
         }
     };
@@ -170,6 +175,7 @@ pub(crate) fn rk_stages<S: State, Sys: System<S>>(
     rk_stage(5, tab, sys, t, y, h, k, y_out, y_stage);
     rk_stage(6, tab, sys, t, y, h, k, y_out, y_stage);
     rk_stage(7, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(8, tab, sys, t, y, h, k, y_out, y_stage);
     if !tab.fsal {
         combine(y_out.as_mut_slice(), y.as_slice(), h, tab.b, k);
     }
@@ -177,4 +183,4 @@ pub(crate) fn rk_stages<S: State, Sys: System<S>>(
 }
 
 // `rk_stages` writes one call per stage: it covers exactly `MAX_STAGES`.
-const _: () = assert!(MAX_STAGES == 8);
+const _: () = assert!(MAX_STAGES == 9);
