@@ -248,23 +248,30 @@ def simulate(
 def diagnose(
     x: Any,
     fs: float,
-    rpm: float,
+    rpm: Optional[float],
     bearing: Bearing = "6205",
     band: Optional[Tuple[float, float]] = None,
     prewhitening: str = "none",
+    shaft_angle: Any = None,
 ) -> Union[Dict[str, Any], List[Dict[str, Any]]]:
     """Graded diagnosis (outer race, inner race, ball or none) of a vibration record.
 
     Args:
         x: the signal (any acceleration unit), 1-D, or 2-D with one signal per row.
         fs: sample rate in Hz.
-        rpm: shaft speed in rpm.
+        rpm: shaft speed in rpm; may be ``None`` when ``shaft_angle`` is given.
         bearing: designation (``"6205"``, ``"6203"``) or geometry dict (lengths in m,
             ``contact_angle_deg`` in degrees).
         band: fixed demodulation band ``(low_hz, high_hz)``; ``None`` = the kurtogram's.
         prewhitening: ``"none"`` (default), ``"cepstrum"`` (cepstrum pre-whitening,
             Borghesani et al. 2013) or ``"drs"`` (discrete/random separation, Antoni &
             Randall 2004), applied before the band selection; the CLI's ``--prewhitening``.
+        shaft_angle: the shaft angle of every sample (rad, unwrapped, increasing; 1-D of
+            the signals' length, shared by every row of a batch), e.g. ``simulate(...)``'s
+            ``shaft_angle``: the record is then diagnosed over shaft orders, so that a
+            run-up or a fluctuating speed is diagnosed as a constant one is
+            (``domain`` is ``{"orders": {"samples_per_rev": R}}``, ``fault_frequencies``
+            and every line's ``frequency_hz`` are in orders, ``rpm`` is the mean speed).
 
     Returns:
         A dict with the keys of ``examples/diagnose.rs --json``: ``verdict``
@@ -274,7 +281,15 @@ def diagnose(
         levels in dB), ``summary``, ``sample_rate_hz``, ``rpm``; a list of them for a batch.
     """
     a = _signals(x)
-    out = [json.loads(s) for s in _native.diagnose(a, fs, rpm, bearing, band, prewhitening)]
+    angle = None
+    if shaft_angle is not None:
+        angle = np.ascontiguousarray(_real_array(shaft_angle, "shaft_angle"))
+        if angle.ndim != 1:
+            raise ValueError(f"`shaft_angle` must be 1-D, got shape {angle.shape}")
+    out = [
+        json.loads(s)
+        for s in _native.diagnose(a, fs, rpm, bearing, band, prewhitening, angle)
+    ]
     return out if a.ndim == 2 else out[0]
 
 

@@ -28,10 +28,11 @@ def fault_frequencies(bearing: _Bearing, rpm: float) -> str: ...
 def diagnose(
     x: _F64,
     fs: float,
-    rpm: float,
+    rpm: Optional[float],
     bearing: _Bearing,
     band: Optional[Tuple[float, float]] = None,
     prewhitening: str = "none",
+    shaft_angle: Optional[_F64] = None,
 ) -> List[str]: ...
 def simulate(
     bearing: str,

@@ -3,9 +3,13 @@
 //! (the Python layer turns it into a dict).
 
 use bearing_vibration::bearing_kinematics::{catalogue, Geometry};
-use bearing_vibration::diagnostics::diagnosis::{BandSelection, DiagnosisConfig, Prewhitening};
+use bearing_vibration::diagnostics::diagnosis::{
+    diagnose_in_orders, BandSelection, DiagnosisConfig, Prewhitening,
+};
+use bearing_vibration::diagnostics::order::ShaftAngle;
 use bearing_vibration::study;
 use bearing_vibration::Error;
+use numpy::PyReadonlyArray1;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -71,22 +75,30 @@ pub fn fault_frequencies(bearing: &Bound<'_, PyAny>, rpm: f64) -> PyResult<Strin
 /// Diagnoses each signal of `x` (1-D, or 2-D with one signal per row) sampled at `fs`
 /// Hz from a shaft at `rpm`: one JSON document per signal with the keys of
 /// `examples/diagnose.rs --json` (verdict, grade, band, fault_frequencies, indicators,
-/// evidence, summary, sample_rate_hz, rpm). `band = (low_hz, high_hz)` fixes the
-/// demodulation band instead of the kurtogram's; `prewhitening` is `none`, `cepstrum`
-/// or `drs` (the CLI's `--prewhitening`).
+/// evidence, summary, sample_rate_hz, rpm, domain). `band = (low_hz, high_hz)` fixes
+/// the demodulation band instead of the kurtogram's; `prewhitening` is `none`,
+/// `cepstrum` or `drs` (the CLI's `--prewhitening`). With `shaft_angle` (rad per
+/// sample, unwrapped, 1-D of the signals' length, shared by every row) the signals are
+/// diagnosed over shaft orders (`diagnose_in_orders`) and `rpm` may be `None`.
 #[pyfunction]
-#[pyo3(signature = (x, fs, rpm, bearing, band=None, prewhitening="none"))]
+#[pyo3(signature = (x, fs, rpm, bearing, band=None, prewhitening="none", shaft_angle=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn diagnose(
     py: Python<'_>,
     x: &Bound<'_, PyAny>,
     fs: f64,
-    rpm: f64,
+    rpm: Option<f64>,
     bearing: &Bound<'_, PyAny>,
     band: Option<(f64, f64)>,
     prewhitening: &str,
+    shaft_angle: Option<PyReadonlyArray1<'_, f64>>,
 ) -> PyResult<Vec<String>> {
     let geometry = geometry(bearing)?;
-    let rpm = check_rpm(rpm)?;
+    let angle = shaft_angle
+        .map(|a| ShaftAngle::from_angle_rad(&a.as_array().to_vec(), fs))
+        .transpose()
+        .map_err(|e| py_err(e.into()))?;
+    let rpm = rpm.map(check_rpm).transpose()?;
     let whiten = Prewhitening::from_name(prewhitening).ok_or_else(|| {
         py_err(Error::InvalidParameter {
             name: "prewhitening",
@@ -104,10 +116,22 @@ pub fn diagnose(
     }
     let signals = Signals::extract(x, "x")?;
     signals.map(py, |s| {
-        let d = study::diagnose_signal(s, fs, rpm, &geometry, &config)?;
+        // Over orders with a shaft angle (a given rpm is then only reported), else over
+        // frequency at `rpm`.
+        let d = match (&angle, rpm) {
+            (Some(a), _) => diagnose_in_orders(s, a, &geometry, &config)?,
+            (None, Some(rpm)) => study::diagnose_signal(s, fs, rpm, &geometry, &config)?,
+            (None, None) => {
+                return Err(Error::InvalidParameter {
+                    name: "rpm",
+                    value: "None".into(),
+                    reason: "give the shaft speed, or the shaft_angle of every sample".into(),
+                })
+            }
+        };
         let mut v = serde_json::to_value(&d)?;
         v["sample_rate_hz"] = fs.into();
-        v["rpm"] = rpm.into();
+        v["rpm"] = rpm.unwrap_or_else(|| d.speed.rpm()).into();
         Ok::<_, Error>(v.to_string())
     })
 }

@@ -108,6 +108,33 @@ def test_diagnose_prewhitening_equals_the_cli(cwru_dir, prewhitening, tmp_path):
         bv.diagnose(np.zeros(1000), fs=12_000.0, rpm=1797.0, prewhitening="whiten")
 
 
+def test_diagnose_a_run_up_over_orders():
+    # A 1500 -> 2100 rpm run-up (+-17 %) with an outer-race spall: over shaft orders
+    # (shaft_angle given) the outer race, its counted harmonics within 0.1 % of
+    # h x BPFO's order (3.5848 for the 6205, fault_frequencies at 60 rpm = 1 Hz);
+    # over frequency at the mean speed the comb is smeared and not found.
+    fs = 12_000.0
+    sim = bv.simulate(bearing="6205", faults=[{"race": "outer", "defect_deg": 270.0}],
+                      rpm=1500.0, rpm_end=2100.0, duration_s=2.0, fs=fs, seed=3)
+    d = bv.diagnose(sim["ay"], fs=fs, rpm=None, shaft_angle=sim["shaft_angle"])
+    assert d["verdict"] == "outer", d["summary"]
+    assert "orders" in d["domain"]
+    assert d["rpm"] == pytest.approx(1800.0, rel=1e-3)
+    bpfo = bv.fault_frequencies("6205", 60.0)["bpfo"]
+    outer = next(e for e in d["evidence"] if e["kind"] == "outer")
+    counted = [h for h in outer["harmonics"] if h["detected"] and h.get("discounted") is None and h.get("shared_with") is None]
+    assert len(counted) >= 2
+    for h in counted:
+        assert h["frequency_hz"] == pytest.approx(h["order"] * bpfo, rel=1e-3)
+    assert bv.diagnose(sim["ay"], fs=fs, rpm=1800.0)["verdict"] != "outer"
+    with pytest.raises(ValueError, match="rpm"):
+        bv.diagnose(sim["ay"], fs=fs, rpm=None)
+    with pytest.raises(ValueError):
+        bv.diagnose(sim["ay"], fs=fs, rpm=None, shaft_angle=sim["shaft_angle"][:-5])
+    with pytest.raises(ValueError, match="1-D"):
+        bv.diagnose(sim["ay"], fs=fs, rpm=None, shaft_angle=np.zeros((2, 3)))
+
+
 def test_read_record_errors():
     with pytest.raises(FileNotFoundError, match="nowhere.npz"):
         bv.read_record("/nowhere.npz")
