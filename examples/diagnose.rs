@@ -25,7 +25,8 @@
 //! spectrum.
 //!
 //! Where `--fs` or `--rpm` is not given and the file states the value (a `.wav` header,
-//! a `.mat` file's `sr`/`rate`/`X097RPM`), the file's value is used, else the value a
+//! a `.mat` file's `sr`/`rate`/`X097RPM`, the `meta` of a `.npz` that `simulate`
+//! wrote), the file's value is used, else the value a
 //! CWRU-style file name states (`1797_OR_at6_7_DE12.npz`: 1797 rpm, 12 kHz), and the
 //! output says so (`sample_rate_source`, `rpm_source` in the JSON). Such a name also
 //! gives the record's label, from which `--report` builds a confusion table.

@@ -427,7 +427,7 @@ fn run(a: Args) -> Result<(), Error> {
                 ("ax", NpzArray::F64(&sig.ax)),
                 ("ay", NpzArray::F64(&sig.ay)),
                 ("shaft_angle", NpzArray::F64(&sig.shaft_angle)),
-                ("meta", NpzArray::Text(&meta)),
+                (io::NPZ_META_KEY, NpzArray::Text(&meta)),
             ];
             if let Some(g) = &sensor_g {
                 arrays.push(("DE", NpzArray::F64Column(g)));

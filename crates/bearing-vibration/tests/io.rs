@@ -424,3 +424,41 @@ proptest! {
         prop_assert_eq!(io::read_csv_from(Cursor::new(&csv), &"a".into(), None).unwrap().samples, x);
     }
 }
+
+/// A simulated `.npz` states its sample rate and shaft speed in its `meta` text (as the
+/// `simulate` example writes it: `scenario.sample_rate_hz`, `scenario.shaft_rpm`), and
+/// `read_signal` reports them with their source; without a usable `meta` (none, not
+/// JSON, or a non-positive rate) the record states nothing.
+#[test]
+fn simulated_npz_states_its_rate_and_speed_in_its_meta() {
+    use io::NpzArray;
+    let x = [0.5, -0.25, 1.0];
+    let write = |name: &str, meta: Option<&str>| {
+        let path = tmp(name);
+        let mut arrays = vec![("DE", NpzArray::F64(&x))];
+        if let Some(m) = meta {
+            arrays.push((io::NPZ_META_KEY, NpzArray::Text(m)));
+        }
+        io::write_npz(&path, &arrays).unwrap();
+        io::read_signal(&path, None).unwrap()
+    };
+    let r = write(
+        "meta_ok.npz",
+        Some(r#"{"scenario": {"sample_rate_hz": 12000.0, "shaft_rpm": 1797.5}}"#),
+    );
+    assert_eq!(r.samples(), x);
+    let (fs, rpm) = (r.sample_rate_hz().unwrap(), r.rpm().unwrap());
+    assert_eq!((fs.value(), rpm.value()), (12000.0, 1797.5));
+    assert_eq!(fs.source(), "meta of the .npz");
+    for (name, meta) in [
+        ("meta_none.npz", None),
+        ("meta_text.npz", Some("not json")),
+        (
+            "meta_bad.npz",
+            Some(r#"{"scenario": {"sample_rate_hz": -1}}"#),
+        ),
+    ] {
+        let r = write(name, meta);
+        assert!(r.sample_rate_hz().is_none() && r.rpm().is_none(), "{name}");
+    }
+}

@@ -231,15 +231,43 @@ impl Record {
     }
 
     /// The sample rate in Hz, if the file states it (the header of a `.wav`, a `sr` or `fs`
-    /// beside the signal in a `.mat`, e.g. MFPT's `bearing.sr`).
+    /// beside the signal in a `.mat`, e.g. MFPT's `bearing.sr`, the `meta` of a simulated
+    /// `.npz`).
     pub fn sample_rate_hz(&self) -> Option<&FileValue> {
         self.sample_rate_hz.as_ref()
     }
 
     /// The shaft speed in rpm, if the file states it (a `.mat`: CWRU's `X097RPM`, MFPT's
-    /// `bearing.rate` in Hz × 60).
+    /// `bearing.rate` in Hz × 60; the `meta` of a simulated `.npz`: the mean speed).
     pub fn rpm(&self) -> Option<&FileValue> {
         self.rpm.as_ref()
+    }
+}
+
+/// Key of the JSON text the `simulate` example and the dataset engine store in their
+/// `.npz` records (every parameter of the record).
+pub const NPZ_META_KEY: &str = "meta";
+
+/// `record` with the sample rate and the shaft speed of a simulated `.npz` (its
+/// [`NPZ_META_KEY`] text: `scenario.sample_rate_hz`, `scenario.shaft_rpm`, the mean
+/// speed of a speed profile), when it holds them; unchanged otherwise.
+fn with_simulation_meta(record: Record, path: &Path) -> Record {
+    let Some(meta) = read_npz_text(path, NPZ_META_KEY)
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+    else {
+        return record;
+    };
+    let scenario = &meta["scenario"];
+    let positive = |v: &serde_json::Value| v.as_f64().filter(|x| x.is_finite() && *x > 0.0);
+    let source = "meta of the .npz";
+    let record = match positive(&scenario["sample_rate_hz"]) {
+        Some(fs) => record.with_sample_rate_hz(fs, source),
+        None => record,
+    };
+    match positive(&scenario["shaft_rpm"]) {
+        Some(rpm) => record.with_rpm(rpm, source),
+        None => record,
     }
 }
 
@@ -277,7 +305,10 @@ pub fn read_signal(path: impl AsRef<Path>, key: Option<&str>) -> Result<Record, 
     match ext.as_str() {
         "npz" => {
             let k = key.unwrap_or("DE");
-            Ok(Record::new(read_npz(path, k)?, k))
+            Ok(with_simulation_meta(
+                Record::new(read_npz(path, k)?, k),
+                path,
+            ))
         }
         "npy" => match key {
             None => Ok(Record::new(read_npy(path)?, "whole array")),
