@@ -15,9 +15,10 @@ use criterion::{criterion_group, criterion_main, Criterion};
 #[path = "../crates/diagnostics/tests/common/data_dir.rs"]
 mod data_dir;
 use bearing_kinematics::catalogue;
-use diagnostics::diagnosis::{diagnose, DiagnosisConfig, Prewhitening};
+use diagnostics::diagnosis::{diagnose, diagnose_in_orders, DiagnosisConfig, Prewhitening};
 use diagnostics::filter::{butter, sosfiltfilt, BandType};
 use diagnostics::kurtogram::fast_kurtogram;
+use diagnostics::order::ShaftAngle;
 use diagnostics::spectrum::{SpectrumPlanner, Window};
 
 const N: usize = 121_991;
@@ -112,6 +113,22 @@ fn benches(c: &mut Criterion) {
         .unwrap();
     g.bench_function("diagnose_drs", |b| {
         b.iter(|| diagnose(black_box(&x), FS, 29.95, &geometry, &drs).unwrap())
+    });
+    // Over shaft orders (`diagnose_in_orders`), the angle of a constant 29.95 Hz: the
+    // cost of resampling the envelope to the shaft angle.
+    let t_end = (x.len() - 1) as f64 / FS;
+    let angle =
+        ShaftAngle::from_speed_profile(&[0.0, t_end], &[60.0 * 29.95, 60.0 * 29.95], FS).unwrap();
+    g.bench_function("diagnose_in_orders", |b| {
+        b.iter(|| {
+            diagnose_in_orders(
+                black_box(&x),
+                &angle,
+                &geometry,
+                &DiagnosisConfig::default(),
+            )
+            .unwrap()
+        })
     });
     g.finish();
 }
