@@ -47,27 +47,24 @@ fn main() {
     let mut stats = None;
     for _ in 0..5 {
         let t0 = Instant::now();
+        // A method at the settings' tolerances (rtol, per-component atol), switch
+        // location as asked.
+        macro_rules! run {
+            ($method:expr) => {{
+                let method = $method
+                    .with_rtol(settings.rtol())
+                    .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
+                    .and_then(|m| m.with_switch_location(switch))
+                    .unwrap();
+                simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
+            }};
+        }
         let out = if vern6 {
-            let method = ode::Verner65::new()
-                .with_rtol(settings.rtol())
-                .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
-                .and_then(|m| m.with_switch_location(switch))
-                .unwrap();
-            simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
+            run!(ode::Verner65::new())
         } else if tsit5 {
-            let method = ode::Tsitouras54::new()
-                .with_rtol(settings.rtol())
-                .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
-                .and_then(|m| m.with_switch_location(switch))
-                .unwrap();
-            simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
+            run!(ode::Tsitouras54::new())
         } else if switch {
-            let method = ode::DormandPrince54::new()
-                .with_rtol(settings.rtol())
-                .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
-                .and_then(|m| m.with_switch_location(true))
-                .unwrap();
-            simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
+            run!(ode::DormandPrince54::new())
         } else {
             simulate(&model, &settings).unwrap()
         };

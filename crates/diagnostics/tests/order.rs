@@ -69,6 +69,18 @@ fn angles() -> Vec<(&'static str, ShaftAngle)> {
     ]
 }
 
+/// Impacts at `order` per revolution over the ramp, each ringing a 3 kHz resonance
+/// (decay 800 /s), plus Gaussian noise of `sigma` from `seed`.
+fn impacts_on_the_ramp(order: f64, sigma: f64, seed: u64) -> Vec<f64> {
+    let impacts: Vec<f64> = (0..)
+        .map(|i| time_of(2.0 * PI * i as f64 / order))
+        .take_while(|&t| t < T)
+        .collect();
+    let ring = ring_at(&impacts, FS, N, 3000.0, 800.0);
+    let w = noise(N, sigma, seed);
+    ring.iter().zip(&w).map(|(r, w)| r + w).collect()
+}
+
 /// Width of the peak in `s` between `lo` and `hi` at half its height, relative to
 /// its position: (peak value, relative width).
 fn peak_and_relative_width(s: &Spectrum, lo: f64, hi: f64) -> (f64, f64) {
@@ -137,13 +149,7 @@ fn without_tracking_the_line_smears() {
 /// while the plain squared envelope spectrum in Hz is smeared (peak below a quarter).
 #[test]
 fn order_envelope_spectrum_finds_a_fault_order_on_a_ramp() {
-    let impacts: Vec<f64> = (0..)
-        .map(|i| time_of(2.0 * PI * i as f64 / BPFO_ORDER))
-        .take_while(|&t| t < T)
-        .collect();
-    let ring = ring_at(&impacts, FS, N, 3000.0, 800.0);
-    let w = noise(N, 0.1, 8);
-    let x: Vec<f64> = ring.iter().zip(&w).map(|(r, w)| r + w).collect();
+    let x = impacts_on_the_ramp(BPFO_ORDER, 0.1, 8);
     let sos = butter(4, BandType::Bandpass(2000.0, 4000.0), FS).unwrap();
     let y = sosfiltfilt(&sos, &x).unwrap();
     let mut planner = OrderPlanner::new();
@@ -250,13 +256,7 @@ fn a_run_up_is_diagnosed_over_orders() {
     use diagnostics::diagnosis::{diagnose, diagnose_in_orders, DiagnosisConfig, Domain, Verdict};
     let geometry = catalogue::lookup("6205").unwrap();
     let bpfo_order = geometry.fault_frequencies_hz(1.0).unwrap().bpfo;
-    let impacts: Vec<f64> = (0..)
-        .map(|i| time_of(2.0 * PI * i as f64 / bpfo_order))
-        .take_while(|&t| t < T)
-        .collect();
-    let ring = ring_at(&impacts, FS, N, 3000.0, 800.0);
-    let w = noise(N, 0.3, 9);
-    let x: Vec<f64> = ring.iter().zip(&w).map(|(r, w)| r + w).collect();
+    let x = impacts_on_the_ramp(bpfo_order, 0.3, 9);
     let config = DiagnosisConfig::default();
     for (name, angle) in angles() {
         let d = diagnose_in_orders(&x, &angle, &geometry, &config).unwrap();

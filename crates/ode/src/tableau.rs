@@ -320,6 +320,19 @@ pub const TSIT5: ButcherTableau = ButcherTableau {
     ]),
 };
 
+/// [`VERN6`]'s 6th-order weights, also its last row of `a` (FSAL).
+const VERN6_B: [f64; 9] = [
+    0.034_389_578_683_570_36,
+    0.0,
+    0.0,
+    0.258_262_455_563_350_3,
+    0.420_937_118_967_353_7,
+    4.405_396_469_669_31,
+    -176.483_119_024_298_65,
+    172.364_133_401_415_07,
+    0.0,
+];
+
 /// Verner's "most efficient" 6(5) pair, FSAL (9 stages, 8 evaluations per
 /// step), propagating the 6th-order solution, with cubic Hermite dense
 /// output.
@@ -388,28 +401,9 @@ pub const VERN6: ButcherTableau = ButcherTableau {
             -0.018_338_785_905_045_722,
             -0.000_511_948_499_788_209_9,
         ],
-        &[
-            0.034_389_578_683_570_36,
-            0.0,
-            0.0,
-            0.258_262_455_563_350_3,
-            0.420_937_118_967_353_7,
-            4.405_396_469_669_31,
-            -176.483_119_024_298_65,
-            172.364_133_401_415_07,
-        ],
+        VERN6_B.split_at(8).0,
     ],
-    b: &[
-        0.034_389_578_683_570_36,
-        0.0,
-        0.0,
-        0.258_262_455_563_350_3,
-        0.420_937_118_967_353_7,
-        4.405_396_469_669_31,
-        -176.483_119_024_298_65,
-        172.364_133_401_415_07,
-        0.0,
-    ],
+    b: &VERN6_B,
     // OrdinaryDiffEq's btilde = b̂ - b (b̂ the 5th-order weights; the sign
     // does not matter)
     e: Some(&[
