@@ -27,7 +27,8 @@
 //! | speed from the signal | [`speed`] | [`speed::shaft_speed_from_signal`], [`speed::shaft_speed_from_spectrum`], [`speed::SpeedEstimate`] |
 //! | cepstrum pre-whitening | [`whiten`] | [`whiten::WhitenPlanner`] (`whiten_into`, `lifter_into` and allocating wrappers) |
 //! | discrete/random separation | [`drs`] | [`drs::DrsPlanner`] (`separate_into`, `random_part_into`, `filter` and allocating wrappers), [`drs::DrsConfig`] |
-//! | order tracking | [`order`] | [`order::ShaftAngle`], [`order::OrderPlanner`] (`resample_into`, `order_spectrum`, `envelope_order_spectrum`, `squared_envelope_order_spectrum`), [`order::OrderSpectrum`] |
+//! | order tracking | [`order`] | [`order::ShaftAngle`], [`order::OrderPlanner`] (`resample_into`, `order_spectrum`, `envelope_order_spectrum`, `squared_envelope_order_spectrum`), [`order::OrderSpectrum`], [`order::samples_per_rev_for`] |
+//! | diagnosis over shaft orders | [`diagnosis`] | [`diagnosis::diagnose_in_orders`], [`diagnosis::Domain`] |
 //!
 //! The conventions (scaling, padding, windows, the grading rule) are collected in
 //! `docs/diagnostics.md` of the repository and repeated in each module's docs.
