@@ -3,11 +3,12 @@
 use core::f64::consts::PI;
 
 use bearing_kinematics::catalogue;
-use diagnostics::diagnosis::{diagnose, BandSelection, DiagnosisConfig};
+use diagnostics::diagnosis::{diagnose, diagnose_in_orders, BandSelection, DiagnosisConfig};
 use diagnostics::envelope::EnvelopePlanner;
 use diagnostics::filter::{butter, sosfilt, sosfiltfilt, sosfreqz, BandType};
 use diagnostics::indicators::Indicators;
 use diagnostics::kurtogram::fast_kurtogram;
+use diagnostics::order::ShaftAngle;
 use diagnostics::spectrum::{SpectrumPlanner, WelchConfig, Window};
 use proptest::prelude::*;
 
@@ -157,6 +158,15 @@ proptest! {
         if let Ok(fixed) = DiagnosisConfig::default().with_band(BandSelection::Fixed { low_hz: f1, high_hz: f2 }) {
             let _ = diagnose(&x, fs, shaft, &g, &fixed);
         }
+        // Over orders, with an angle of the signal's length (increasing or not) and a
+        // speed profile (any speeds and times).
+        let theta: Vec<f64> = x.iter().scan(0.0, |a, v| { *a += v; Some(*a) }).collect();
+        if let Ok(angle) = ShaftAngle::from_angle_rad(&theta, fs) {
+            let _ = diagnose_in_orders(&x, &angle, &g, &DiagnosisConfig::default());
+        }
+        if let Ok(angle) = ShaftAngle::from_speed_profile(&[0.0, f1, f2], &[shaft, 60.0 * shaft, f2], fs) {
+            let _ = diagnose_in_orders(&x, &angle, &g, &DiagnosisConfig::default());
+        }
     }
 }
 
@@ -200,6 +210,17 @@ proptest! {
         levels in 0usize..9,
     ) {
         let c = DiagnosisConfig::default().with_harmonics(harmonics).and_then(|c| c.with_kurtogram_levels(levels));
+        // The same signal over orders at the constant speed `shaft`: every line level
+        // finite too.
+        let t_end = (x.len().max(2) - 1) as f64 / fs;
+        let angle = ShaftAngle::from_speed_profile(&[0.0, t_end], &[60.0 * shaft, 60.0 * shaft], fs).unwrap();
+        if let Ok(d) = c.clone().and_then(|c| diagnose_in_orders(&x, &angle, &catalogue::lookup("6205").unwrap(), &c)) {
+            for e in &d.evidence {
+                for h in &e.harmonics {
+                    prop_assert!(h.level_db.is_finite() && h.amplitude.is_finite());
+                }
+            }
+        }
         if let Ok(d) = c.and_then(|c| diagnose(&x, fs, shaft, &catalogue::lookup("6203").unwrap(), &c)) {
             prop_assert_eq!(d.evidence.len(), 3);
             for e in &d.evidence {
