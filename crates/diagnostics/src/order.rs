@@ -522,26 +522,53 @@ impl core::fmt::Debug for OrderPlanner {
 
 /// The interpolation kernel: sinc tapered by the centred Blackman window.
 struct Kernel {
-    /// Cosine-sum coefficients of [`Window::Blackman`].
+    /// Cosine-sum coefficients of [`Window::Blackman`], signed: `(−1)^m c_m`.
     c: [f64; TERMS],
+    /// `cos(mπk/A)` and `sin(mπk/A)` of every tap offset `k = −A ..= A` (index
+    /// `k + A`), for the taper by angle addition.
+    taps: Vec<[(f64, f64); TERMS]>,
+}
+
+/// `(cos(mπw), sin(mπw))` for `m = 0 .. TERMS`.
+fn angle_terms(w: f64) -> [(f64, f64); TERMS] {
+    core::array::from_fn(|m| {
+        let (s, c) = (m as f64 * PI * w).sin_cos();
+        (c, s)
+    })
 }
 
 impl Kernel {
     fn new() -> Self {
+        let c = cosine_terms(Window::Blackman);
+        let a = INTERPOLATION_HALF_WIDTH as f64;
+        let taps = (-(INTERPOLATION_HALF_WIDTH as i64)..=INTERPOLATION_HALF_WIDTH as i64)
+            .map(|k| angle_terms(k as f64 / a))
+            .collect();
         Self {
-            c: cosine_terms(Window::Blackman),
+            c: core::array::from_fn(|m| if m % 2 == 0 { c[m] } else { -c[m] }),
+            taps,
         }
     }
 
     /// The taper `w(v)`, `|v| ≤ 1`: the periodic window `Σ c_m cos(2π m n/N)`
     /// centred at `n = N/2`, i.e. `Σ c_m (−1)^m cos(mπv)`.
+    #[cfg(test)]
     fn taper(&self, v: f64) -> f64 {
         self.c
             .iter()
             .enumerate()
-            .map(|(m, cm)| {
-                let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
-                sign * cm * (m as f64 * PI * v).cos()
+            .map(|(m, cm)| cm * (m as f64 * PI * v).cos())
+            .sum()
+    }
+
+    /// The taper at `v = (d + k)/A` from `cos(mπd/A)`, `sin(mπd/A)` (`shift`) and the
+    /// tap's table: `cos(mπ(d + k)/A) = cos(mπd/A) cos(mπk/A) − sin(mπd/A) sin(mπk/A)`,
+    /// so that a sample costs `TERMS` sines and cosines instead of `TERMS` per tap.
+    fn taper_at(&self, shift: &[(f64, f64); TERMS], tap: &[(f64, f64); TERMS]) -> f64 {
+        (0..TERMS)
+            .map(|m| {
+                let ((cd, sd), (ck, sk)) = (shift[m], tap[m]);
+                self.c[m] * (cd * ck - sd * sk)
             })
             .sum()
     }
@@ -555,6 +582,7 @@ impl Kernel {
         let i0 = u.round() as i64;
         let d = u - i0 as f64;
         let sin_pd = (PI * d).sin();
+        let shift = angle_terms(d / a as f64);
         let mut acc = 0.0;
         for k in -a..=a {
             // tap i0 − k, at distance v = d + k from u
@@ -568,7 +596,8 @@ impl Kernel {
                 let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
                 sign * sin_pd / (PI * v)
             };
-            acc += x[(i0 - k) as usize] * sinc * self.taper(v / a as f64);
+            let taper = self.taper_at(&shift, &self.taps[(k + a) as usize]);
+            acc += x[(i0 - k) as usize] * sinc * taper;
         }
         acc
     }
@@ -818,6 +847,19 @@ mod tests {
     #[test]
     fn taper_is_blackman() {
         let k = Kernel::new();
+        // The table form equals the direct one at every tap and fractional delay.
+        for i in 0..=20 {
+            let d = -0.5 + i as f64 / 20.0;
+            let a = INTERPOLATION_HALF_WIDTH as f64;
+            let shift = angle_terms(d / a);
+            for (j, tap) in k.taps.iter().enumerate() {
+                let v = (d + j as f64 - a) / a;
+                assert!(
+                    (k.taper_at(&shift, tap) - k.taper(v)).abs() < 1e-15,
+                    "d {d}, tap {j}"
+                );
+            }
+        }
         assert!((k.taper(0.0) - 1.0).abs() < 1e-15);
         assert!(k.taper(1.0).abs() < 1e-15 && k.taper(-1.0).abs() < 1e-15);
         let v: f64 = 0.3;
