@@ -673,12 +673,7 @@ impl BearingModel {
         }
         if RHS {
             let dydt = &mut dydt[..l.state_dim()];
-            dydt[StateLayout::RING_X] = ring_abs.xd;
-            dydt[StateLayout::RING_Y] = ring_abs.yd;
-            dydt[l.velocity_index(StateLayout::RING_X)] = fx / self.inner_mass;
-            dydt[l.velocity_index(StateLayout::RING_Y)] = fy / self.inner_mass;
-            dydt[l.cage_angle_index()] = sp.cage;
-            dydt[l.shaft_angle_index()] = sp.shaft;
+            self.ring_and_angle_rates(ring_abs, [fx, fy], sp, dydt);
             if HOUSING {
                 if let Some(h) = &self.housing {
                     let a_h = self.bodies_rhs(h, [hx, hy], [cc, sc], y, dydt);
@@ -694,6 +689,25 @@ impl BearingModel {
             }
         }
         (fx, fy)
+    }
+
+    /// The inner race's rows of `dydt` (velocity `ring`, acceleration `force / m`, the
+    /// net force on it `force` in N) and the cage and shaft angles' rates `sp`: the part
+    /// of the right-hand side that the inertial and the quasi-static kernels share.
+    pub(crate) fn ring_and_angle_rates(
+        &self,
+        ring: Ring,
+        force: [f64; 2],
+        sp: Speeds,
+        dydt: &mut [f64],
+    ) {
+        let l = &self.layout;
+        dydt[StateLayout::RING_X] = ring.xd;
+        dydt[StateLayout::RING_Y] = ring.yd;
+        dydt[l.velocity_index(StateLayout::RING_X)] = force[0] / self.inner_mass;
+        dydt[l.velocity_index(StateLayout::RING_Y)] = force[1] / self.inner_mass;
+        dydt[l.cage_angle_index()] = sp.cage;
+        dydt[l.shaft_angle_index()] = sp.shaft;
     }
 
     /// The bodies' part of the right-hand side (housing and resonances, `crate::housing`):

@@ -162,13 +162,14 @@ impl BearingModel {
         }
     }
 
-    /// Calls `f(i, e_i, ball)` for every quasi-static ball of state `y` at speeds `sp`.
+    /// Calls `f(i, e_i, ball)` for every quasi-static ball of state `y` at speeds `sp`;
+    /// returns the cage direction `(cos, sin)` of the cage angle.
     pub(crate) fn for_each_series_ball(
         &self,
         sp: Speeds,
         y: &[f64],
         mut f: impl FnMut(usize, (f64, f64), &SeriesBall),
-    ) {
+    ) -> [f64; 2] {
         let z = self.layout.n_balls();
         let mut inline = [[0.0f64; INLINE_BALLS]; 2];
         let mut heap = Vec::new();
@@ -184,6 +185,7 @@ impl BearingModel {
             let b = self.series.ball(law, ring, e, sp.cage, (h[i], rate[i]));
             f(i, e, &b);
         }
+        [cc, sc]
     }
 
     /// Net force on the inner race (N) and, if `RHS`, the whole right-hand side into
@@ -202,7 +204,7 @@ impl BearingModel {
         let ring = Ring::of_state(l, y);
         // Σ N_i e_i: on the housing, and reversed on the ring
         let (mut gx, mut gy) = (0.0, 0.0);
-        self.for_each_series_ball(sp, y, |_, (c, s), b| {
+        let cage_direction = self.for_each_series_ball(sp, y, |_, (c, s), b| {
             gx += b.force * c;
             gy += b.force * s;
         });
@@ -210,15 +212,9 @@ impl BearingModel {
         let fy = -self.support_stiffness * ring.y - self.support_damping * ring.yd - self.load - gy;
         if RHS {
             let dydt = &mut dydt[..l.state_dim()];
-            dydt[StateLayout::RING_X] = ring.xd;
-            dydt[StateLayout::RING_Y] = ring.yd;
-            dydt[l.velocity_index(StateLayout::RING_X)] = fx / self.inner_mass;
-            dydt[l.velocity_index(StateLayout::RING_Y)] = fy / self.inner_mass;
-            dydt[l.cage_angle_index()] = sp.cage;
-            dydt[l.shaft_angle_index()] = sp.shaft;
+            self.ring_and_angle_rates(ring, [fx, fy], sp, dydt);
             if let Some(h) = &self.housing {
-                let (sc, cc) = y[l.cage_angle_index()].sin_cos();
-                self.bodies_rhs(h, [gx, gy], [cc, sc], y, dydt);
+                self.bodies_rhs(h, [gx, gy], cage_direction, y, dydt);
             }
         }
         (fx, fy)

@@ -22,17 +22,18 @@ fn mirror_about_the_load_axis() {
     // defect at φ with counter-clockwise rotation  ↔  defect at π − φ, clockwise rotation,
     // cage started at the mirrored ball set (π − 2πi/z = π + 2π(−i)/z): x ↦ −x, y ↦ y.
     let phi = 250f64.to_radians();
-    let make = |angle: f64, rpm: f64| {
-        presets::cwru_6205_builder()
-            .unwrap()
-            .with_shaft_speed_rad_s(units::rpm_to_rad_per_s(rpm))
-            .unwrap()
-            .with_defect(presets::paper_defect(angle).unwrap())
-            .unwrap()
-            .build()
-            .unwrap()
-    };
+    let make = |angle: f64, rpm: f64| paper_defect_at(angle, rpm).build().unwrap();
     assert_mirror_of_defect_at(phi, make);
+}
+
+/// The `cwru_6205` preset at `rpm` (negative: clockwise) with the Table I spall at `angle`.
+fn paper_defect_at(angle: f64, rpm: f64) -> ModelBuilder {
+    presets::cwru_6205_builder()
+        .unwrap()
+        .with_shaft_speed_rad_s(units::rpm_to_rad_per_s(rpm))
+        .unwrap()
+        .with_defect(presets::paper_defect(angle).unwrap())
+        .unwrap()
 }
 
 /// [`assert_mirrored`] for a model `make(defect angle, rpm)`: the defect at `phi`
@@ -101,12 +102,7 @@ fn mirror_about_the_load_axis_with_a_housing() {
     let housing = presets::example_housing(2).unwrap();
     for rolling in [RollingElements::Inertial, RollingElements::QuasiStatic] {
         let make = |angle: f64, rpm: f64| {
-            presets::cwru_6205_builder()
-                .unwrap()
-                .with_shaft_speed_rad_s(units::rpm_to_rad_per_s(rpm))
-                .unwrap()
-                .with_defect(presets::paper_defect(angle).unwrap())
-                .unwrap()
+            paper_defect_at(angle, rpm)
                 .with_housing(housing.clone())
                 .unwrap()
                 .with_rolling_elements(rolling)

@@ -200,7 +200,7 @@ impl Demodulation {
         };
         Ok(Demodulated {
             filtered,
-            spectrum: orders.as_spectrum().clone(),
+            spectrum: orders.into_spectrum(),
         })
     }
 }

@@ -477,6 +477,11 @@ impl OrderSpectrum {
         &self.spectrum
     }
 
+    /// The spectrum with its axis in orders, by value (as [`OrderSpectrum::as_spectrum`]).
+    pub fn into_spectrum(self) -> Spectrum {
+        self.spectrum
+    }
+
     /// The strongest line between `low_order` and `high_order` (sub-bin, as
     /// [`LineEstimator::strongest_line`]) for a spectrum computed with `window`.
     ///

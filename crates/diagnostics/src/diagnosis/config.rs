@@ -100,8 +100,9 @@ impl Prewhitening {
         Ok(match self {
             Prewhitening::None => None,
             Prewhitening::Cepstrum => {
-                let taper = tukey(x.len().max(1), CEPSTRUM_TAPER_ALPHA)?;
-                let tapered: Vec<f64> = x.iter().zip(&taper).map(|(v, w)| v * w).collect();
+                let mut tapered = tukey(x.len().max(1), CEPSTRUM_TAPER_ALPHA)?;
+                tapered.truncate(x.len());
+                tapered.iter_mut().zip(x).for_each(|(w, v)| *w *= v);
                 Some(WhitenPlanner::new().whiten(&tapered)?)
             }
             Prewhitening::Drs => {
