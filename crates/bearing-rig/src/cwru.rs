@@ -37,7 +37,9 @@
 //!   more widen them several times beyond the measured, so the 1–2 % of the literature
 //!   does not hold for this rig.
 
-use bearing_model::{EdgeRadius, Housing, Race, Resonance, RollingElements};
+use bearing_model::{EdgeRadius, Housing, Race, RollingElements};
+
+use crate::RigDynamics;
 
 use crate::measurement::{Background, MeasurementChain, NoiseLevel};
 use crate::Error;
@@ -93,14 +95,7 @@ pub const RESONANCES: [(f64, f64, f64); 3] = [
 /// # Errors
 /// Never in practice (the values are valid).
 pub fn cwru_housing() -> Result<Housing, Error> {
-    let w = 2.0 * std::f64::consts::PI * HOUSING_FREQUENCY_HZ;
-    let k = HOUSING_MASS_KG * w * w;
-    let c = 2.0 * HOUSING_DAMPING_RATIO * HOUSING_MASS_KG * w;
-    let mut h = Housing::new(HOUSING_MASS_KG, k, c)?;
-    for (m, f, z) in RESONANCES {
-        h = h.with_resonance(Resonance::new(m, f, z)?)?;
-    }
-    Ok(h.with_sensor_direction_rad(std::f64::consts::FRAC_PI_2)?)
+    RigDynamics::drive_end().housing()
 }
 
 /// The EDM pit of width `size_in` inches (e.g. 0.007): [`EdgeRadius`] of length
@@ -161,7 +156,7 @@ pub struct CwruRig {
     load_n: f64,
     slip_percent: f64,
     slip_seed: u64,
-    sensor_direction_deg: f64,
+    dynamics: RigDynamics,
     rolling_elements: RollingElements,
     chain: MeasurementChain,
 }
@@ -215,7 +210,7 @@ impl CwruRig {
             load_n: RIG_LOAD_N,
             slip_percent: Self::SLIP_PERCENT,
             slip_seed: 0,
-            sensor_direction_deg: Self::SENSOR_DIRECTION_DEG,
+            dynamics: RigDynamics::drive_end(),
             rolling_elements: RollingElements::Inertial,
             chain: Self::default_chain(),
         }
@@ -309,14 +304,25 @@ impl CwruRig {
     /// # Errors
     /// [`Error::Parameter`] (`sensor_direction_deg`) unless finite.
     pub fn with_sensor_direction_deg(mut self, direction_deg: f64) -> Result<Self, Error> {
-        self.sensor_direction_deg =
-            bearing_kinematics::check::finite("sensor_direction_deg", direction_deg)?;
+        self.dynamics = self.dynamics.with_sensor_direction_deg(direction_deg)?;
         Ok(self)
     }
 
     /// The accelerometer's measuring direction, degrees.
     pub fn sensor_direction_deg(&self) -> f64 {
-        self.sensor_direction_deg
+        self.dynamics.sensor_direction_deg()
+    }
+
+    /// Sets the transmission path: housing, resonance chain, sensor direction and gain
+    /// (default [`RigDynamics::drive_end`], the identified one).
+    pub fn with_dynamics(mut self, dynamics: RigDynamics) -> Self {
+        self.dynamics = dynamics;
+        self
+    }
+
+    /// The transmission path.
+    pub fn dynamics(&self) -> &RigDynamics {
+        &self.dynamics
     }
 
     /// Sets the seed of the slip (the noise has its own, [`CwruRig::with_seed`]; the
@@ -409,8 +415,8 @@ impl CwruRig {
     /// [`Error::Model`] if the model cannot be built.
     pub fn scenario(&self) -> Result<Scenario, Error> {
         let s = Scenario::new(Bearing::Cwru6205)?
-            .with_housing(cwru_housing()?)?
-            .with_sensor_direction_deg(self.sensor_direction_deg)?
+            .with_housing(self.dynamics.housing()?)?
+            .with_sensor_direction_deg(self.dynamics.sensor_direction_deg())?
             .with_shaft_rpm(self.shaft_rpm)?
             .with_load_n(self.load_n)?
             .with_duration_s(self.duration_s)?
@@ -449,7 +455,13 @@ impl CwruRig {
     /// # Errors
     /// As [`MeasurementChain::apply`].
     pub fn measure(&self, response_m_s2: &[f64]) -> Result<(Vec<f64>, f64), Error> {
-        let m = self.chain.apply(response_m_s2, RIG_SAMPLE_RATE_HZ)?;
+        let gain = self.dynamics.sensor_gain();
+        let m = if gain == 1.0 {
+            self.chain.apply(response_m_s2, RIG_SAMPLE_RATE_HZ)?
+        } else {
+            let scaled: Vec<f64> = response_m_s2.iter().map(|v| gain * v).collect();
+            self.chain.apply(&scaled, RIG_SAMPLE_RATE_HZ)?
+        };
         let g = m
             .samples
             .iter()
@@ -484,7 +496,8 @@ impl CwruRig {
             "slip_percent": self.slip_percent,
             "slip_seed": self.slip_seed,
             "load_n": self.load_n,
-            "sensor_direction_deg": self.sensor_direction_deg,
+            "sensor_direction_deg": self.dynamics.sensor_direction_deg(),
+            "dynamics": self.dynamics,
             "rolling_elements": self.rolling_elements.name(),
             "shaft_rpm": self.shaft_rpm,
             "sample_rate_hz": RIG_SAMPLE_RATE_HZ,

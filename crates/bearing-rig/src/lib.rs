@@ -10,6 +10,7 @@
 //! | `channel` | the sensor channel of a simulated record from the `simulate` tools' options ([`ChannelOptions`], [`is_cwru_rig`], [`measure_g`]) |
 //! | [`compare`] | the same figures of a simulated and a measured record ([`compare::RecordMetrics`]) |
 //! | [`measurement`] | the measurement chain: sensor band limit, a healthy background recording, seeded noise at an SNR or density ([`measurement::MeasurementChain`]) |
+//! | [`dynamics`] | the transmission path of a rig as one value a dataset can vary: housing mode, resonance chain (scalable), sensor direction and gain ([`RigDynamics`]) |
 //! | `detectability` | detection rates of the diagnosis against the SNR ([`detection_rates`]) |
 //! | [`identify`] | the identification of a rig from one healthy and one faulty record ([`identify()`]) |
 //! | [`error`] | [`Error`] |
@@ -18,6 +19,7 @@ mod channel;
 pub mod compare;
 mod cwru;
 mod detectability;
+pub mod dynamics;
 pub mod error;
 pub mod identify;
 pub mod measurement;
@@ -31,4 +33,5 @@ pub use cwru::{
     RIG_RPM, RIG_SAMPLE_RATE_HZ,
 };
 pub use detectability::{detection_rates, DetectionRow};
+pub use dynamics::RigDynamics;
 pub use error::Error;
