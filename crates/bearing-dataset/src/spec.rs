@@ -38,8 +38,8 @@ use super::{DatasetError, RecordError};
 use bearing_model::seed::{record_seed, Draws};
 use bearing_rig::measurement::Background;
 use bearing_rig::{
-    is_cwru_rig, preset_slip_percent, ChannelOptions, CwruFault, CwruRig, CWRU_DEPTH_M, INCH_M,
-    RIG_SAMPLE_RATE_HZ,
+    is_cwru_rig, preset_slip_percent, ChannelOptions, CwruFault, CwruRig, RigDynamics,
+    CWRU_DEPTH_M, INCH_M, RIG_SAMPLE_RATE_HZ,
 };
 use bearing_simulation::{Bearing, Scenario};
 
@@ -412,7 +412,7 @@ impl FaultType {
 }
 
 /// The grid axes of a group, in their fixed order (the last varies fastest).
-const AXES: [&str; 10] = [
+const AXES: [&str; 17] = [
     "rpm",
     "load_n",
     "defect_deg",
@@ -423,6 +423,13 @@ const AXES: [&str; 10] = [
     "cwru_size_in",
     "noise_snr_db",
     "noise_density",
+    "housing_mass_kg",
+    "housing_frequency_hz",
+    "housing_damping_ratio",
+    "resonance_frequency_scale",
+    "resonance_damping_scale",
+    "sensor_direction_deg",
+    "sensor_gain",
 ];
 
 /// Index of each axis in [`AXES`].
@@ -433,6 +440,8 @@ const SLIP: usize = 6;
 const SIZE: usize = 7;
 const SNR: usize = 8;
 const DENSITY: usize = 9;
+/// The first of the transmission path's axes ([`RigDynamics`], in [`dynamics_fields`] order).
+const DYNAMICS_START: usize = 10;
 
 /// Width of the `cwru_rig` pits when a group gives no `cwru_size_in`, inches.
 const DEFAULT_CWRU_SIZE_IN: f64 = 0.007;
@@ -493,6 +502,27 @@ pub struct Group {
     /// `cwru_rig`: a healthy recording `FILE.npz[:KEY]` in g added to the sensor channel.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     background: Option<String>,
+    /// `cwru_rig`: the housing's effective mass, kg (absent: the identified one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    housing_mass_kg: Option<Param>,
+    /// `cwru_rig`: the housing mode's natural frequency, Hz (absent: the identified one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    housing_frequency_hz: Option<Param>,
+    /// `cwru_rig`: the housing mode's damping ratio (absent: the identified one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    housing_damping_ratio: Option<Param>,
+    /// `cwru_rig`: the scale of the resonance chain's natural frequencies (absent: 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    resonance_frequency_scale: Option<Param>,
+    /// `cwru_rig`: the scale of the resonance chain's damping ratios (absent: 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    resonance_damping_scale: Option<Param>,
+    /// `cwru_rig`: the accelerometer's direction, degrees (absent: 90, vertical).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    sensor_direction_deg: Option<Param>,
+    /// `cwru_rig`: the sensor's gain over its calibrated sensitivity (absent: 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    sensor_gain: Option<Param>,
     /// How the balls are modelled: `inertial` (absent: the default, one radial degree of
     /// freedom each) or `quasi_static` (massless balls, `docs/model.md` §15: several
     /// times faster).
@@ -502,7 +532,7 @@ pub struct Group {
 
 impl Group {
     /// The parameters in [`AXES`] order.
-    fn params(&self) -> [&Option<Param>; 10] {
+    fn params(&self) -> [&Option<Param>; AXES.len()] {
         [
             &self.rpm,
             &self.load_n,
@@ -514,6 +544,13 @@ impl Group {
             &self.cwru_size_in,
             &self.noise_snr_db,
             &self.noise_density,
+            &self.housing_mass_kg,
+            &self.housing_frequency_hz,
+            &self.housing_damping_ratio,
+            &self.resonance_frequency_scale,
+            &self.resonance_damping_scale,
+            &self.sensor_direction_deg,
+            &self.sensor_gain,
         ]
     }
 
@@ -606,6 +643,33 @@ pub struct SensorSettings {
     pub no_noise: bool,
     /// The background recording, `FILE.npz[:KEY]`.
     pub background: Option<String>,
+    /// The transmission path's values in [`dynamics_fields`] order: housing mass (kg),
+    /// frequency (Hz) and damping ratio, the resonance chain's frequency and damping
+    /// scales, the sensor's direction (degrees) and gain (the preset's where the group
+    /// gives none).
+    pub dynamics: [f64; N_DYNAMICS],
+}
+
+/// The transmission path's fields of a `cwru_rig` group ([`RigDynamics`]), the order of
+/// [`SensorSettings::dynamics`] and the metadata table's column names.
+pub fn dynamics_fields() -> &'static [&'static str] {
+    &AXES[DYNAMICS_START..]
+}
+
+/// Number of the transmission path's fields.
+const N_DYNAMICS: usize = AXES.len() - DYNAMICS_START;
+
+/// The transmission path's values of `d` in [`dynamics_fields`] order.
+fn dynamics_values(d: &RigDynamics) -> [f64; N_DYNAMICS] {
+    [
+        d.housing_mass_kg(),
+        d.housing_frequency_hz(),
+        d.housing_damping_ratio(),
+        d.resonance_frequency_scale(),
+        d.resonance_damping_scale(),
+        d.sensor_direction_deg(),
+        d.sensor_gain(),
+    ]
 }
 
 impl SensorSettings {
@@ -617,6 +681,23 @@ impl SensorSettings {
             (None, false) => Some(self.noise_density.unwrap_or(CwruRig::NOISE_DENSITY_M_S2)),
             _ => None,
         }
+    }
+
+    /// The transmission path of the record (validated).
+    ///
+    /// # Errors
+    /// [`bearing_rig::Error::Parameter`] naming the field for a value out of range (a
+    /// drawn mass ≤ 0, ...).
+    pub fn rig_dynamics(&self) -> Result<RigDynamics, bearing_rig::Error> {
+        let [m, f, z, fs, zs, dir, gain] = self.dynamics;
+        RigDynamics::drive_end()
+            .with_housing_mass_kg(m)?
+            .with_housing_frequency_hz(f)?
+            .with_housing_damping_ratio(z)?
+            .with_resonance_frequency_scale(fs)?
+            .with_resonance_damping_scale(zs)?
+            .with_sensor_direction_deg(dir)?
+            .with_sensor_gain(gain)
     }
 
     /// The options of the sensor channel ([`ChannelOptions`], as the `simulate` tools
@@ -800,6 +881,12 @@ impl Spec {
             ("no_noise", g.no_noise),
             ("background", g.background.is_some()),
         ];
+        let params = g.params();
+        let dynamics = dynamics_fields().iter().zip(&params[DYNAMICS_START..]);
+        let sensor_fields: Vec<(&str, bool)> = sensor_fields
+            .into_iter()
+            .chain(dynamics.map(|(n, p)| (*n, p.is_some())))
+            .collect();
         if !g.is_rig() {
             return match sensor_fields.iter().find(|(_, given)| *given) {
                 Some((name, _)) => Err(DatasetError::invalid(
@@ -813,7 +900,6 @@ impl Spec {
                 None => Ok(()),
             };
         }
-        let params = g.params();
         let mut sizes = AXES[DEFECT_DEG + 1..SLIP]
             .iter()
             .zip(&params[DEFECT_DEG + 1..SLIP]);
@@ -867,6 +953,17 @@ impl Spec {
                 |v| v > 0.0,
                 "must be positive ((m/s²)/√Hz)",
             )?;
+        }
+        for (name, p) in dynamics_fields().iter().zip(&params[DYNAMICS_START..]) {
+            let Some(p) = p else { continue };
+            if *name == "sensor_direction_deg" {
+                continue; // any finite angle (checked by `Param::validate`)
+            }
+            if name.ends_with("damping_ratio") {
+                p.check_values(&field(name), |v| v > 0.0 && v < 1.0, "must be in (0, 1)")?;
+            } else {
+                p.check_values(&field(name), |v| v > 0.0, "must be positive")?;
+            }
         }
         let noises = [
             ("noise_snr_db", g.noise_snr_db.is_some()),
@@ -959,6 +1056,10 @@ impl Spec {
             noise_density: g.noise_density.as_ref().map(|_| value(DENSITY, f64::NAN)),
             no_noise: g.no_noise,
             background: g.background.clone(),
+            dynamics: {
+                let preset = dynamics_values(&RigDynamics::drive_end());
+                std::array::from_fn(|i| value(DYNAMICS_START + i, preset[i]))
+            },
         });
         let fault = g.fault.race().map(|race| match &sensor {
             // the rig's EDM pit (`rig::edm_pit`) and positions (`CwruRig::scenario`)
@@ -1043,6 +1144,7 @@ impl Record {
             .with_slip_percent(self.slip_percent)?
             .with_slip_seed(self.seed)
             .with_rolling_elements(self.rolling_elements)?
+            .with_dynamics(sensor.rig_dynamics()?)
             .with_chain(chain);
         Ok(Some(rig))
     }

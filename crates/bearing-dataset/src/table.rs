@@ -9,7 +9,11 @@
 //! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, the sensor settings of a `cwru_rig`
 //! record (`cwru_size_in`, `noise_snr_db`, `noise_density` in (m/s²)/√Hz — the preset's
 //! when neither is given, null without noise — and `background`; null for the model
-//! presets), and `sample_rate_hz`, `duration_s`, `settle_s`.
+//! presets), the transmission path of a `cwru_rig` record (`housing_mass_kg`,
+//! `housing_frequency_hz`, `housing_damping_ratio`, `resonance_frequency_scale`,
+//! `resonance_damping_scale`, `sensor_direction_deg`, `sensor_gain`: the drawn values, the
+//! preset's where the group gives none; null for the model presets), and
+//! `sample_rate_hz`, `duration_s`, `settle_s`.
 
 use std::io::Write;
 use std::sync::Arc;
@@ -21,7 +25,7 @@ use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::parser::parse_message_type;
 use rayon::prelude::*;
 
-use super::spec::{Record, Spec};
+use super::spec::{dynamics_fields, Record, Spec};
 use super::DatasetError;
 
 /// One column's values.
@@ -70,7 +74,7 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
     let float = |f: &dyn Fn(&Row) -> f64| Values::Float(rows.iter().map(f).collect());
     let opt = |f: &dyn Fn(&Row) -> Option<f64>| Values::OptFloat(rows.iter().map(f).collect());
     let fault = |r: &Row| r.record.fault;
-    vec![
+    let mut cols = vec![
         ("id", int(&|r| r.record.id as i64)),
         ("shard", int(&|r| (r.record.id / rps) as i64)),
         ("row", int(&|r| (r.record.id % rps) as i64)),
@@ -154,10 +158,19 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
                     .collect(),
             ),
         ),
+    ];
+    for (i, name) in dynamics_fields().iter().enumerate() {
+        cols.push((
+            name,
+            opt(&|r| r.record.sensor.as_ref().map(|x| x.dynamics[i])),
+        ));
+    }
+    cols.extend([
         ("sample_rate_hz", float(&|_| s.sample_rate_hz())),
         ("duration_s", float(&|_| s.duration_s())),
         ("settle_s", float(&|_| s.settle_s())),
-    ]
+    ]);
+    cols
 }
 
 /// Writes the table of every record of `spec` to `w`.

@@ -1,0 +1,277 @@
+//! Domain randomisation of the rig's transmission path (issue 22): the values a spec
+//! draws, over many records, follow the distribution it names (Kolmogorov–Smirnov for
+//! the continuous ones, binomial counts for a choice, the sample moments for a normal);
+//! a record with drawn values is the rig's record built with the same values, bit for
+//! bit, and another record than the identified rig's; the table holds every drawn value;
+//! every kind of bad input is a typed error naming `group[i].field`.
+
+use bearing_dataset::spec::dynamics_fields;
+use bearing_dataset::{generate, Options, Selection, Spec, METADATA};
+use bearing_rig::{CwruFault, CwruRig, RigDynamics};
+use parquet::record::Field;
+
+/// Records drawn for the distribution tests (no simulation: the spec alone).
+const DRAWS: u64 = 4000;
+
+fn rig_spec(group_fields: &str, repeats: u64) -> String {
+    format!(
+        r#"
+master_seed = 22
+records_per_shard = 2
+[signal]
+duration_s = 0.15
+sample_rate_hz = 12000.0
+channels = ["DE"]
+dtype = "float64"
+[[group]]
+label = "outer"
+fault = "outer"
+preset = "cwru_rig"
+defect_deg = 270
+repeats = {repeats}
+{group_fields}
+"#
+    )
+}
+
+/// The drawn values of field `name` over every record of `spec`.
+fn drawn(spec: &Spec, name: &str) -> Vec<f64> {
+    let i = dynamics_fields().iter().position(|f| *f == name).unwrap();
+    (0..spec.n_records())
+        .map(|id| spec.record(id).unwrap().sensor.unwrap().dynamics[i])
+        .collect()
+}
+
+/// The Kolmogorov–Smirnov statistic of `x` against the CDF `cdf`.
+fn ks(mut x: Vec<f64>, cdf: impl Fn(f64) -> f64) -> f64 {
+    x.sort_by(f64::total_cmp);
+    let n = x.len() as f64;
+    x.iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let f = cdf(v);
+            (f - i as f64 / n).abs().max(((i + 1) as f64 / n - f).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The Kolmogorov distribution's critical value at α = 0.001, `1.949/√n` (asymptotic;
+/// Smirnov 1948, Table 1): a correct sampler exceeds it once in a thousand seeds.
+fn ks_critical(n: usize) -> f64 {
+    1.949 / (n as f64).sqrt()
+}
+
+#[test]
+fn drawn_values_follow_their_distributions() {
+    let spec = Spec::from_toml_str(&rig_spec(
+        "housing_frequency_hz = { uniform = [1000.0, 1600.0] }\n\
+         resonance_frequency_scale = { log_uniform = [0.8, 1.25] }\n\
+         sensor_gain = { normal = [1.0, 0.1] }\n\
+         sensor_direction_deg = { choice = [60.0, 90.0, 120.0] }\n\
+         housing_mass_kg = 3.5",
+        DRAWS,
+    ))
+    .unwrap();
+    let n = DRAWS as usize;
+
+    let f = drawn(&spec, "housing_frequency_hz");
+    let d = ks(f, |v| ((v - 1000.0) / 600.0).clamp(0.0, 1.0));
+    assert!(d < ks_critical(n), "uniform: D = {d}");
+
+    let s = drawn(&spec, "resonance_frequency_scale");
+    let (lo, hi) = (0.8f64.ln(), 1.25f64.ln());
+    assert!(s.iter().all(|v| (0.8..1.25).contains(v)));
+    let d = ks(s, |v| ((v.ln() - lo) / (hi - lo)).clamp(0.0, 1.0));
+    assert!(d < ks_critical(n), "log-uniform: D = {d}");
+
+    // normal: the sample mean within 4 standard errors, the sample variance within 4 of
+    // its standard deviations (σ²·√(2/(n−1)) for a normal population)
+    let g = drawn(&spec, "sensor_gain");
+    let mean = g.iter().sum::<f64>() / n as f64;
+    let var = g.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    assert!((mean - 1.0).abs() < 4.0 * 0.1 / (n as f64).sqrt(), "{mean}");
+    let var_se = 0.01 * (2.0 / (n - 1) as f64).sqrt();
+    assert!((var - 0.01).abs() < 4.0 * var_se, "{var}");
+
+    // choice: each value's count within 4 binomial standard deviations of n/3
+    let dir = drawn(&spec, "sensor_direction_deg");
+    let sd = (n as f64 * (1.0 / 3.0) * (2.0 / 3.0)).sqrt();
+    for value in [60.0, 90.0, 120.0] {
+        let count = dir.iter().filter(|&&v| v == value).count() as f64;
+        assert!(
+            (count - n as f64 / 3.0).abs() < 4.0 * sd,
+            "{value}: {count}"
+        );
+    }
+    assert!(dir.iter().all(|v| [60.0, 90.0, 120.0].contains(v)));
+
+    // a fixed value is every record's; a field not given is the identified rig's
+    assert!(drawn(&spec, "housing_mass_kg").iter().all(|&m| m == 3.5));
+    let identified = RigDynamics::drive_end().housing_damping_ratio();
+    assert!(drawn(&spec, "housing_damping_ratio")
+        .iter()
+        .all(|&z| z == identified));
+
+    // two fields of one record are drawn from independent streams: their correlation
+    // stays within 4 standard errors (1/√n) of 0
+    let (a, b) = (
+        drawn(&spec, "housing_frequency_hz"),
+        drawn(&spec, "resonance_frequency_scale"),
+    );
+    let corr = correlation(&a, &b);
+    assert!(corr.abs() < 4.0 / (n as f64).sqrt(), "{corr}");
+}
+
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let cov: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+    let va: f64 = a.iter().map(|x| (x - ma).powi(2)).sum();
+    let vb: f64 = b.iter().map(|y| (y - mb).powi(2)).sum();
+    cov / (va * vb).sqrt()
+}
+
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+#[test]
+fn a_randomised_record_is_the_rigs_record_with_the_drawn_path() {
+    let spec = Spec::from_toml_str(&rig_spec(
+        "housing_mass_kg = { uniform = [2.0, 3.5] }\n\
+         housing_frequency_hz = { uniform = [1100.0, 1500.0] }\n\
+         housing_damping_ratio = { uniform = [0.03, 0.07] }\n\
+         resonance_frequency_scale = { uniform = [0.9, 1.1] }\n\
+         resonance_damping_scale = { uniform = [0.7, 1.5] }\n\
+         sensor_direction_deg = { uniform = [80.0, 100.0] }\n\
+         sensor_gain = { uniform = [0.8, 1.2] }",
+        2,
+    ))
+    .unwrap();
+    let rec = spec.record(1).unwrap();
+    let [m, f, z, fs, zs, dir, gain] = rec.sensor.as_ref().unwrap().dynamics;
+    let dynamics = RigDynamics::drive_end()
+        .with_housing_mass_kg(m)
+        .unwrap()
+        .with_housing_frequency_hz(f)
+        .unwrap()
+        .with_housing_damping_ratio(z)
+        .unwrap()
+        .with_resonance_frequency_scale(fs)
+        .unwrap()
+        .with_resonance_damping_scale(zs)
+        .unwrap()
+        .with_sensor_direction_deg(dir)
+        .unwrap()
+        .with_sensor_gain(gain)
+        .unwrap();
+    let rig = CwruRig::new()
+        .with_fault(CwruFault::Outer {
+            position_deg: 270.0,
+            size_in: 0.007,
+        })
+        .unwrap()
+        .with_duration_s(0.25)
+        .unwrap()
+        .with_slip_seed(rec.seed)
+        .with_seed(rec.seed);
+    let n = spec.signal().samples();
+    let got = rec.simulate(spec.signal()).unwrap();
+    let want = rig.clone().with_dynamics(dynamics).simulate().unwrap();
+    assert_eq!(bits(&got[0]), bits(&want.sensor_g[..n]));
+    // and the identified rig's record is another one
+    let identified = rig.simulate().unwrap();
+    assert_ne!(bits(&got[0]), bits(&identified.sensor_g[..n]));
+}
+
+#[test]
+fn the_table_holds_every_drawn_value() {
+    let text = rig_spec(
+        "housing_frequency_hz = { uniform = [1100.0, 1500.0] }\nsensor_gain = { normal = [1.0, 0.05] }",
+        2,
+    );
+    let spec = Spec::from_toml_str(&text).unwrap();
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("bv-randomisation");
+    let _ = std::fs::remove_dir_all(&dir);
+    let opts = Options::default().with_progress(false);
+    generate(&spec, &dir, &Selection::All, &opts).unwrap();
+    let file = std::fs::File::open(dir.join(METADATA)).unwrap();
+    let reader = parquet::file::reader::SerializedFileReader::new(file).unwrap();
+    let rows: Vec<_> = parquet::file::reader::FileReader::get_row_iter(&reader, None)
+        .unwrap()
+        .map(|r| r.unwrap())
+        .collect();
+    assert_eq!(rows.len(), 2);
+    for (id, row) in rows.iter().enumerate() {
+        let rec = spec.record(id as u64).unwrap();
+        let values = rec.sensor.unwrap().dynamics;
+        for (name, want) in dynamics_fields().iter().zip(values) {
+            let got = row
+                .get_column_iter()
+                .find(|(n, _)| n.as_str() == *name)
+                .map(|(_, v)| v.clone());
+            assert_eq!(got, Some(Field::Double(want)), "record {id}: {name}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_randomisation_is_a_typed_error_naming_the_field() {
+    for (field, why) in [
+        ("housing_mass_kg = -2.0", "`group[0].housing_mass_kg` = -2"),
+        (
+            "housing_frequency_hz = { uniform = [0.0, 1000.0] }",
+            "`group[0].housing_frequency_hz` = 0",
+        ),
+        (
+            "housing_damping_ratio = { choice = [0.05, 1.5] }",
+            "`group[0].housing_damping_ratio` = 1.5",
+        ),
+        (
+            "resonance_damping_scale = { uniform = [2.0, 1.0] }",
+            "`group[0].resonance_damping_scale`",
+        ),
+        (
+            "sensor_gain = { normal = [1.0, -0.1] }",
+            "`group[0].sensor_gain`",
+        ),
+        (
+            "sensor_direction_deg = { log_uniform = [-10.0, 10.0] }",
+            "`group[0].sensor_direction_deg`",
+        ),
+        (
+            "resonance_frequency_scale = { gamma = [1.0, 2.0] }",
+            "resonance_frequency_scale",
+        ),
+    ] {
+        let e = Spec::from_toml_str(&rig_spec(field, 1))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(why), "{field}: {e}");
+    }
+    // on a model preset, which has no transmission path
+    let model = r#"
+master_seed = 1
+[signal]
+duration_s = 0.1
+sample_rate_hz = 12000.0
+[[group]]
+label = "normal"
+sensor_gain = 1.1
+"#;
+    let e = Spec::from_toml_str(model).unwrap_err().to_string();
+    assert!(
+        e.contains("`group[0].sensor_gain`") && e.contains("cwru_rig"),
+        "{e}"
+    );
+    // a normal draw out of range is an error of that record naming the field
+    let spec =
+        Spec::from_toml_str(&rig_spec("housing_mass_kg = { normal = [0.0, 1.0] }", 8)).unwrap();
+    let negative = (0..8)
+        .map(|id| spec.record(id).unwrap())
+        .find(|r| r.sensor.as_ref().unwrap().dynamics[0] <= 0.0)
+        .expect("a negative draw among 8 of N(0, 1)");
+    let e = negative.simulate(spec.signal()).unwrap_err().to_string();
+    assert!(e.contains("housing_mass_kg"), "{e}");
+}
