@@ -153,6 +153,14 @@ struct Args {
     /// 0, cwru_rig: its identified slip, 0 for none)
     #[arg(long)]
     slip: Option<f64>,
+    /// The rms latitude of a ball pit against the rolling track, degrees: the balls'
+    /// wandering spin axis (default 0, a fixed axis)
+    #[arg(long = "ball-axis-wander-deg")]
+    ball_axis_wander_deg: Option<f64>,
+    /// cwru_rig: see every pit through the finite Hertz contact (a pit narrower than the
+    /// contact is bridged; default: the point contact)
+    #[arg(long = "contact-patch")]
+    contact_patch: bool,
     /// Seed of the slip (and of the noise of a sensor channel)
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -329,13 +337,24 @@ fn run(a: Args) -> Result<(), Error> {
     }
     let slip = preset_slip_percent(&a.preset, a.slip);
     s = s.with_slip_percent(slip)?.with_seed(a.seed)?;
+    if let Some(w) = a.ball_axis_wander_deg {
+        s = s.with_ball_axis_wander_deg(w)?;
+    }
     if let Some(w) = a.load {
         s = s.with_load_n(w)?;
     }
     s = with_sensor_direction(s, &a.preset, a.sensor_direction_deg)?;
     let shape = profile(&a, rig)?;
+    let rig_pits = CwruRig::new()
+        .with_load_n(s.load_n())?
+        .with_contact_patch(a.contact_patch);
     for (fault, d) in faults.iter().zip(&a.defect_deg) {
-        s = s.with_shared_defect(fault.race(), *d, Arc::clone(&shape))?;
+        let shape = if rig && a.shape.is_none() {
+            rig_pits.pit(a.cwru_size, fault.race())?
+        } else {
+            Arc::clone(&shape)
+        };
+        s = s.with_shared_defect(fault.race(), *d, shape)?;
     }
     let labels: Vec<String> = faults
         .iter()

@@ -412,7 +412,7 @@ impl FaultType {
 }
 
 /// The grid axes of a group, in their fixed order (the last varies fastest).
-const AXES: [&str; 17] = [
+const AXES: [&str; 18] = [
     "rpm",
     "load_n",
     "defect_deg",
@@ -423,6 +423,7 @@ const AXES: [&str; 17] = [
     "cwru_size_in",
     "noise_snr_db",
     "noise_density",
+    "ball_axis_wander_deg",
     "housing_mass_kg",
     "housing_frequency_hz",
     "housing_damping_ratio",
@@ -440,8 +441,9 @@ const SLIP: usize = 6;
 const SIZE: usize = 7;
 const SNR: usize = 8;
 const DENSITY: usize = 9;
+const WANDER: usize = 10;
 /// The first of the transmission path's axes ([`RigDynamics`], in [`dynamics_fields`] order).
-const DYNAMICS_START: usize = 10;
+const DYNAMICS_START: usize = 11;
 
 /// Width of the `cwru_rig` pits when a group gives no `cwru_size_in`, inches.
 const DEFAULT_CWRU_SIZE_IN: f64 = 0.007;
@@ -499,9 +501,17 @@ pub struct Group {
     /// `cwru_rig`: no noise on the sensor channel.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     no_noise: bool,
+    /// `cwru_rig`: every pit seen through the finite Hertz contact
+    /// ([`CwruRig::with_contact_patch`]).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    contact_patch: bool,
     /// `cwru_rig`: a healthy recording `FILE.npz[:KEY]` in g added to the sensor channel.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     background: Option<String>,
+    /// The rms latitude of a ball pit against the rolling track, degrees: the balls'
+    /// wandering spin axis (absent: 0, a fixed axis); seeded with the record's seed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ball_axis_wander_deg: Option<Param>,
     /// `cwru_rig`: the housing's effective mass, kg (absent: the identified one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     housing_mass_kg: Option<Param>,
@@ -544,6 +554,7 @@ impl Group {
             &self.cwru_size_in,
             &self.noise_snr_db,
             &self.noise_density,
+            &self.ball_axis_wander_deg,
             &self.housing_mass_kg,
             &self.housing_frequency_hz,
             &self.housing_damping_ratio,
@@ -626,6 +637,8 @@ pub struct Record {
     pub slip_percent: f64,
     /// How the balls are modelled.
     pub rolling_elements: RollingElements,
+    /// The rms latitude of a ball pit against the rolling track, degrees.
+    pub ball_axis_wander_deg: f64,
     /// The sensor channel of a `cwru_rig` record (`None` for the model presets).
     pub sensor: Option<SensorSettings>,
 }
@@ -643,6 +656,8 @@ pub struct SensorSettings {
     pub no_noise: bool,
     /// The background recording, `FILE.npz[:KEY]`.
     pub background: Option<String>,
+    /// Every pit seen through the finite contact.
+    pub contact_patch: bool,
     /// The transmission path's values in [`dynamics_fields`] order: housing mass (kg),
     /// frequency (Hz) and damping ratio, the resonance chain's frequency and damping
     /// scales, the sensor's direction (degrees) and gain (the preset's where the group
@@ -794,6 +809,13 @@ impl Spec {
                     "a percentage in [0, 10]",
                 )?;
             }
+            if let Some(p) = &g.ball_axis_wander_deg {
+                p.check_values(
+                    &field("ball_axis_wander_deg"),
+                    |v| (0.0..=180.0).contains(&v),
+                    "an rms angle in [0, 180] degrees",
+                )?;
+            }
             if let Some(r) = &g.rolling_elements {
                 if RollingElements::from_name(r).is_none() {
                     return Err(DatasetError::invalid(
@@ -880,6 +902,7 @@ impl Spec {
             ("noise_density", g.noise_density.is_some()),
             ("no_noise", g.no_noise),
             ("background", g.background.is_some()),
+            ("contact_patch", g.contact_patch),
         ];
         let params = g.params();
         let dynamics = dynamics_fields().iter().zip(&params[DYNAMICS_START..]);
@@ -1056,6 +1079,7 @@ impl Spec {
             noise_density: g.noise_density.as_ref().map(|_| value(DENSITY, f64::NAN)),
             no_noise: g.no_noise,
             background: g.background.clone(),
+            contact_patch: g.contact_patch,
             dynamics: {
                 let preset = dynamics_values(&RigDynamics::drive_end());
                 std::array::from_fn(|i| value(DYNAMICS_START + i, preset[i]))
@@ -1099,6 +1123,7 @@ impl Spec {
             fault,
             slip_percent: value(SLIP, preset_slip_percent(&g.preset, None)),
             rolling_elements: g.rolling_elements(),
+            ball_axis_wander_deg: value(WANDER, 0.0),
             sensor,
         })
     }
@@ -1143,8 +1168,10 @@ impl Record {
             .with_load_n(self.load_n)?
             .with_slip_percent(self.slip_percent)?
             .with_slip_seed(self.seed)
+            .with_ball_axis_wander_deg(self.ball_axis_wander_deg)?
             .with_rolling_elements(self.rolling_elements)?
             .with_dynamics(sensor.rig_dynamics()?)
+            .with_contact_patch(sensor.contact_patch)
             .with_chain(chain);
         Ok(Some(rig))
     }
@@ -1164,6 +1191,7 @@ impl Record {
             .with_load_n(self.load_n)?
             .with_slip_percent(self.slip_percent)?
             .with_seed(self.seed)?
+            .with_ball_axis_wander_deg(self.ball_axis_wander_deg)?
             .with_duration_s(signal.settle_s + signal.duration_s)?
             .with_sample_rate_hz(signal.sample_rate_hz)?
             .with_rolling_elements(self.rolling_elements)?;

@@ -6,9 +6,10 @@
 //! `fault` (`none`, `outer`, `inner`, `ball`), `preset`, `rpm`, `shaft_hz`, `load_n`, `defect_deg`,
 //! `shape`, `defect_length_m`, `defect_depth_m`, `edge_radius_m` (null where a record has
 //! no defect, or `edge_radius_m` for a shape without one), the kinematic `ftf_hz`,
-//! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, the sensor settings of a `cwru_rig`
+//! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, `ball_axis_wander_deg`, the sensor settings of a `cwru_rig`
 //! record (`cwru_size_in`, `noise_snr_db`, `noise_density` in (m/s²)/√Hz — the preset's
-//! when neither is given, null without noise — and `background`; null for the model
+//! when neither is given, null without noise — `contact_patch` (`true`/`false`) and
+//! `background`; null for the model
 //! presets), the transmission path of a `cwru_rig` record (`housing_mass_kg`,
 //! `housing_frequency_hz`, `housing_damping_ratio`, `resonance_frequency_scale`,
 //! `resonance_damping_scale`, `sensor_direction_deg`, `sensor_gain`: the drawn values, the
@@ -134,6 +135,10 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
             ),
         ),
         (
+            "ball_axis_wander_deg",
+            float(&|r| r.record.ball_axis_wander_deg),
+        ),
+        (
             "cwru_size_in",
             opt(&|r| r.record.sensor.as_ref().map(|x| x.cwru_size_in)),
         ),
@@ -149,6 +154,19 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
                     .as_ref()
                     .and_then(|x| x.noise_density_m_s2())
             }),
+        ),
+        (
+            "contact_patch",
+            Values::OptText(
+                rows.iter()
+                    .map(|r| {
+                        r.record
+                            .sensor
+                            .as_ref()
+                            .map(|x| x.contact_patch.to_string())
+                    })
+                    .collect(),
+            ),
         ),
         (
             "background",

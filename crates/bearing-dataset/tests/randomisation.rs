@@ -244,6 +244,10 @@ fn bad_randomisation_is_a_typed_error_naming_the_field() {
             "resonance_frequency_scale = { gamma = [1.0, 2.0] }",
             "resonance_frequency_scale",
         ),
+        (
+            "ball_axis_wander_deg = { uniform = [0.0, 200.0] }",
+            "`group[0].ball_axis_wander_deg` = 200",
+        ),
     ] {
         let e = Spec::from_toml_str(&rig_spec(field, 1))
             .unwrap_err()

@@ -32,9 +32,10 @@
 //! # Ok::<(), bearing_model::ModelError>(())
 //! ```
 
+use crate::axis_wander::BallAxisWander;
 use crate::contact::{
-    hertz_point_contact, inner_curvature, outer_curvature, series_damping, series_share,
-    series_stiffness, ContactLaw, Material,
+    hertz_point_contact, hertz_semi_axes, inner_curvature, outer_curvature, series_damping,
+    series_share, series_stiffness, ContactLaw, Material,
 };
 use crate::defect::Defect;
 use crate::drops::DefectDrops;
@@ -80,6 +81,7 @@ pub struct ModelBuilder {
     shaft_speed_rad_s: f64,
     speed_profile: Option<Arc<dyn SpeedProfile>>,
     slip: Option<Slip>,
+    ball_axis_wander: Option<BallAxisWander>,
     defects: Vec<Defect>,
     housing: Option<Housing>,
     rolling_elements: RollingElements,
@@ -201,6 +203,16 @@ impl ModelBuilder {
         self.slip = Some(slip);
         Ok(self)
     }
+    /// The balls' seeded wandering spin axis ([`crate::axis_wander`]): a defect on a ball
+    /// strikes the races only while it crosses the contact band; a zero rms is a fixed
+    /// axis (the fixed-axis model, to the last bit). It acts on ball defects only.
+    ///
+    /// # Errors
+    /// None; the process is validated by its constructor.
+    pub fn with_ball_axis_wander(mut self, wander: BallAxisWander) -> Result<Self, ModelError> {
+        self.ball_axis_wander = Some(wander);
+        Ok(self)
+    }
     /// Adds a defect (several may be added; see [`crate::defect`]).
     ///
     /// # Errors
@@ -316,7 +328,23 @@ impl ModelBuilder {
             })
             .collect();
         let half_ball = 0.5 * d;
-        let drops = DefectDrops::new(&self.defects, &geometry)?;
+        let wander = match self.ball_axis_wander.filter(|w| !w.is_zero()) {
+            None => None,
+            Some(w) => {
+                // the bands at Stribeck's most loaded ball, Q = 5 F_r / z
+                let q = 5.0 * self.load_n / z as f64;
+                let (si, fi) = inner_curvature(d, r_in, geometry.inner_groove_factor());
+                let (so, fo) = outer_curvature(d, r_out, geometry.outer_groove_factor());
+                Some((
+                    w,
+                    [
+                        hertz_semi_axes(so, fo, k_out, q)?.0,
+                        hertz_semi_axes(si, fi, k_in, q)?.0,
+                    ],
+                ))
+            }
+        };
+        let drops = DefectDrops::new(&self.defects, &geometry, wander)?;
         let reach = r_in + 0.5 * d;
         let cage_ratio = geometry.cage_ratio();
         // a constant profile is the constant speed; a zero slip is no slip
@@ -402,6 +430,7 @@ impl BearingModel {
             shaft_speed_rad_s: self.shaft_speed,
             speed_profile: self.speed_profile().cloned(),
             slip: self.slip().copied(),
+            ball_axis_wander: self.drops.ball_axis_wander(),
             defects: self.defects.clone(),
             housing: self.housing().cloned(),
             rolling_elements: self.rolling,

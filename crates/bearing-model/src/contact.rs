@@ -297,6 +297,29 @@ pub fn hertz_point_contact(
     Ok(c.powf(-1.5))
 }
 
+/// The semi-axes `(a, b)` (m) of the Hertz contact ellipse — `a` across the rolling
+/// direction, `b` along it — of a point contact of curvature sum `sum_rho` (1/m) and
+/// difference `f_rho`, of stiffness `k` (N/m^1.5), under the load `q` (N) (Harris &
+/// Kotzalas, *Rolling Bearing Analysis*, 5th ed., the chapter on contact stress and
+/// deformation): `a = a* (3Q/(E'Σρ))^{1/3}`, `b = b* (3Q/(E'Σρ))^{1/3}`,
+/// `a* = (2κ²ℰ/π)^{1/3}`, `b* = (2ℰ/(πκ))^{1/3}`, with the ellipticity `κ` and the
+/// complete elliptic integral of the second kind `ℰ` of `F(ρ)`. The material enters
+/// through the stiffness: the deflection `δ = (Q/K)^{2/3} = δ* (3Q/(E'Σρ))^{2/3} Σρ/2`
+/// gives `(3Q/(E'Σρ))^{1/3} = √(2δ/(δ*Σρ))`.
+///
+/// # Errors
+/// [`ModelError::Parameter`] for a curvature difference outside `[0, 1)`.
+pub fn hertz_semi_axes(sum_rho: f64, f_rho: f64, k: f64, q: f64) -> Result<(f64, f64), ModelError> {
+    let kappa = ellipticity(f_rho)?;
+    let (_, e2) = elliptic_k_e(1.0 - 1.0 / (kappa * kappa));
+    let delta = (q.max(0.0) / k).powf(2.0 / 3.0);
+    let scale = (2.0 * delta / (dimensionless_deflection(f_rho)? * sum_rho)).sqrt();
+    Ok((
+        (2.0 * kappa * kappa * e2 / std::f64::consts::PI).cbrt() * scale,
+        (2.0 * e2 / (std::f64::consts::PI * kappa)).cbrt() * scale,
+    ))
+}
+
 /// Series stiffness of two contacts `F = K_a δ_a^n = K_b δ_b^n` carrying the same load:
 /// `K = (K_a^(−1/n) + K_b^(−1/n))^(−n)` (N/m^n; for `n = 3/2` Harris & Kotzalas'
 /// `K_n = [(1/K_i)^(2/3) + (1/K_o)^(2/3)]^(−3/2)` of the load–deflection relation of a

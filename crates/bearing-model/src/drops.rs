@@ -22,6 +22,8 @@
 //! of that contact (the deeper one counts). The exact wrap of `β` (a library `fmod`) is
 //! formed only where a cheap, conservative reduction (`crate::defect::may_wrap_within`)
 //! finds the defect near a race, so the drops are those of the exact test to the bit.
+//! With a wandering spin axis ([`crate::axis_wander`]) its drop is scaled by the share of
+//! the spot inside the contact band at that instant.
 //!
 //! # Which contacts may have a drop now
 //!
@@ -34,6 +36,7 @@
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+use crate::axis_wander::{band_share, BallAxisWander};
 use crate::defect::{may_wrap_within, wrap_angle, Defect, DefectProfile, Race};
 use crate::error::ModelError;
 use bearing_kinematics::{Geometry, ParameterError};
@@ -211,7 +214,13 @@ pub(crate) struct BallDefects {
     /// Radii of relative curvature of the ball and the outer / inner race, m.
     rolling_out: f64,
     rolling_in: f64,
+    /// The wandering spin axis, if any, and the contact bands' half-widths (outer, inner).
+    wander: Option<Wander>,
 }
+
+/// The balls' wandering spin axis as the drops need it: the process and the half-widths
+/// (m) of the outer and the inner contact band ([`crate::axis_wander`]).
+pub(crate) type Wander = (BallAxisWander, [f64; 2]);
 
 impl BallDefects {
     /// The defects on balls among `defects`, for `geometry`.
@@ -220,7 +229,11 @@ impl BallDefects {
     /// [`ModelError::Parameter`]: `defect_ball` for a ball index not below `z`,
     /// `defect_length_m` for a defect longer than half the ball's circumference, or what
     /// the profile's [`DefectProfile::check_ball_radius`] rejects for either race.
-    fn new(defects: &[Defect], geometry: &Geometry) -> Result<Self, ModelError> {
+    fn new(
+        defects: &[Defect],
+        geometry: &Geometry,
+        wander: Option<Wander>,
+    ) -> Result<Self, ModelError> {
         let z = geometry.n_balls();
         let rb = 0.5 * geometry.ball_diameter_m();
         let m = geometry.fault_multiples();
@@ -264,6 +277,7 @@ impl BallDefects {
             spin_ratio: m.bsf / m.ftf,
             rolling_out,
             rolling_in,
+            wander: wander.filter(|(w, _)| !w.is_zero()),
         })
     }
 
@@ -304,7 +318,20 @@ impl BallDefects {
             if beta.abs() < d.span {
                 let (h, dh) = d.profile.ball_centre_drop(self.ball_radius * beta, rolling);
                 // dβ/dθ_c = −ρ
-                f(d.ball, h, -dh * self.ball_radius * self.spin_ratio);
+                let rate = -dh * self.ball_radius * self.spin_ratio;
+                match &self.wander {
+                    None => f(d.ball, h, rate),
+                    Some((w, half_widths)) => {
+                        // the share of the spot in the contact band (crate::axis_wander)
+                        let band = half_widths[usize::from(facing == Facing::Inner)];
+                        let (lat, lat_rate) = w.latitude_and_slope(cage);
+                        let (s, c) = lat.sin_cos();
+                        let width = 2.0 * d.profile.half_length_m();
+                        let (g, dg) = band_share(self.ball_radius * s, width, band);
+                        let g_rate = dg * self.ball_radius * c * lat_rate;
+                        f(d.ball, g * h, g * rate + h * g_rate);
+                    }
+                }
             }
         }
     }
@@ -323,7 +350,11 @@ impl DefectDrops {
     ///
     /// # Errors
     /// As `RaceDefects::new` and `BallDefects::new`.
-    pub(crate) fn new(defects: &[Defect], geometry: &Geometry) -> Result<Self, ModelError> {
+    pub(crate) fn new(
+        defects: &[Defect],
+        geometry: &Geometry,
+        wander: Option<Wander>,
+    ) -> Result<Self, ModelError> {
         let z = geometry.n_balls();
         let rb = 0.5 * geometry.ball_diameter_m();
         Ok(Self {
@@ -341,8 +372,13 @@ impl DefectDrops {
                 rb,
                 z,
             )?,
-            balls: BallDefects::new(defects, geometry)?,
+            balls: BallDefects::new(defects, geometry, wander)?,
         })
+    }
+
+    /// The balls' wandering spin axis, if any.
+    pub(crate) fn ball_axis_wander(&self) -> Option<BallAxisWander> {
+        self.balls.wander.map(|(w, _)| w)
     }
 
     /// True if some defect acts on the outer contacts.
@@ -416,6 +452,68 @@ mod tests {
     /// ball defect's against the angle between the defect's direction in the fixed frame
     /// (`θ_k + β₀ − ρ θ_c`) and the ball's outward or inward direction: overlapping inner
     /// defects, shaft and cage angles up to hundreds of radians, rates from the speeds.
+    /// A wandering spin axis (crate::axis_wander) only ever lowers the pit's drop (the
+    /// share in the band is at most 1), takes it to zero for part of the time, leaves the
+    /// race defects alone, and its rate is the derivative of the drop in the cage angle.
+    #[test]
+    fn a_wandering_axis_makes_the_ball_pit_strike_less_often() {
+        use crate::BallAxisWander;
+        let pit = Defect::ball(0, 0.0, EdgeRadius::new(0.5e-3, 0.28e-3, 0.0).unwrap()).unwrap();
+        let outer = Defect::outer(1.5 * PI, EdgeRadius::new(1e-3, 1e-4, 0.0).unwrap()).unwrap();
+        let build = |rms: f64| {
+            presets::cwru_6205_builder()
+                .unwrap()
+                .with_load_n(45.0)
+                .unwrap()
+                .with_defect(pit.clone())
+                .unwrap()
+                .with_defect(outer.clone())
+                .unwrap()
+                .with_ball_axis_wander(BallAxisWander::new(rms, 9).unwrap())
+                .unwrap()
+                .build()
+                .unwrap()
+        };
+        let (fixed, wandering) = (build(0.0), build(30.0));
+        assert_eq!(fixed.ball_axis_wander(), None); // a zero rms is the fixed axis
+        let z = fixed.n_balls();
+        let (mut h0, mut d0, mut h1, mut d1) =
+            (vec![0.0; z], vec![0.0; z], vec![0.0; z], vec![0.0; z]);
+        let (mut hits_fixed, mut hits_wandering) = (0, 0);
+        for k in 0..400_000 {
+            let cage = 1e-4 * k as f64;
+            fixed.drops.outer_drops(cage, &mut h0, &mut d0);
+            wandering.drops.outer_drops(cage, &mut h1, &mut d1);
+            assert!(h1[0] <= h0[0] + 1e-18, "cage {cage}: {} > {}", h1[0], h0[0]);
+            for i in 1..z {
+                assert_eq!(
+                    (h1[i], d1[i]),
+                    (h0[i], d0[i]),
+                    "the outer-race pit is untouched"
+                );
+            }
+            hits_fixed += usize::from(h0[0] > 0.0);
+            hits_wandering += usize::from(h1[0] > 0.0);
+            if k % 997 == 0 && h1[0] > 0.0 {
+                let e = 1e-9;
+                let (mut hp, mut hm, mut dd) = (vec![0.0; z], vec![0.0; z], vec![0.0; z]);
+                wandering.drops.outer_drops(cage + e, &mut hp, &mut dd);
+                wandering.drops.outer_drops(cage - e, &mut hm, &mut dd);
+                let fd = (hp[0] - hm[0]) / (2.0 * e);
+                assert!(
+                    (d1[0] - fd).abs() < 1e-3 * (1e-6 + fd.abs()),
+                    "{} vs {fd}",
+                    d1[0]
+                );
+            }
+        }
+        assert!(hits_fixed > 1000);
+        assert!(
+            hits_wandering < hits_fixed * 3 / 4,
+            "{hits_wandering} of {hits_fixed}"
+        );
+    }
+
     #[test]
     fn inner_and_ball_drops_match_a_direct_evaluation() {
         let inner = [

@@ -49,8 +49,8 @@
 //! [`state`] (state layout), [`kernel`] (the one contact function and the right-hand
 //! side), [`energies`] (energies, generalised forces, residual, contact outputs),
 //! [`equilibrium`], [`quasi_static`] (massless balls), [`housing`] (the housing, its resonances, the sensor), [`defect`] (profiles, races, placed defects), `drops` (the balls on
-//! the defects and their drops), [`speed`] (speed profiles, the drive), [`slip`], [`seed`] (SplitMix64 streams),
-//! [`contact`] (laws, Hertz stiffness), [`presets`], [`simulate`](mod@simulate),
+//! the defects and their drops), [`speed`] (speed profiles, the drive), [`slip`], [`axis_wander`] (the balls' wandering spin axis), [`seed`] (SplitMix64 streams),
+//! [`contact`] (laws, Hertz stiffness, the contact ellipse), [`contact_patch`] (a pit seen through the finite contact), [`presets`], [`simulate`](mod@simulate),
 //! [`error`].
 //!
 //! ```
@@ -65,8 +65,10 @@
 //! # Ok::<(), bearing_model::ModelError>(())
 //! ```
 
+pub mod axis_wander;
 pub mod builder;
 pub mod contact;
+pub mod contact_patch;
 pub mod defect;
 mod drops;
 pub mod energies;
@@ -83,9 +85,11 @@ pub mod slip;
 pub mod speed;
 pub mod state;
 
+pub use axis_wander::BallAxisWander;
 pub use bearing_kinematics::{Geometry, ParameterError};
 pub use builder::{ContactStiffness, ModelBuilder};
 pub use contact::{ContactLaw, Material};
+pub use contact_patch::ContactPatch;
 pub use defect::{Defect, DefectProfile, EdgeRadius, HalfSine, Race, Rectangular};
 pub use energies::Energies;
 pub use equilibrium::Equilibrium;

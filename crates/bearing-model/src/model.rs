@@ -44,6 +44,7 @@ use crate::builder::ModelBuilder;
 use crate::contact::ContactLaw;
 use crate::defect::Defect;
 use crate::drops::DefectDrops;
+use crate::error::ModelError;
 use crate::housing::{Housing, HousingModel};
 use crate::kernel::Contacts;
 use crate::quasi_static::{RollingElements, SeriesContact};
@@ -187,6 +188,30 @@ impl BearingModel {
     /// The slip, if any.
     pub fn slip(&self) -> Option<&Slip> {
         self.drive.as_ref().and_then(|d| d.slip.as_ref())
+    }
+    /// The semi-axes `(a, b)` (m) of the Hertz contact ellipses of the outer and the
+    /// inner contact (`[outer, inner]`; `a` across, `b` along the rolling direction)
+    /// under the ball load `q_n` (N), from the model's contact stiffnesses
+    /// ([`crate::contact::hertz_semi_axes`]).
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for a groove whose curvature difference is outside
+    /// `[0, 1)`.
+    pub fn contact_semi_axes_m(&self, q_n: f64) -> Result<[(f64, f64); 2], ModelError> {
+        use crate::contact::{hertz_semi_axes, inner_curvature, outer_curvature};
+        let g = &self.geometry;
+        let proj = self.contacts.law.radial_projection(g.contact_angle_rad());
+        let d = g.ball_diameter_m();
+        let (so, fo) = outer_curvature(d, g.outer_raceway_radius_m(), g.outer_groove_factor());
+        let (si, fi) = inner_curvature(d, g.inner_raceway_radius_m(), g.inner_groove_factor());
+        Ok([
+            hertz_semi_axes(so, fo, self.contacts.k_out / proj, q_n)?,
+            hertz_semi_axes(si, fi, self.contacts.k_in / proj, q_n)?,
+        ])
+    }
+    /// The balls' wandering spin axis ([`crate::axis_wander`]), if any.
+    pub fn ball_axis_wander(&self) -> Option<crate::BallAxisWander> {
+        self.drops.ball_axis_wander()
     }
     /// Shaft frequency `ω_s / 2π`, Hz (at `t = 0`).
     pub fn shaft_frequency_hz(&self) -> f64 {

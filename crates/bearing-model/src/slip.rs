@@ -42,7 +42,7 @@ use crate::error::ModelError;
 use bearing_kinematics::check;
 
 /// `∫₀¹ Σ_j b_j(u)² du` of the uniform cubic B-spline.
-const SPLINE_VARIANCE: f64 = 151.0 / 315.0;
+pub(crate) const SPLINE_VARIANCE: f64 = 151.0 / 315.0;
 
 /// Largest accepted rms slip fraction (literature: 0.01–0.02).
 const MAX_RMS: f64 = 0.1;
@@ -147,7 +147,7 @@ impl Slip {
 /// The uniform cubic B-spline through the knot values `v_{k−1} … v_{k+2}` at `u ∈ [0, 1)`
 /// (module docs).
 #[inline(always)]
-fn spline_value(u: f64, v: [f64; 4]) -> f64 {
+pub(crate) fn spline_value(u: f64, v: [f64; 4]) -> f64 {
     let u2 = u * u;
     let u3 = u2 * u;
     let w = 1.0 - u;
@@ -162,7 +162,7 @@ fn spline_value(u: f64, v: [f64; 4]) -> f64 {
 
 /// Its derivative in `u` (multiply by `1/Δ` for the slope per radian).
 #[inline(always)]
-fn spline_slope(u: f64, v: [f64; 4]) -> f64 {
+pub(crate) fn spline_slope(u: f64, v: [f64; 4]) -> f64 {
     let w = 1.0 - u;
     let b = [
         -3.0 * w * w,
@@ -176,7 +176,7 @@ fn spline_slope(u: f64, v: [f64; 4]) -> f64 {
 /// A value uniform on `[−√3, √3]` (zero mean, unit variance) from the SplitMix64 hash of
 /// `(seed, index)` (Steele, Lea & Flood 2014; the finaliser of `java.util.SplittableRandom`).
 #[inline]
-fn unit_uniform(seed: u64, index: i64) -> f64 {
+pub(crate) fn unit_uniform(seed: u64, index: i64) -> f64 {
     let z = crate::seed::splitmix64(seed, index as u64);
     let u = (z >> 11) as f64 * (1.0 / (1u64 << 53) as f64); // [0, 1)
     3f64.sqrt() * (2.0 * u - 1.0)

@@ -231,6 +231,30 @@ fn jacobi_integral_balance_with_varying_speed_and_slip() {
     );
 }
 
+#[test]
+fn jacobi_integral_balance_with_a_wandering_ball_axis() {
+    // the ball pit's latitude wanders (rms 40°, knots every 0.002 cage revolution, so
+    // that it crosses the band's edges during the passes of this short run): its drop
+    // g(λ(θ_c))·h is another explicit function of time, whose rate must enter ∂U/∂t
+    // (without the term h·dg/dθ_c the mismatch is 1e-5)
+    let wander = bearing_model::BallAxisWander::new(40.0, 5)
+        .unwrap()
+        .with_knot_spacing_rev(0.002)
+        .unwrap();
+    let model = all_races()
+        .with_ball_axis_wander(wander)
+        .unwrap()
+        .build()
+        .unwrap();
+    assert_eq!(model.ball_axis_wander(), Some(wander));
+    let (w, wrong) = jacobi_and_energy_mismatch(&model, 0.025);
+    assert!(
+        w < 1e-6,
+        "Jacobi balance with a wandering axis violated: {w}"
+    );
+    assert!(wrong > 100.0 * w, "{wrong} vs {w}");
+}
+
 /// A housing (5 kg on 2e8 N/m) with two resonances (3 kHz and 8 kHz), damped.
 fn housing() -> Housing {
     presets::example_housing(2).unwrap()

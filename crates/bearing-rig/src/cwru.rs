@@ -37,7 +37,9 @@
 //!   more widen them several times beyond the measured, so the 1–2 % of the literature
 //!   does not hold for this rig.
 
-use bearing_model::{EdgeRadius, Housing, Race, RollingElements};
+use std::sync::Arc;
+
+use bearing_model::{ContactPatch, DefectProfile, EdgeRadius, Housing, Race, RollingElements};
 
 use crate::RigDynamics;
 
@@ -156,6 +158,8 @@ pub struct CwruRig {
     load_n: f64,
     slip_percent: f64,
     slip_seed: u64,
+    ball_axis_wander_deg: f64,
+    contact_patch: bool,
     dynamics: RigDynamics,
     rolling_elements: RollingElements,
     chain: MeasurementChain,
@@ -210,6 +214,8 @@ impl CwruRig {
             load_n: RIG_LOAD_N,
             slip_percent: Self::SLIP_PERCENT,
             slip_seed: 0,
+            ball_axis_wander_deg: 0.0,
+            contact_patch: false,
             dynamics: RigDynamics::drive_end(),
             rolling_elements: RollingElements::Inertial,
             chain: Self::default_chain(),
@@ -325,6 +331,39 @@ impl CwruRig {
         &self.dynamics
     }
 
+    /// Sets the rms latitude of a ball pit against the rolling track, degrees: the balls'
+    /// wandering spin axis (`bearing_model::axis_wander`; default `0`, a fixed axis: the
+    /// pit strikes at every turn, as the rig was identified). It acts on ball faults
+    /// only.
+    ///
+    /// # Errors
+    /// [`Error::Model`] naming `ball_axis_wander_deg` unless finite and in
+    /// `[0, 180]`.
+    pub fn with_ball_axis_wander_deg(mut self, rms_deg: f64) -> Result<Self, Error> {
+        bearing_model::BallAxisWander::new(rms_deg, 0)?;
+        self.ball_axis_wander_deg = rms_deg;
+        Ok(self)
+    }
+
+    /// The rms latitude of a ball pit against the rolling track, degrees.
+    pub fn ball_axis_wander_deg(&self) -> f64 {
+        self.ball_axis_wander_deg
+    }
+
+    /// `true`: every pit is seen through the finite Hertz contact
+    /// (`bearing_model::contact_patch`): a pit narrower than the contact is bridged and
+    /// the ball enters it gradually (default `false`, the point contact the rig was
+    /// identified with).
+    pub fn with_contact_patch(mut self, on: bool) -> Self {
+        self.contact_patch = on;
+        self
+    }
+
+    /// Whether the pits are seen through the finite contact.
+    pub fn contact_patch(&self) -> bool {
+        self.contact_patch
+    }
+
     /// Sets the seed of the slip (the noise has its own, [`CwruRig::with_seed`]; the
     /// `simulate` tools and the dataset engine give both the record's seed).
     pub fn with_slip_seed(mut self, seed: u64) -> Self {
@@ -424,18 +463,50 @@ impl CwruRig {
             .with_sample_rate_hz(RIG_SAMPLE_RATE_HZ)?
             .with_slip_percent(self.slip_percent)?
             .with_seed(self.slip_seed)?
+            .with_ball_axis_wander_deg(self.ball_axis_wander_deg)?
             .with_rolling_elements(self.rolling_elements)?;
         Ok(match self.fault {
             CwruFault::None => s,
             CwruFault::Outer {
                 position_deg,
                 size_in,
-            } => s.with_defect(Race::Outer, position_deg, edm_pit(size_in)?)?,
-            CwruFault::Inner { size_in } => s.with_defect(Race::Inner, 270.0, edm_pit(size_in)?)?,
+            } => {
+                s.with_shared_defect(Race::Outer, position_deg, self.pit(size_in, Race::Outer)?)?
+            }
+            CwruFault::Inner { size_in } => {
+                s.with_shared_defect(Race::Inner, 270.0, self.pit(size_in, Race::Inner)?)?
+            }
             CwruFault::Ball { size_in } => {
-                s.with_defect(Race::Ball { ball: 0 }, 0.0, edm_pit(size_in)?)?
+                let ball = Race::Ball { ball: 0 };
+                s.with_shared_defect(ball, 0.0, self.pit(size_in, ball)?)?
             }
         })
+    }
+
+    /// The EDM pit of width `size_in` on `race`, seen through the contact when
+    /// [`CwruRig::with_contact_patch`] is on: the Hertz ellipse's semi-axis along the
+    /// rolling direction at Stribeck's most loaded ball (`Q = 5 F_r / z`) of that race's
+    /// contact (a ball pit meets both: the mean of the two).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`size_in`) for a bad width; the model's errors.
+    pub fn pit(&self, size_in: f64, race: Race) -> Result<Arc<dyn DefectProfile>, Error> {
+        let pit: Arc<dyn DefectProfile> = Arc::new(edm_pit(size_in)?);
+        if !self.contact_patch {
+            return Ok(pit);
+        }
+        let model = Bearing::Cwru6205
+            .builder()?
+            .with_load_n(self.load_n)?
+            .build()?;
+        let q = 5.0 * self.load_n / model.n_balls() as f64;
+        let [(_, b_out), (_, b_in)] = model.contact_semi_axes_m(q)?;
+        let b = match race {
+            Race::Outer => b_out,
+            Race::Inner => b_in,
+            _ => 0.5 * (b_out + b_in),
+        };
+        Ok(Arc::new(ContactPatch::new(pit, b)?))
     }
 
     /// Simulates the noise-free sensor response after settling, m/s² (what
@@ -495,6 +566,8 @@ impl CwruRig {
             "settle_s": self.settle_s,
             "slip_percent": self.slip_percent,
             "slip_seed": self.slip_seed,
+            "ball_axis_wander_deg": self.ball_axis_wander_deg,
+            "contact_patch": self.contact_patch,
             "load_n": self.load_n,
             "sensor_direction_deg": self.dynamics.sensor_direction_deg(),
             "dynamics": self.dynamics,

@@ -63,8 +63,8 @@ use std::sync::Arc;
 
 use bearing_kinematics::{check, units, ParameterError};
 use bearing_model::{
-    BearingModel, Defect, DefectProfile, Housing, LinearRamp, ModelBuilder, PiecewiseLinearSpeed,
-    Race, Resonance, RollingElements, SinusoidalSpeed, Slip, SpeedProfile,
+    BallAxisWander, BearingModel, Defect, DefectProfile, Housing, LinearRamp, ModelBuilder,
+    PiecewiseLinearSpeed, Race, Resonance, RollingElements, SinusoidalSpeed, Slip, SpeedProfile,
 };
 use diagnostics::frequencies::FaultFrequencies;
 use ode::{DormandPrince54, Integrator};
@@ -200,6 +200,7 @@ pub struct Scenario<I = DormandPrince54> {
     shaft_rpm: f64,
     speed_profile: Option<Arc<dyn SpeedProfile>>,
     slip_percent: f64,
+    ball_axis_wander_deg: f64,
     seed: u64,
     load_n: f64,
     defects: Vec<DefectPlacement>,
@@ -301,6 +302,7 @@ impl Scenario {
             shaft_rpm: units::rad_per_s_to_rpm(m.shaft_speed_rad_s()),
             speed_profile: None,
             slip_percent: 0.0,
+            ball_axis_wander_deg: 0.0,
             seed: 0,
             load_n: m.load_n(),
             bearing,
@@ -400,6 +402,18 @@ impl<I: Integrator> Scenario<I> {
     /// [`Error::Parameter`] (`slip_percent`) unless finite and in `[0, 10]`.
     pub fn with_slip_percent(mut self, percent: f64) -> Result<Self, Error> {
         self.slip_percent = check_slip_percent(percent)?;
+        Ok(self)
+    }
+
+    /// Sets the rms latitude of a ball defect against the rolling track, degrees: the
+    /// balls' wandering spin axis ([`bearing_model::axis_wander`]; `0` = a fixed axis,
+    /// the default), seeded with the scenario's seed.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`ball_axis_wander_deg`) unless finite and in `[0, 180]`.
+    pub fn with_ball_axis_wander_deg(mut self, rms_deg: f64) -> Result<Self, Error> {
+        BallAxisWander::new(rms_deg, self.seed)?;
+        self.ball_axis_wander_deg = rms_deg;
         Ok(self)
     }
 
@@ -535,6 +549,7 @@ impl<I: Integrator> Scenario<I> {
             shaft_rpm: self.shaft_rpm,
             speed_profile: self.speed_profile,
             slip_percent: self.slip_percent,
+            ball_axis_wander_deg: self.ball_axis_wander_deg,
             seed: self.seed,
             load_n: self.load_n,
             defects: self.defects,
@@ -669,6 +684,11 @@ impl<I: Integrator> Scenario<I> {
     pub fn slip_percent(&self) -> f64 {
         self.slip_percent
     }
+    /// The rms latitude of a ball defect against the rolling track, degrees (`0`: a
+    /// fixed spin axis).
+    pub fn ball_axis_wander_deg(&self) -> f64 {
+        self.ball_axis_wander_deg
+    }
     /// Seed of the slip.
     pub fn seed(&self) -> u64 {
         self.seed
@@ -739,6 +759,7 @@ impl<I: Integrator> Scenario<I> {
             "speed_profile_rad_s": self.speed_profile.as_ref().map(|p| format!("{p:?}")),
             "load_n": self.load_n,
             "slip_percent": self.slip_percent,
+            "ball_axis_wander_deg": self.ball_axis_wander_deg,
             "seed": self.seed,
             "faults": self.defects.iter().map(|d| d.race.label()).collect::<Vec<_>>(),
             "defects": defects,
@@ -813,6 +834,12 @@ impl<I: Integrator> Scenario<I> {
         }
         if self.slip_percent > 0.0 {
             b = b.with_slip(Slip::new(self.slip_percent / 100.0, self.seed)?)?;
+        }
+        if self.ball_axis_wander_deg > 0.0 {
+            b = b.with_ball_axis_wander(BallAxisWander::new(
+                self.ball_axis_wander_deg,
+                self.seed,
+            )?)?;
         }
         for d in &self.defects {
             b = b.with_defect(d.to_defect()?)?;
