@@ -412,7 +412,7 @@ impl FaultType {
 }
 
 /// The grid axes of a group, in their fixed order (the last varies fastest).
-const AXES: [&str; 18] = [
+const AXES: [&str; 19] = [
     "rpm",
     "load_n",
     "defect_deg",
@@ -424,6 +424,7 @@ const AXES: [&str; 18] = [
     "noise_snr_db",
     "noise_density",
     "ball_axis_wander_deg",
+    "background_offset",
     "housing_mass_kg",
     "housing_frequency_hz",
     "housing_damping_ratio",
@@ -442,8 +443,9 @@ const SIZE: usize = 7;
 const SNR: usize = 8;
 const DENSITY: usize = 9;
 const WANDER: usize = 10;
+const OFFSET: usize = 11;
 /// The first of the transmission path's axes ([`RigDynamics`], in [`dynamics_fields`] order).
-const DYNAMICS_START: usize = 11;
+const DYNAMICS_START: usize = 12;
 
 /// Width of the `cwru_rig` pits when a group gives no `cwru_size_in`, inches.
 const DEFAULT_CWRU_SIZE_IN: f64 = 0.007;
@@ -512,6 +514,15 @@ pub struct Group {
     /// wandering spin axis (absent: 0, a fixed axis); seeded with the record's seed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     ball_axis_wander_deg: Option<Param>,
+    /// `cwru_rig`: healthy recordings `FILE.npz[:KEY]` in g, one drawn per record (each
+    /// with the same probability) and added to the sensor channel; excludes
+    /// `background`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    backgrounds: Option<Vec<String>>,
+    /// `cwru_rig`: where the background starts, a fraction in `[0, 1]` of the room the
+    /// recording leaves (absent: its start).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    background_offset: Option<Param>,
     /// `cwru_rig`: the housing's effective mass, kg (absent: the identified one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     housing_mass_kg: Option<Param>,
@@ -555,6 +566,7 @@ impl Group {
             &self.noise_snr_db,
             &self.noise_density,
             &self.ball_axis_wander_deg,
+            &self.background_offset,
             &self.housing_mass_kg,
             &self.housing_frequency_hz,
             &self.housing_damping_ratio,
@@ -654,8 +666,10 @@ pub struct SensorSettings {
     pub noise_density: Option<f64>,
     /// No noise.
     pub no_noise: bool,
-    /// The background recording, `FILE.npz[:KEY]`.
+    /// The background recording, `FILE.npz[:KEY]` (drawn from `backgrounds`).
     pub background: Option<String>,
+    /// Where the background starts, a fraction of the recording's room.
+    pub background_offset: Option<f64>,
     /// Every pit seen through the finite contact.
     pub contact_patch: bool,
     /// The transmission path's values in [`dynamics_fields`] order: housing mass (kg),
@@ -723,6 +737,7 @@ impl SensorSettings {
             .with_noise_density(self.noise_density)
             .with_no_noise(self.no_noise)
             .with_background(self.background.clone())
+            .with_background_offset(self.background_offset)
     }
 }
 
@@ -903,6 +918,8 @@ impl Spec {
             ("no_noise", g.no_noise),
             ("background", g.background.is_some()),
             ("contact_patch", g.contact_patch),
+            ("backgrounds", g.backgrounds.is_some()),
+            ("background_offset", g.background_offset.is_some()),
         ];
         let params = g.params();
         let dynamics = dynamics_fields().iter().zip(&params[DYNAMICS_START..]);
@@ -1005,6 +1022,41 @@ impl Spec {
             Background::read_cwru_spec(b, fs)
                 .map_err(|e| DatasetError::invalid(field("background"), b, e.to_string()))?;
         }
+        if let Some(list) = &g.backgrounds {
+            if g.background.is_some() {
+                return Err(DatasetError::invalid(
+                    field("backgrounds"),
+                    "given",
+                    "conflicts with `background`: give one or the other",
+                ));
+            }
+            if list.is_empty() {
+                return Err(DatasetError::invalid(
+                    field("backgrounds"),
+                    "[]",
+                    "needs at least one recording",
+                ));
+            }
+            for (i, b) in list.iter().enumerate() {
+                Background::read_cwru_spec(b, fs).map_err(|e| {
+                    DatasetError::invalid(field(&format!("backgrounds[{i}]")), b, e.to_string())
+                })?;
+            }
+        }
+        if let Some(p) = &g.background_offset {
+            if g.background.is_none() && g.backgrounds.is_none() {
+                return Err(DatasetError::invalid(
+                    field("background_offset"),
+                    "given",
+                    "needs a `background` or `backgrounds`",
+                ));
+            }
+            p.check_values(
+                &field("background_offset"),
+                |v| (0.0..=1.0).contains(&v),
+                "a fraction in [0, 1]",
+            )?;
+        }
         Ok(())
     }
 
@@ -1078,7 +1130,14 @@ impl Spec {
             noise_snr_db: g.noise_snr_db.as_ref().map(|_| value(SNR, f64::NAN)),
             noise_density: g.noise_density.as_ref().map(|_| value(DENSITY, f64::NAN)),
             no_noise: g.no_noise,
-            background: g.background.clone(),
+            background: match &g.backgrounds {
+                Some(list) => {
+                    let u = Draws::new(seed, "backgrounds").uniform();
+                    Some(list[((u * list.len() as f64) as usize).min(list.len() - 1)].clone())
+                }
+                None => g.background.clone(),
+            },
+            background_offset: g.background_offset.as_ref().map(|_| value(OFFSET, 0.0)),
             contact_patch: g.contact_patch,
             dynamics: {
                 let preset = dynamics_values(&RigDynamics::drive_end());

@@ -8,8 +8,8 @@
 //! no defect, or `edge_radius_m` for a shape without one), the kinematic `ftf_hz`,
 //! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, `ball_axis_wander_deg`, the sensor settings of a `cwru_rig`
 //! record (`cwru_size_in`, `noise_snr_db`, `noise_density` in (m/s²)/√Hz — the preset's
-//! when neither is given, null without noise — `contact_patch` (`true`/`false`) and
-//! `background`; null for the model
+//! when neither is given, null without noise — `contact_patch` (`true`/`false`),
+//! `background` (the one drawn from `backgrounds`) and `background_offset`; null for the model
 //! presets), the transmission path of a `cwru_rig` record (`housing_mass_kg`,
 //! `housing_frequency_hz`, `housing_damping_ratio`, `resonance_frequency_scale`,
 //! `resonance_damping_scale`, `sensor_direction_deg`, `sensor_gain`: the drawn values, the
@@ -184,6 +184,10 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
         ));
     }
     cols.extend([
+        (
+            "background_offset",
+            opt(&|r| r.record.sensor.as_ref().and_then(|x| x.background_offset)),
+        ),
         ("sample_rate_hz", float(&|_| s.sample_rate_hz())),
         ("duration_s", float(&|_| s.duration_s())),
         ("settle_s", float(&|_| s.settle_s())),

@@ -279,3 +279,91 @@ sensor_gain = 1.1
     let e = negative.simulate(spec.signal()).unwrap_err().to_string();
     assert!(e.contains("housing_mass_kg"), "{e}");
 }
+
+/// Two synthetic healthy recordings (CSV, column `DE`, in g, at the rig's 12 kHz): a list
+/// of backgrounds is drawn per record, each at a drawn offset, and the record is the
+/// rig's record with that recording at that offset, bit for bit.
+#[test]
+fn backgrounds_are_drawn_per_record_at_a_drawn_offset() {
+    use bearing_rig::ChannelOptions;
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("bv-backgrounds");
+    std::fs::create_dir_all(&dir).unwrap();
+    let files: Vec<String> = (0..2)
+        .map(|j| {
+            let p = dir.join(format!("healthy_{j}.csv"));
+            let x: Vec<f64> = (0..30_000)
+                .map(|k| 0.05 * ((k as f64) * (0.3 + 0.2 * j as f64)).sin())
+                .collect();
+            bearing_io::write_csv(&p, &[("DE", &x)]).unwrap();
+            format!("{}:DE", p.display())
+        })
+        .collect();
+    let list = format!("[\"{}\", \"{}\"]", files[0], files[1]);
+    let spec = Spec::from_toml_str(&rig_spec(
+        &format!("backgrounds = {list}\nbackground_offset = {{ uniform = [0.0, 1.0] }}"),
+        12,
+    ))
+    .unwrap();
+    let recs: Vec<_> = (0..12).map(|id| spec.record(id).unwrap()).collect();
+    let chosen: Vec<&str> = recs
+        .iter()
+        .map(|r| r.sensor.as_ref().unwrap().background.as_deref().unwrap())
+        .collect();
+    assert!(
+        files.iter().all(|f| chosen.contains(&f.as_str())),
+        "{chosen:?}"
+    );
+    let offsets: Vec<f64> = recs
+        .iter()
+        .map(|r| r.sensor.as_ref().unwrap().background_offset.unwrap())
+        .collect();
+    assert!(offsets.iter().all(|o| (0.0..=1.0).contains(o)));
+    assert!(offsets.windows(2).any(|w| w[0] != w[1]));
+    // record 1 through the rig's API with the same recording and offset
+    let rec = &recs[1];
+    let sensor = rec.sensor.as_ref().unwrap();
+    let chain = ChannelOptions::new()
+        .with_background(sensor.background.clone())
+        .with_background_offset(sensor.background_offset)
+        .chain("cwru_rig", rec.seed, 12_000.0)
+        .unwrap()
+        .unwrap();
+    let rig = CwruRig::new()
+        .with_fault(CwruFault::Outer {
+            position_deg: 270.0,
+            size_in: 0.007,
+        })
+        .unwrap()
+        .with_duration_s(0.25)
+        .unwrap()
+        .with_slip_seed(rec.seed)
+        .with_chain(chain);
+    let n = spec.signal().samples();
+    let got = rec.simulate(spec.signal()).unwrap();
+    assert_eq!(bits(&got[0]), bits(&rig.simulate().unwrap().sensor_g[..n]));
+    // errors name the field
+    for (fields, why) in [
+        (
+            format!("backgrounds = {list}\nbackground = \"{}\"", files[0]),
+            "`group[0].backgrounds`",
+        ),
+        ("backgrounds = []".to_owned(), "`group[0].backgrounds` = []"),
+        (
+            format!("backgrounds = [\"{}\", \"missing.csv:DE\"]", files[0]),
+            "`group[0].backgrounds[1]` = missing.csv:DE",
+        ),
+        (
+            format!("backgrounds = {list}\nbackground_offset = 1.5"),
+            "`group[0].background_offset` = 1.5",
+        ),
+        (
+            "background_offset = 0.5".to_owned(),
+            "`group[0].background_offset`",
+        ),
+    ] {
+        let e = Spec::from_toml_str(&rig_spec(&fields, 1))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(why), "{fields}: {e}");
+    }
+}

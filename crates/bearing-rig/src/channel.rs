@@ -67,6 +67,7 @@ pub struct ChannelOptions {
     noise_density: Option<f64>,
     no_noise: bool,
     background: Option<String>,
+    background_offset: Option<f64>,
 }
 
 impl ChannelOptions {
@@ -99,6 +100,13 @@ impl ChannelOptions {
     /// sensor channel, see [`Background::read_cwru_spec`]; `None`: none.
     pub fn with_background(mut self, spec: Option<String>) -> Self {
         self.background = spec;
+        self
+    }
+
+    /// Takes the background from `offset`, a fraction in `[0, 1]` of the room the
+    /// recording leaves (`None`: its start); validated by [`ChannelOptions::chain`].
+    pub fn with_background_offset(mut self, offset: Option<f64>) -> Self {
+        self.background_offset = offset;
         self
     }
 
@@ -157,6 +165,9 @@ impl ChannelOptions {
         }
         if let Some(spec) = &self.background {
             c = c.with_background(Background::read_cwru_spec(spec, fs)?);
+        }
+        if let Some(offset) = self.background_offset {
+            c = c.with_background_offset(offset)?;
         }
         Ok(Some(c))
     }

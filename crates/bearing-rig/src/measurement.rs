@@ -54,6 +54,7 @@ pub struct MeasurementChain {
     noise: Option<NoiseLevel>,
     band: Option<SensorBand>,
     background: Option<Arc<Background>>,
+    background_offset: f64,
     seed: u64,
 }
 
@@ -104,6 +105,24 @@ impl MeasurementChain {
         self
     }
 
+    /// Takes the background from `offset`, a fraction in `[0, 1]` of the room the
+    /// recording leaves ([`Background::window_at_rate`]; default 0: its start).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`background_offset`) unless finite and in `[0, 1]`.
+    pub fn with_background_offset(mut self, offset: f64) -> Result<Self, Error> {
+        if !(0.0..=1.0).contains(&offset) {
+            return Err(bearing_kinematics::ParameterError::new(
+                "background_offset",
+                offset,
+                "a fraction in [0, 1] of the recording's room",
+            )
+            .into());
+        }
+        self.background_offset = offset;
+        Ok(self)
+    }
+
     /// Sets the seed of the noise.
     pub fn with_seed(mut self, seed: u64) -> Self {
         self.seed = seed;
@@ -133,6 +152,7 @@ impl MeasurementChain {
             "noise": self.noise,
             "sensor_band": self.band,
             "background": self.background.as_ref().map(|b| b.source()),
+            "background_offset": self.background_offset,
             "seed": self.seed,
         })
     }
@@ -159,7 +179,10 @@ impl MeasurementChain {
             None => 0.0,
         };
         if let Some(b) = &self.background {
-            for (v, bk) in y.iter_mut().zip(b.at_rate(fs, s.len())?) {
+            for (v, bk) in
+                y.iter_mut()
+                    .zip(b.window_at_rate(fs, self.background_offset, s.len())?)
+            {
                 *v += bk;
             }
         }

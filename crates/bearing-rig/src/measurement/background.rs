@@ -114,6 +114,27 @@ impl Background {
     /// [`Error::BackgroundTooShort`] if the recording is too short, and the resampler's
     /// errors.
     pub fn at_rate(&self, fs: f64, n: usize) -> Result<Vec<f64>, Error> {
+        self.window_at_rate(fs, 0.0, n)
+    }
+
+    /// `n` samples at the output rate `fs` from the offset `offset` of the recording, a
+    /// fraction in `[0, 1]` of the room it leaves: the window starts at sample
+    /// `round(offset · (N − n))` of the `N` samples at `fs` (`0`: the first `n`, as
+    /// [`Background::at_rate`]). The resampler runs over the window and 64 samples either
+    /// side, so a window's samples do not depend on the rest of the recording.
+    ///
+    /// # Errors
+    /// As [`Background::at_rate`], and [`Error::Parameter`] (`background_offset`) unless
+    /// `offset` is finite and in `[0, 1]`.
+    pub fn window_at_rate(&self, fs: f64, offset: f64, n: usize) -> Result<Vec<f64>, Error> {
+        if !(0.0..=1.0).contains(&offset) {
+            return Err(bearing_kinematics::ParameterError::new(
+                "background_offset",
+                offset,
+                "a fraction in [0, 1] of the recording's room",
+            )
+            .into());
+        }
         let ratio = self.sample_rate_hz / fs;
         let q = ratio.round();
         if !(q >= 1.0 && (ratio - q).abs() <= RATIO_TOLERANCE * ratio) {
@@ -133,9 +154,13 @@ impl Background {
                 fs_hz: fs,
             });
         }
-        // decimate only what is needed (plus the filter's settling at the end)
-        let take = (n * q + 64 * q).min(self.samples_m_s2.len());
-        let mut y = diagnostics::resample::decimate(&self.samples_m_s2[..take], q)?;
+        let first = (offset * (available - n) as f64).round() as usize;
+        // decimate only what is needed (plus the filter's settling on either side)
+        let from = first.saturating_sub(64) * q;
+        let take = ((first + n) * q + 64 * q).min(self.samples_m_s2.len());
+        let mut y = diagnostics::resample::decimate(&self.samples_m_s2[from..take], q)?;
+        let skip = first - from / q;
+        y.drain(..skip);
         y.truncate(n);
         Ok(y)
     }
@@ -171,6 +196,19 @@ mod tests {
         assert_eq!(name(b.at_rate(20_000.0, 100).unwrap_err()), "background");
         assert_eq!(name(b.at_rate(12_000.0, 1001).unwrap_err()), "background");
         assert_eq!(name(b.at_rate(96_000.0, 10).unwrap_err()), "background");
+        // a window at an offset: the samples of the whole recording's resampling there
+        let ramp: Vec<f64> = (0..48_000).map(|k| (k as f64 * 0.01).sin()).collect();
+        let r = Background::from_samples(ramp, 48_000.0, "ramp").unwrap();
+        let whole = r.at_rate(12_000.0, 12_000).unwrap();
+        let w = r.window_at_rate(12_000.0, 0.5, 1000).unwrap();
+        let first = (0.5 * (12_000 - 1000) as f64).round() as usize;
+        for (a, b) in w.iter().zip(&whole[first..]).skip(8).take(984) {
+            assert!((a - b).abs() < 1e-6, "{a} vs {b}");
+        }
+        assert_eq!(
+            name(r.window_at_rate(12_000.0, 1.5, 10).unwrap_err()),
+            "background_offset"
+        );
         let e = Background::from_samples(vec![f64::NAN], 1.0, "x").unwrap_err();
         assert_eq!(name(e), "background");
         assert!(matches!(
