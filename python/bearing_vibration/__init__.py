@@ -140,6 +140,7 @@ def simulate(
     background: Optional[str] = None,
     sensor_direction_deg: Optional[float] = None,
     rolling_elements: Optional[str] = None,
+    ball_axis_wander_deg: Optional[float] = None,
 ) -> Dict[str, Any]:
     """Simulates one run of the bearing model.
 
@@ -195,6 +196,10 @@ def simulate(
         rolling_elements: ``"inertial"`` (``None``: the default, one radial degree of
             freedom per ball) or ``"quasi_static"``: massless balls, each its two Hertz
             contacts in series (several times faster; the CLI's ``--quasi-static``).
+        ball_axis_wander_deg: the rms latitude of a ball pit against the rolling track,
+            degrees, the balls' wandering spin axis (``None``: 0, a fixed axis; a pit then
+            strikes at every turn; ``docs/model.md`` §17), as the CLI's
+            ``--ball-axis-wander-deg``.
 
     Returns:
         ``{"t": s, "ax": m/s², "ay": m/s², "shaft_angle": rad, "meta": JSON str}`` – time,
@@ -236,6 +241,7 @@ def simulate(
         background=background,
         sensor_direction_deg=sensor_direction_deg,
         rolling_elements=rolling_elements,
+        ball_axis_wander_deg=ball_axis_wander_deg,
     )
     out = {"t": t, "ax": ax, "ay": ay, "shaft_angle": shaft_angle, "meta": meta}
     if sensor is not None:

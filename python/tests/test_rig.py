@@ -155,3 +155,21 @@ def test_missing_background_is_an_os_error(tmp_path):
         bv.simulate(preset="cwru_rig", duration_s=T, background=str(tmp_path / "missing.npz"))
     with pytest.raises(TypeError):
         bv.simulate(preset="cwru_rig", duration_s=T, no_noise="yes")
+
+
+def test_ball_axis_wander_equals_the_cli_record_and_strikes_less(tmp_path):
+    # the balls' wandering spin axis (docs/model.md §17): the CLI's record, a lower level
+    # than the fixed axis's (the pit leaves the track part of the time), a typed error
+    ball = [{"race": "ball", "defect_deg": 0.0}]
+    sim = bv.simulate(preset="cwru_rig", faults=ball, duration_s=0.5, seed=3, no_noise=True,
+                      ball_axis_wander_deg=60.0)
+    cli = cli_npz(tmp_path, "--preset", "cwru_rig", "--fault", "ball", "--defect-deg", "0",
+                  "--duration", "0.5", "--seed", "3", "--no-noise", "--ball-axis-wander-deg", "60")
+    np.testing.assert_array_equal(sim["DE"], cli["DE"])
+    fixed = bv.simulate(preset="cwru_rig", faults=ball, duration_s=0.5, seed=3, no_noise=True)
+    rms = lambda x: float(np.sqrt(np.mean(np.square(x[2000:]))))  # noqa: E731 (after settling)
+    assert rms(sim["DE"]) < 0.8 * rms(fixed["DE"])
+    assert json.loads(sim["meta"])["scenario"]["ball_axis_wander_deg"] == 60.0
+    for bad in (-1.0, 200.0, float("nan")):
+        with pytest.raises(ValueError, match="ball_axis_wander_deg"):
+            bv.simulate(preset="cwru_rig", faults=ball, duration_s=T, ball_axis_wander_deg=bad)
