@@ -29,7 +29,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use bearing_vibration::rig::identify::{self, LineWidth, ResonanceSearch};
-use bearing_vibration::rig::{CwruFault, CwruRig};
+use bearing_vibration::rig::{fan_end, CwruFault, CwruRig};
 use bearing_vibration::study::{self, CwruRecord};
 use bearing_vibration::sweep::par_map;
 use bearing_vibration::{io, Error};
@@ -66,6 +66,81 @@ struct Args {
     /// Seed of the simulations' slip and noise for --slip-widths
     #[arg(long, default_value_t = 0)]
     slip_seed: u64,
+    /// Channel read from every record: `DE` (drive end) or `FE` (fan end; the default
+    /// faulty records are then the `*_FE` records of `cwru-extra`)
+    #[arg(long, default_value = "DE")]
+    channel: String,
+    /// Step 4: the housing mass from the level of the first faulty record (an outer-race
+    /// pit of 0.007 in at 6:00) against the noise-free simulated record at --housing-mass
+    #[arg(long)]
+    housing_level: bool,
+    /// Housing mass simulated for --housing-level, kg (default: the first estimate,
+    /// 9 kg, for FE; the preset's for DE)
+    #[arg(long)]
+    housing_mass: Option<f64>,
+}
+
+/// Step 4: the housing mass `m_h` that gives the simulated noise-free record of the
+/// 0.007 in outer-race pit at 6:00 the RMS of the first second of `record` with the
+/// healthy noise removed, `√(RMS² − RMS_h²)`: the level scales as `1/m_h` at a fixed
+/// housing mode, so `m_h = m_0 · RMS_sim / RMS_meas`.
+fn housing_level(
+    a: &Args,
+    record: &std::path::Path,
+    healthy_rms: f64,
+) -> Result<serde_json::Value, Error> {
+    let fs = a.fs;
+    let fault = CwruFault::Outer {
+        position_deg: 270.0,
+        size_in: 0.007,
+    };
+    let rig = CwruRig::new().with_fault(fault)?;
+    let (m0, sim) = if a.channel == "FE" {
+        let m0 = a.housing_mass.unwrap_or(9.0);
+        let s = bearing_vibration::Scenario::new(bearing_vibration::Bearing::Cwru6203)?
+            .with_housing(fan_end::fan_end_housing_of_mass(m0)?)?
+            .with_sensor_direction_deg(fan_end::FE_SENSOR_DIRECTION_DEG)?
+            .with_shaft_rpm(rig.shaft_rpm())?
+            .with_load_n(fan_end::FE_LOAD_N)?
+            .with_duration_s(rig.duration_s())?
+            .with_settle_s(rig.settle_s())?
+            .with_sample_rate_hz(fs)?
+            .with_slip_percent(CwruRig::SLIP_PERCENT)?
+            .with_seed(0)?
+            .with_defect(
+                bearing_vibration::bearing_model::Race::Outer,
+                270.0,
+                bearing_vibration::rig::edm_pit(0.007)?,
+            )?;
+        let sig = s.simulate()?;
+        let from = (rig.settle_s() * fs).round() as usize;
+        let g: Vec<f64> = sig.sensor.as_deref().unwrap_or(&[])[from..]
+            .iter()
+            .map(|v| v / bearing_vibration::report::STANDARD_GRAVITY_M_S2)
+            .collect();
+        (m0, g)
+    } else {
+        let m0 = bearing_vibration::rig::HOUSING_MASS_KG;
+        (m0, rig.with_noise(None).simulate()?.sensor_g)
+    };
+    let x = load(record, &a.channel, fs)?;
+    let n = sim.len().min(x.len());
+    let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    let rms_sim = rms(&sim);
+    let rms_rec = rms(&x[..n]);
+    let rms_meas = (rms_rec * rms_rec - healthy_rms * healthy_rms)
+        .max(0.0)
+        .sqrt();
+    let m_h = m0 * rms_sim / rms_meas;
+    println!(
+        "\nstep 4: housing level: simulated noise-free RMS {rms_sim:.4} g at m_h = {m0} kg; \
+         record {rms_rec:.4} g over its first {n} samples, {rms_meas:.4} g with the healthy \
+         {healthy_rms:.4} g removed; m_h = {m0} x {rms_sim:.4} / {rms_meas:.4} = {m_h:.3} kg"
+    );
+    Ok(serde_json::json!({
+        "housing_mass_simulated_kg": m0, "rms_simulated_g": rms_sim, "rms_record_g": rms_rec,
+        "rms_record_noise_removed_g": rms_meas, "housing_mass_kg": m_h,
+    }))
 }
 
 /// Demodulation band of the line widths, Hz (where the CWRU records hold their power).
@@ -75,7 +150,7 @@ const WIDTH_BAND_HZ: (f64, f64) = (2000.0, 5000.0);
 /// 6:00) against `cwru_rig` simulations of the same length at each slip of `a.slips`.
 fn slip_widths(a: &Args, record: &std::path::Path) -> Result<serde_json::Value, Error> {
     let fs = a.fs;
-    let x = load(record, fs)?;
+    let x = load(record, &a.channel, fs)?;
     let base = CwruRig::new();
     let bpfo = base.scenario()?.frequencies()?.bpfo;
     let widths = |x: &[f64]| -> Result<Vec<LineWidth>, Error> {
@@ -170,9 +245,9 @@ fn slip_widths(a: &Args, record: &std::path::Path) -> Result<serde_json::Value, 
     }))
 }
 
-fn load(path: &std::path::Path, fs: f64) -> Result<Vec<f64>, Error> {
+fn load(path: &std::path::Path, key: &str, fs: f64) -> Result<Vec<f64>, Error> {
     let r = CwruRecord::parse(path)?;
-    let x = io::read_npz(path, "DE")?;
+    let x = io::read_npz(path, key)?;
     let q = (r.sample_rate_hz / fs).round() as usize;
     Ok(bearing_vibration::diagnostics::resample::decimate(&x, q)?)
 }
@@ -184,7 +259,20 @@ fn run(a: Args) -> Result<(), Error> {
         .healthy
         .clone()
         .unwrap_or_else(|| dir.join("1797_Normal.npz"));
-    let faulty = if a.faulty.is_empty() {
+    let faulty = if !a.faulty.is_empty() {
+        a.faulty.clone()
+    } else if a.channel == "FE" {
+        [
+            "1797_OR_at6_7_FE",
+            "1797_OR_at3_7_FE",
+            "1797_OR_at12_7_FE",
+            "1797_IR_7_FE",
+            "1797_B_7_FE",
+        ]
+        .iter()
+        .map(|n| extra.join(format!("{n}.npz")))
+        .collect()
+    } else {
         let mut v: Vec<PathBuf> = [
             "1797_OR_at6_7_DE12",
             "1797_OR_at3_7_DE12",
@@ -205,11 +293,9 @@ fn run(a: Args) -> Result<(), Error> {
                 .filter(|p| p.exists()),
         );
         v
-    } else {
-        a.faulty.clone()
     };
     let fs = a.fs;
-    let healthy = load(&healthy_path, fs)?;
+    let healthy = load(&healthy_path, &a.channel, fs)?;
     let (lo, hi) = (2000.0, 5000.0);
     let mut rows = Vec::new();
     let h = identify::summarize(&healthy, fs, lo, hi)?;
@@ -234,7 +320,7 @@ fn run(a: Args) -> Result<(), Error> {
         "record", "rms g", "kurt", "2-5k%", "kurtogram"
     );
     for p in &faulty {
-        let x = load(p, fs)?;
+        let x = load(p, &a.channel, fs)?;
         let s = identify::summarize(&x, fs, lo, hi)?;
         let r = identify::resonances(&x, &healthy, fs, &ResonanceSearch::default())?;
         let name = p.file_stem().and_then(|n| n.to_str()).unwrap_or_default();
@@ -259,6 +345,10 @@ fn run(a: Args) -> Result<(), Error> {
         );
         rows.push(serde_json::json!({"record": name, "summary": s, "resonances": r}));
     }
+    let level = match (a.housing_level, faulty.first()) {
+        (true, Some(p)) => Some(housing_level(&a, p, h.rms)?),
+        _ => None,
+    };
     let widths = match (a.slip_widths, faulty.first()) {
         (true, Some(p)) => Some(slip_widths(&a, p)?),
         _ => None,
@@ -268,6 +358,7 @@ fn run(a: Args) -> Result<(), Error> {
             "healthy": {"summary": h, "noise_density_g_per_sqrt_hz": rho},
             "faulty": rows,
             "slip_widths": widths,
+            "housing_level": level,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
     }

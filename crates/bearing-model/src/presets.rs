@@ -8,6 +8,9 @@
 //!   paper omits chosen: `c_b = 1 N·s/m`, `C_s = 10 N·s/m`, `W = 60 N`, 1797 rpm.
 //! * [`cwru_6205`]: the CWRU drive-end SKF 6205-2RS JEM at 1797 rpm with Hertz contacts,
 //!   its geometry from [`bearing_kinematics::catalogue`].
+//! * [`cwru_6203`]: the CWRU fan-end SKF 6203-2RS JEM at 1797 rpm, built as
+//!   [`cwru_6205`] (geometry from the catalogue, steel balls, Hertz contacts of steel,
+//!   the catalogue's 10 µm clearance, the same chosen inner mass, supports and load).
 //! * [`cwru_6205_with_n_balls_builder`]: the 6205's balls, masses, contacts and supports
 //!   with any number of balls on a 60 mm pitch circle (so that 2 … 20 balls fit): the
 //!   case of the cost-per-ball benches and the housing tests.
@@ -114,6 +117,39 @@ pub fn cwru_6205() -> Result<BearingModel, ModelError> {
     cwru_6205_builder()?.build()
 }
 
+/// Builder for the CWRU fan-end bearing (SKF 6203-2RS JEM) at 1797 rpm, healthy: the
+/// 6203's geometry from [`bearing_kinematics::catalogue`] (8 balls of 6.746 mm on a
+/// 28.50 mm pitch circle, contact angle 0, diametral clearance 10 µm, within ISO 5753
+/// group N for a 17 mm bore, 3–18 µm), each ball's mass from the steel density
+/// (1.26 g), Hertz contacts of steel (their stiffness from this geometry), and the
+/// inner mass, supports, contact damping and 1 kN load of [`cwru_6205_builder`]: the
+/// same motor's rotor, so the same chosen order of magnitude for the inner ring plus
+/// the fan-end share of shaft and rotor (`docs/model.md`).
+///
+/// ```
+/// let m = bearing_model::presets::cwru_6203().unwrap();
+/// assert_eq!(m.n_balls(), 8);
+/// ```
+///
+/// # Errors
+/// Never in practice; see [`paper_table_i_builder`].
+pub fn cwru_6203_builder() -> Result<ModelBuilder, ModelError> {
+    let g = catalogue::lookup("6203-2RS JEM")?;
+    let steel = Material::STEEL;
+    cwru_6205_builder()?
+        .with_geometry(g)?
+        .with_ball_mass_kg(g.ball_mass_kg(steel.density_kg_m3()))?
+        .with_contact(ContactStiffness::Hertz(steel))
+}
+
+/// The CWRU fan-end bearing at 1797 rpm, healthy.
+///
+/// # Errors
+/// See [`cwru_6203_builder`].
+pub fn cwru_6203() -> Result<BearingModel, ModelError> {
+    cwru_6203_builder()?.build()
+}
+
 /// Builder for [`cwru_6205_builder`]'s bearing with `n_balls` steel balls of its 7.94 mm
 /// on a 60 mm pitch circle (so that 2 … 20 balls fit), 10 µm diametral clearance, each
 /// ball's mass from the steel density and Hertz contacts of steel (their stiffness from
@@ -182,5 +218,34 @@ mod tests {
         assert_eq!(bits(p.diametral_clearance_m()), bits(100e-6));
         let w = cwru_6205().unwrap().shaft_speed_rad_s();
         assert_eq!(bits(w), bits(1797.0 * 2.0 * std::f64::consts::PI / 60.0));
+    }
+
+    /// The fan-end preset is the catalogue's 6203 with steel balls: its fault frequencies
+    /// are CWRU's published multiples of the 6203 (BPFI 4.9469, BPFO 3.0530, FTF 0.3817,
+    /// BSF 1.9940 × shaft, to the 1e-3 CWRU's rounded inch figures allow), its ball mass
+    /// is `ρ π D³ / 6` of steel, and everything but the bearing is the 6205 preset's.
+    #[test]
+    fn cwru_6203_has_cwrus_fault_multiples_and_steel_balls() {
+        let m = cwru_6203().unwrap();
+        let g = *m.geometry();
+        assert_eq!(g, catalogue::lookup("6203").unwrap());
+        let f = g.fault_multiples();
+        for (got, want, name) in [
+            (f.bpfi, 4.9469, "BPFI"),
+            (f.bpfo, 3.0530, "BPFO"),
+            (f.ftf, 0.3817, "FTF"),
+            (f.bsf, 1.9940, "BSF"),
+        ] {
+            assert!((got - want).abs() < 1e-3, "{name}: {got} vs CWRU's {want}");
+        }
+        let shaft_hz = 1797.0 / 60.0;
+        assert!((m.bpfo_hz() / shaft_hz - 3.0530).abs() < 1e-3);
+        let d = 6.746e-3;
+        let mb = Material::STEEL.density_kg_m3() * std::f64::consts::PI * d * d * d / 6.0;
+        assert!((m.ball_mass_kg() / mb - 1.0).abs() < 1e-12);
+        let de = cwru_6205().unwrap();
+        assert_eq!(m.inner_mass_kg(), de.inner_mass_kg());
+        assert_eq!(m.load_n(), de.load_n());
+        assert_eq!(m.shaft_speed_rad_s(), de.shaft_speed_rad_s());
     }
 }

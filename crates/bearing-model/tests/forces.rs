@@ -88,6 +88,13 @@ fn models() -> Vec<BearingModel> {
         quasi_static(&all_races_housing),
         quasi_static(&hertz_housing),
     ];
+    // the fan-end 6203 (8 balls, its own Hertz stiffnesses) with the half-sine at 270°
+    let fan_end = presets::cwru_6203_builder()
+        .unwrap()
+        .with_defect(outer_half_sine())
+        .unwrap()
+        .build()
+        .unwrap();
     let mut all = vec![
         hertz,
         linear,
@@ -97,11 +104,12 @@ fn models() -> Vec<BearingModel> {
         all_races_housing,
     ];
     all.extend(qs);
+    all.push(fan_end);
     all
 }
 
 /// Number of models of [`models`].
-const N_MODELS: usize = 9;
+const N_MODELS: usize = 10;
 
 /// A loaded state: static equilibrium, perturbed in every position by up to `scale` and
 /// given small velocities.

@@ -7,6 +7,7 @@
 //! | module | what it holds |
 //! |---|---|
 //! | `cwru` | the `cwru_rig` preset ([`CwruRig`]): the CWRU drive end at 0 HP, 1797 rpm, 12 kHz, with its identified transmission path, noise and EDM-pit defects |
+//! | [`fan_end`] | the fan end of the CWRU rig (`cwru_rig_fe`): the 6203's housing, resonances, noise, sensor and load, identified from the `FE` records |
 //! | `channel` | the sensor channel of a simulated record from the `simulate` tools' options ([`ChannelOptions`], [`is_cwru_rig`], [`measure_g`]) |
 //! | [`compare`] | the same figures of a simulated and a measured record ([`compare::RecordMetrics`]) |
 //! | [`measurement`] | the measurement chain: sensor band limit, a healthy background recording, seeded noise at an SNR or density ([`measurement::MeasurementChain`]) |
@@ -19,6 +20,7 @@ pub mod compare;
 mod cwru;
 mod detectability;
 pub mod error;
+pub mod fan_end;
 pub mod identify;
 pub mod measurement;
 

@@ -90,13 +90,17 @@ pub enum Bearing {
     PaperTableI,
     /// The CWRU drive-end SKF 6205-2RS with Hertz contacts.
     Cwru6205,
+    /// The CWRU fan-end SKF 6203-2RS with Hertz contacts
+    /// (`bearing_model::presets::cwru_6203`).
+    Cwru6203,
     /// Any model: geometry, masses, stiffnesses, damping. Its speed, load and defects are
     /// overridden by the scenario's.
     Custom(Box<ModelBuilder>),
 }
 
 impl Bearing {
-    /// Preset by name: `paper_table_i` or `cwru_6205` (also accepts `-` for `_`).
+    /// Preset by name: `paper_table_i`, `cwru_6205` or `cwru_6203` (also accepts `-` for
+    /// `_`).
     ///
     /// # Errors
     /// [`Error::UnknownPreset`] for an unknown name.
@@ -104,17 +108,19 @@ impl Bearing {
         match name.replace('-', "_").to_ascii_lowercase().as_str() {
             "paper_table_i" | "paper" => Ok(Bearing::PaperTableI),
             "cwru_6205" => Ok(Bearing::Cwru6205),
+            "cwru_6203" => Ok(Bearing::Cwru6203),
             _ => Err(Error::UnknownPreset {
                 name: name.to_owned(),
             }),
         }
     }
 
-    /// Name used in tables and JSON (`paper_table_i`, `cwru_6205`, `custom`).
+    /// Name used in tables and JSON (`paper_table_i`, `cwru_6205`, `cwru_6203`, `custom`).
     pub fn name(&self) -> &'static str {
         match self {
             Bearing::PaperTableI => "paper_table_i",
             Bearing::Cwru6205 => "cwru_6205",
+            Bearing::Cwru6203 => "cwru_6203",
             Bearing::Custom(_) => "custom",
         }
     }
@@ -127,6 +133,7 @@ impl Bearing {
         Ok(match self {
             Bearing::PaperTableI => bearing_model::presets::paper_table_i_builder()?,
             Bearing::Cwru6205 => bearing_model::presets::cwru_6205_builder()?,
+            Bearing::Cwru6203 => bearing_model::presets::cwru_6203_builder()?,
             Bearing::Custom(b) => (**b).clone(),
         })
     }
@@ -256,7 +263,7 @@ impl Signal {
 /// Result of [`Scenario::run`].
 #[derive(Debug, Clone)]
 pub struct ScenarioResult {
-    /// Preset name (`paper_table_i`, `cwru_6205`, `custom`).
+    /// Preset name (`paper_table_i`, `cwru_6205`, `cwru_6203`, `custom`).
     pub bearing: &'static str,
     /// Shaft speed, rpm.
     pub shaft_rpm: f64,

@@ -224,3 +224,45 @@ fn a_housing_gives_the_sensor_channel_in_m_s2_and_g() {
     let back = horizontal.with_rigid_housing().simulate().unwrap();
     assert_eq!(back, rigid);
 }
+
+/// The fan-end preset by name, and its envelope spectrum: a short simulation of the
+/// `cwru_6203` with the Table I spall at 270° shows its outer-race line at CWRU's
+/// published BPFO of the 6203, 3.0530 × the shaft speed, within one bin, standing above
+/// its background, and the scenario's frequencies are CWRU's multiples.
+#[test]
+fn cwru_6203_by_name_shows_cwrus_bpfo_in_its_envelope_spectrum() {
+    let b = Bearing::from_name("cwru-6203").unwrap();
+    assert_eq!(b.name(), "cwru_6203");
+    assert_eq!(Bearing::from_name(b.name()).unwrap().name(), "cwru_6203");
+    let s = Scenario::new(b)
+        .unwrap()
+        .with_paper_defect_deg(270.0)
+        .unwrap()
+        .with_duration_s(0.6)
+        .unwrap()
+        .with_sample_rate_hz(20_000.0)
+        .unwrap();
+    let shaft_hz = 1797.0 / 60.0;
+    let f = s.frequencies().unwrap();
+    for (got, multiple, name) in [
+        (f.bpfi, 4.9469, "BPFI"),
+        (f.bpfo, 3.0530, "BPFO"),
+        (f.ftf, 0.3817, "FTF"),
+        (f.bsf, 1.9940, "BSF"),
+    ] {
+        assert!(
+            (got / shaft_hz - multiple).abs() < 1e-3,
+            "{name}: {got} Hz vs CWRU's {multiple} × {shaft_hz} Hz"
+        );
+    }
+    let r = s.run().unwrap();
+    let line = r.analysis.line(Line::Bpfo).unwrap();
+    let bin = r.analysis.spectrum.frequency_step_hz;
+    let cwru_bpfo = 3.0530 * shaft_hz;
+    assert!(
+        (line.detected_hz - cwru_bpfo).abs() <= 1.01 * bin,
+        "BPFO line at {} Hz, CWRU's {cwru_bpfo} Hz, bin {bin} Hz",
+        line.detected_hz
+    );
+    assert!(line.snr() > 3.0, "BPFO line {} over background", line.snr());
+}
