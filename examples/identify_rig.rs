@@ -132,6 +132,17 @@ fn housing_level(
         .max(0.0)
         .sqrt();
     let m_h = m0 * rms_sim / rms_meas;
+    let sim_summary = identify::summarize(&sim, fs, 2000.0, 5000.0)?;
+    let p = identify::psd(&sim, fs)?;
+    let peak_hz = (0..p.values.len())
+        .filter(|&k| p.frequency(k) >= 1000.0)
+        .max_by(|&i, &j| p.values[i].total_cmp(&p.values[j]))
+        .map_or(f64::NAN, |k| p.frequency(k));
+    println!(
+        "simulated record: kurtosis {:.2}, 2-5 kHz power {:.1} %, PSD peak above 1 kHz at {peak_hz:.0} Hz",
+        sim_summary.kurtosis,
+        100.0 * sim_summary.band_power_fraction
+    );
     println!(
         "\nstep 4: housing level: simulated noise-free RMS {rms_sim:.4} g at m_h = {m0} kg; \
          record {rms_rec:.4} g over its first {n} samples, {rms_meas:.4} g with the healthy \
@@ -140,6 +151,7 @@ fn housing_level(
     Ok(serde_json::json!({
         "housing_mass_simulated_kg": m0, "rms_simulated_g": rms_sim, "rms_record_g": rms_rec,
         "rms_record_noise_removed_g": rms_meas, "housing_mass_kg": m_h,
+        "simulated": sim_summary, "simulated_psd_peak_hz": peak_hz,
     }))
 }
 

@@ -8,6 +8,7 @@
 //!     --fault ball --defect-deg 0 --rpm 1500 --rpm-end 1800 --slip 1 --seed 7 --out sim.npz
 //! cargo run --release --example simulate -- --preset cwru_rig --defect-deg 270 --out sim.npz
 //! cargo run --release --example simulate -- --preset cwru_rig --defect-deg 270 --quasi-static --out sim.npz
+//! cargo run --release --example simulate -- --preset cwru_rig_fe --defect-deg 270 --out fe.npz
 //! cargo run --release --example diagnose -- sim.npz --key DE --fs 12000 --rpm 1797
 //! cargo run --release --example simulate -- --preset cwru_rig --defect-deg 270 --cwru-size 0.021 \
 //!     --noise-snr-db -5 --background ../shared/data/cwru/1797_Normal.npz:DE --out sim.npz
@@ -24,6 +25,12 @@
 //! the output rate); `--seed` seeds the noise too. Its default `--slip` is the rig's
 //! identified slip (`CwruRig::SLIP_PERCENT`); `--slip 0` gives a strictly periodic fault.
 //!
+//! `--preset cwru_rig_fe` is the rig's fan end, the same way (`rig::fan_end`,
+//! `docs/identification.md`, "The fan end"): the 6203, its estimated 35 N load, the
+//! fan-end housing, resonances and accelerometer, and white noise of `1797_Normal` FE's
+//! RMS; its measured channel is `FE` (a background's key is still `DE` unless given:
+//! `../shared/data/cwru/1797_Normal.npz:FE`).
+//!
 //! Defects: each `--fault outer|inner|ball` pairs with the `--defect-deg` at the same place
 //! (without `--fault`, every `--defect-deg` is an outer-race defect). `--defect-deg` is,
 //! from +x counter-clockwise (90 = top, 270 = bottom, the load zone): the fixed position
@@ -38,7 +45,8 @@
 //! `.csv`: header `time_s,accel_x,accel_y`; `.npz`: the arrays `t` (s), `ax`, `ay` (m/s²),
 //! `shaft_angle` (rad, unwrapped) and `meta`, a JSON text with every parameter, the fault
 //! labels and the crate version (`json.loads(str(numpy.load(f)["meta"]))`). With a sensor
-//! (`cwru_rig`) the `.npz` also holds `DE`, the measured sensor channel in g, shape
+//! (`cwru_rig`, `cwru_rig_fe`) the `.npz` also holds `DE` (`FE` for `cwru_rig_fe`), the
+//! measured sensor channel in g, shape
 //! `(n, 1)` like a CWRU file (the whole record, from t = 0), and `.npy`/`.csv` a fourth
 //! column `sensor_g`; `.wav`:
 //! 32-bit float, two channels (x, y), normalised so that the largest |sample| is 1 (the
@@ -59,8 +67,8 @@ use bearing_vibration::io::{self, NpzArray, WavNormalization};
 use bearing_vibration::ode::{BogackiShampine32, CashKarp54, DormandPrince54, Rk4};
 use bearing_vibration::report::STANDARD_GRAVITY_M_S2;
 use bearing_vibration::rig::{
-    edm_pit, is_cwru_rig, measure_g, preset_slip_percent, with_sensor_direction, ChannelOptions,
-    CwruRig, RIG_SAMPLE_RATE_HZ,
+    edm_pit, measure_g, preset_slip_percent, with_sensor_direction, ChannelOptions, CwruRig,
+    RigEnd, RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use clap::{Parser, ValueEnum};
@@ -117,8 +125,8 @@ struct Args {
     /// Output file; the extension chooses the format: .npy, .csv, .npz or .wav
     #[arg(long, default_value = "target/simulation.npy")]
     out: PathBuf,
-    /// Bearing preset: paper_table_i, cwru_6205, or cwru_rig (CWRU drive end with housing,
-    /// resonances, accelerometer and noise)
+    /// Bearing preset: paper_table_i, cwru_6205, cwru_6203, cwru_rig (CWRU drive end with
+    /// housing, resonances, accelerometer and noise) or cwru_rig_fe (its fan end)
     #[arg(long, default_value = "cwru_6205")]
     preset: String,
     /// cwru_rig: width of the EDM pit in inches (CWRU: 0.007, 0.014, 0.021), used when
@@ -297,7 +305,8 @@ fn run(a: Args) -> Result<(), Error> {
         });
     }
     let faults = faults(&a)?;
-    let rig = is_cwru_rig(&a.preset);
+    let end = RigEnd::from_preset(&a.preset);
+    let rig = end.is_some();
     let default_fs = if rig { RIG_SAMPLE_RATE_HZ } else { 20_000.0 };
     let fs = a.fs.unwrap_or(default_fs);
     let rolling = if a.quasi_static {
@@ -305,8 +314,10 @@ fn run(a: Args) -> Result<(), Error> {
     } else {
         RollingElements::Inertial
     };
-    let base = if rig {
-        CwruRig::new().with_rolling_elements(rolling)?.scenario()?
+    let base = if let Some(end) = end {
+        CwruRig::for_end(end)
+            .with_rolling_elements(rolling)?
+            .scenario()?
     } else {
         Scenario::new(Bearing::from_name(&a.preset)?)?.with_rolling_elements(rolling)?
     };
@@ -429,8 +440,8 @@ fn run(a: Args) -> Result<(), Error> {
                 ("shaft_angle", NpzArray::F64(&sig.shaft_angle)),
                 (io::NPZ_META_KEY, NpzArray::Text(&meta)),
             ];
-            if let Some(g) = &sensor_g {
-                arrays.push(("DE", NpzArray::F64Column(g)));
+            if let (Some(g), Some(end)) = (&sensor_g, end) {
+                arrays.push((end.channel(), NpzArray::F64Column(g)));
             }
             io::write_npz(&a.out, &arrays)?
         }

@@ -178,7 +178,10 @@ def simulate(
             ``"cwru_rig"``: the CWRU drive end at 0 HP (6205, its estimated 45 N load,
             1797 rpm unless ``rpm``) with its housing, resonance chain and accelerometer,
             and by default white noise of ``1797_Normal``'s RMS on the sensor channel, as
-            ``cargo run --example simulate -- --preset cwru_rig``.
+            ``cargo run --example simulate -- --preset cwru_rig``; ``"cwru_rig_fe"``: the
+            rig's fan end the same way (6203, its estimated 35 N load, the fan-end
+            housing, resonances and accelerometer, noise of ``1797_Normal`` FE's RMS),
+            whose channel is ``"FE"``.
         cwru_size: ``cwru_rig``: width in inches of the EDM pit of the faults without a
             ``shape`` (CWRU: 0.007, 0.014, 0.021).
         noise_snr_db: ``cwru_rig``: sensor noise at this SNR in dB relative to the
@@ -206,7 +209,8 @@ def simulate(
         the same description of the run as the ``.npz``'s ``meta["scenario"]``. With a
         sensor (``cwru_rig``) also ``"sensor"``, the simulated sensor signal in m/s², and
         ``"DE"``, the measured sensor channel in g, shape ``(n, 1)`` like a CWRU file
-        (the ``.npz``'s ``DE``), and ``meta["measurement"]`` describes the chain.
+        (the ``.npz``'s ``DE``; ``"FE"`` with ``cwru_rig_fe``, as ``meta["sensor_channel"]``
+        says), and ``meta["measurement"]`` describes the chain.
 
     Raises:
         ValueError: a bad value, naming the parameter (e.g. ``noise_snr_db`` without a
@@ -241,7 +245,7 @@ def simulate(
     if sensor is not None:
         out["sensor"] = sensor
     if de is not None:
-        out["DE"] = de.reshape(-1, 1)
+        out[json.loads(meta).get("sensor_channel", "DE")] = de.reshape(-1, 1)
     return out
 
 

@@ -1,10 +1,11 @@
 //! `simulate`: one run of the facade's `Scenario`, returned as arrays plus a `meta` JSON
 //! string that says what the record is (every parameter, the fault labels, the version):
 //! the content of the `simulate` example's `.npz` (`t`, `ax`, `ay`, `shaft_angle`, `meta`,
-//! whose `scenario` entry is [`Scenario::metadata`] in both). With `preset="cwru_rig"` the
-//! record also has a sensor channel, built by the facade's `rig::ChannelOptions` as the
-//! example's flags build it: `sensor` (the simulated sensor signal, m/s²) and `DE` (the
-//! measured record in g, the `.npz`'s `DE`).
+//! whose `scenario` entry is [`Scenario::metadata`] in both). With `preset="cwru_rig"` (or
+//! `"cwru_rig_fe"`, the fan end) the record also has a sensor channel, built by the
+//! facade's `rig::ChannelOptions` as the example's flags build it: `sensor` (the
+//! simulated sensor signal, m/s²) and `DE` (`FE` for the fan end: the measured record in
+//! g, the `.npz`'s `DE`/`FE`; `meta["sensor_channel"]` names it).
 
 use std::sync::Arc;
 
@@ -14,7 +15,7 @@ use bearing_vibration::dataset::Fault;
 use bearing_vibration::ode::DormandPrince54;
 use bearing_vibration::rig::{
     edm_pit, is_cwru_rig, measure_g, preset_slip_percent, with_sensor_direction, ChannelOptions,
-    CwruRig, RIG_SAMPLE_RATE_HZ,
+    CwruRig, RigEnd, RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use numpy::{IntoPyArray, PyArray1};
@@ -23,10 +24,11 @@ use pyo3::prelude::*;
 use crate::errors::py_err_named;
 
 /// The model preset of a bearing name: `6205` / `cwru_6205` (SKF 6205-2RS with Hertz
-/// contacts) or `paper_table_i` / `paper`.
+/// contacts), `6203` / `cwru_6203` (SKF 6203-2RS) or `paper_table_i` / `paper`.
 fn preset(name: &str) -> Result<Bearing, Error> {
     match name {
         "6205" | "6205-2RS JEM" => Ok(Bearing::Cwru6205),
+        "6203" | "6203-2RS JEM" => Ok(Bearing::Cwru6203),
         other => Ok(Bearing::from_name(other)?),
     }
 }
@@ -85,25 +87,36 @@ fn parse_faults(faults_json: &str, rig: bool) -> Result<Vec<(Fault, bool)>, Erro
 }
 
 /// The base scenario of `preset` (`None`: the model preset `bearing`; `cwru_rig`: the
-/// CWRU drive end with its housing, whose bearing is the 6205).
+/// CWRU drive end with its housing, whose bearing is the 6205; `cwru_rig_fe`: the fan
+/// end, the 6203, for which the default `bearing`, `6205`, stands for "the rig's").
 fn base_scenario(preset_name: Option<&str>, bearing: &str) -> Result<Scenario, Error> {
-    match preset_name {
+    match preset_name.map(|p| (p, RigEnd::from_preset(p))) {
         None => Ok(Scenario::new(preset(bearing)?)?),
-        Some(p) if is_cwru_rig(p) => {
-            if !matches!(preset(bearing)?, Bearing::Cwru6205) {
+        Some((_, Some(end))) => {
+            let given = preset(bearing)?;
+            let fits = match end {
+                RigEnd::DriveEnd => matches!(given, Bearing::Cwru6205),
+                // the Python default `bearing="6205"`, or the fan end's own
+                RigEnd::FanEnd => matches!(given, Bearing::Cwru6205 | Bearing::Cwru6203),
+            };
+            if !fits {
                 return Err(Error::InvalidParameter {
                     name: "bearing",
                     value: bearing.into(),
-                    reason: "preset cwru_rig is the 6205 of the CWRU drive end".into(),
+                    reason: match end {
+                        RigEnd::DriveEnd => "preset cwru_rig is the 6205 of the CWRU drive end",
+                        RigEnd::FanEnd => "preset cwru_rig_fe is the 6203 of the CWRU fan end",
+                    }
+                    .into(),
                 });
             }
-            Ok(CwruRig::new().scenario()?)
+            Ok(CwruRig::for_end(end).scenario()?)
         }
-        Some(other) => Err(Error::InvalidParameter {
+        Some((other, None)) => Err(Error::InvalidParameter {
             name: "preset",
             value: other.into(),
-            reason: "unknown preset (expected cwru_rig, or None with the model preset in \
-                     `bearing`)"
+            reason: "unknown preset (expected cwru_rig or cwru_rig_fe, or None with the \
+                     model preset in `bearing`)"
                 .into(),
         }),
     }
@@ -239,10 +252,15 @@ pub fn simulate<'py>(
         if let (Some(c), serde_json::Value::Object(m)) = (&chain, &mut meta) {
             m.insert("measurement".into(), c.metadata());
             m.insert("cwru_size_in".into(), cwru_size.into());
+            let key = preset
+                .and_then(RigEnd::from_preset)
+                .unwrap_or_default()
+                .channel();
+            m.insert("sensor_channel".into(), key.into());
             if let Some(serde_json::Value::Object(ch)) = m.get_mut("channels") {
                 ch.insert("sensor".into(), "m/s^2, simulated sensor signal".into());
                 ch.insert(
-                    "DE".into(),
+                    key.into(),
                     "g, measured sensor channel, shape (n, 1)".into(),
                 );
             }

@@ -170,6 +170,16 @@ def test_simulate_outer_race_shows_bpfo_and_meta():
     assert np.array_equal(again["ay"], ay) and again["meta"] == sim["meta"]
 
 
+def test_simulate_takes_the_fan_end_6203():
+    sim = bv.simulate(bearing="6203", faults=[{"race": "outer", "defect_deg": 270.0}], duration_s=0.05)
+    meta = json.loads(sim["meta"])
+    assert meta["bearing"] == "cwru_6203" and "sensor" not in sim
+    # the 6203's 8 balls: ball 8 does not exist, ball 7 does
+    with pytest.raises(ValueError, match="ball"):
+        bv.simulate(bearing="6203", faults=[{"race": "ball", "ball": 8, "defect_deg": 0.0}], duration_s=0.05)
+    bv.simulate(bearing="6203", faults=[{"race": "ball", "ball": 7, "defect_deg": 0.0}], duration_s=0.02)
+
+
 def test_simulate_rejects_bad_arguments():
     # Errors name the Python keyword, not the Rust parameter it sets (`shaft_rpm`).
     with pytest.raises(ValueError, match="`rpm` = -1"):
@@ -189,7 +199,7 @@ def test_simulate_rejects_bad_arguments():
     with pytest.raises(ValueError, match="unknown field `angle`"):
         bv.simulate(faults=[{"race": "outer", "angle": 0.0}], duration_s=0.05)
     with pytest.raises(ValueError, match="known presets"):
-        bv.simulate(bearing="6203", duration_s=0.05)
+        bv.simulate(bearing="6309", duration_s=0.05)
     with pytest.raises(ValueError, match="depth"):
         bv.simulate(faults=[{"race": "outer", "defect_deg": 0.0, "defect_depth_m": -1.0}], duration_s=0.05)
     with pytest.raises(ValueError, match="seed"):

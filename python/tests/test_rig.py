@@ -50,6 +50,22 @@ def test_cwru_rig_equals_the_cli_record(tmp_path):
     assert meta["sample_rate_hz"] == 12_000.0
 
 
+def test_cwru_rig_fe_equals_the_cli_record_in_channel_fe(tmp_path):
+    sim = bv.simulate(preset="cwru_rig_fe", faults=OUTER, duration_s=T, seed=3)
+    cli = cli_npz(tmp_path, "--preset", "cwru_rig_fe", "--defect-deg", "270", "--duration", str(T), "--seed", "3")
+    assert "DE" not in sim and "DE" not in cli
+    assert sim["FE"].shape == cli["FE"].shape == (len(sim["t"]), 1)
+    for key in ("t", "ax", "ay", "shaft_angle", "FE"):
+        np.testing.assert_array_equal(sim[key], cli[key], err_msg=key)
+    meta = json.loads(sim["meta"])
+    assert meta["sensor_channel"] == "FE" and meta["bearing"] == "cwru_6203"
+    assert meta["scenario"] == json.loads(str(cli["meta"]))["scenario"]
+    # the fan end is its own rig: another bearing, channel and record than the drive end's
+    de = bv.simulate(preset="cwru_rig", faults=OUTER, duration_s=T, seed=3)
+    assert json.loads(de["meta"])["sensor_channel"] == "DE"
+    assert not np.array_equal(de["DE"], sim["FE"])
+
+
 def test_cwru_rig_density_noise_equals_the_cli_record(tmp_path):
     sim = bv.simulate(preset="cwru_rig", duration_s=T, seed=2, noise_density=0.02)
     cli = cli_npz(tmp_path, "--preset", "cwru_rig", "--duration", str(T), "--seed", "2", "--noise-density", "0.02")
@@ -141,6 +157,9 @@ def test_default_preset_has_no_sensor():
         ({"preset": "cwru_rig", "cwru_size": -0.007}, "cwru_size"),
         ({"preset": "cwru_rig", "cwru_size": float("inf")}, "cwru_size"),
         ({"preset": "cwru_rig", "bearing": "paper_table_i"}, "bearing"),
+        ({"preset": "cwru_rig", "bearing": "6203"}, "bearing"),
+        ({"preset": "cwru_rig_fe", "bearing": "paper_table_i"}, "bearing"),
+        ({"preset": "cwru_rig_fe", "noise_density": -1.0}, "noise_density"),
         ({"preset": "cwru_rug"}, "preset"),
         ({"preset": "cwru_rig", "faults": [{"race": "outer", "defect_deg": 0.0, "defect_length_m": 1e-3}]}, "faults"),
     ],

@@ -17,12 +17,14 @@
 //! within a group, record `j` is grid point `j / repeats`, repetition `j % repeats`.
 //!
 //! A group with `preset = "cwru_rig"` holds records of the sensor preset
-//! ([`crate::rig::CwruRig`]): EDM pits `cwru_size_in` inches wide, the sensor channel
+//! ([`bearing_rig::CwruRig`]): EDM pits `cwru_size_in` inches wide, the sensor channel
 //! (`DE`, g; `sensor`, the simulated sensor signal in m/s²) with the preset's noise or
 //! `noise_snr_db` / `noise_density` / `no_noise`, an optional `background` recording, and
 //! the rig's slip unless `slip_percent` is given; slip and noise are drawn from the
 //! record's seed. Such a record is exactly the rig's record built with the same values
-//! ([`Record::cwru_rig`]).
+//! ([`Record::cwru_rig`]). A group with `preset = "cwru_rig_fe"` holds records of the
+//! rig's fan end ([`bearing_rig::CwruRig::fan_end`]: the 6203, its housing, noise and
+//! load) the same way; its measured channel is `FE`.
 
 use std::path::Path;
 
@@ -36,6 +38,7 @@ use bearing_model::RollingElements;
 use super::fault::{Fault, Race, Shape};
 use super::{DatasetError, RecordError};
 use bearing_model::seed::{record_seed, Draws};
+use bearing_rig::fan_end::RigEnd;
 use bearing_rig::measurement::Background;
 use bearing_rig::{
     is_cwru_rig, preset_slip_percent, ChannelOptions, CwruFault, CwruRig, RigDynamics,
@@ -243,24 +246,36 @@ pub enum Channel {
     /// what a CWRU file's `DE` holds).
     #[serde(rename = "DE")]
     De,
-    /// `cwru_rig` only: the simulated sensor signal, m/s² (before the measurement chain).
+    /// `cwru_rig_fe` only: the measured sensor channel of the fan end, g (what a CWRU
+    /// file's `FE` holds).
+    #[serde(rename = "FE")]
+    Fe,
+    /// `cwru_rig`, `cwru_rig_fe`: the simulated sensor signal, m/s² (before the
+    /// measurement chain).
     Sensor,
 }
 
 impl Channel {
-    /// The array name in the shard files (`ax`, `ay`, `DE`, `sensor`).
+    /// The array name in the shard files (`ax`, `ay`, `DE`, `FE`, `sensor`).
     pub fn name(self) -> &'static str {
         match self {
             Channel::Ax => "ax",
             Channel::Ay => "ay",
             Channel::De => "DE",
+            Channel::Fe => "FE",
             Channel::Sensor => "sensor",
         }
     }
 
-    /// Whether the channel needs the sensor of the `cwru_rig` preset.
+    /// Whether the channel needs the sensor of a rig preset (`cwru_rig`, `cwru_rig_fe`).
     pub fn needs_sensor(self) -> bool {
-        matches!(self, Channel::De | Channel::Sensor)
+        matches!(self, Channel::De | Channel::Fe | Channel::Sensor)
+    }
+
+    /// The rig end whose measured channel this is: `DE` the drive end's, `FE` the fan
+    /// end's (`None` for the others, which any rig, or any preset, has).
+    pub fn rig_end(self) -> Option<RigEnd> {
+        RigEnd::ALL.into_iter().find(|e| e.channel() == self.name())
     }
 }
 
@@ -559,6 +574,11 @@ impl Group {
         is_cwru_rig(&self.preset)
     }
 
+    /// The rig end of a rig group (`None` for a model preset).
+    fn rig_end(&self) -> Option<RigEnd> {
+        RigEnd::from_preset(&self.preset)
+    }
+
     /// The rolling-element model (validated by [`Spec::validate`]).
     fn rolling_elements(&self) -> RollingElements {
         self.rolling_elements
@@ -630,9 +650,11 @@ pub struct Record {
     pub sensor: Option<SensorSettings>,
 }
 
-/// The sensor settings of one `cwru_rig` record.
+/// The sensor settings of one `cwru_rig` or `cwru_rig_fe` record.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SensorSettings {
+    /// The rig's end: drive end (`cwru_rig`) or fan end (`cwru_rig_fe`).
+    pub end: RigEnd,
     /// Width of the EDM pit, inches (also for a healthy record: unused).
     pub cwru_size_in: f64,
     /// Noise at this SNR, dB (`None`: not this way).
@@ -674,11 +696,12 @@ fn dynamics_values(d: &RigDynamics) -> [f64; N_DYNAMICS] {
 
 impl SensorSettings {
     /// The density of the white sensor noise, (m/s²)/√Hz: the one given, the preset's
-    /// ([`CwruRig::NOISE_DENSITY_M_S2`]) when no noise setting is given, `None` with
-    /// `no_noise` or an SNR.
+    /// ([`CwruRig::NOISE_DENSITY_M_S2`]; the fan end's
+    /// [`bearing_rig::fan_end::FE_NOISE_DENSITY_M_S2`]) when no noise setting is given,
+    /// `None` with `no_noise` or an SNR.
     pub fn noise_density_m_s2(&self) -> Option<f64> {
         match (self.noise_snr_db, self.no_noise) {
-            (None, false) => Some(self.noise_density.unwrap_or(CwruRig::NOISE_DENSITY_M_S2)),
+            (None, false) => Some(self.noise_density.unwrap_or(self.end.noise_density_m_s2())),
             _ => None,
         }
     }
@@ -690,7 +713,7 @@ impl SensorSettings {
     /// drawn mass ≤ 0, ...).
     pub fn rig_dynamics(&self) -> Result<RigDynamics, bearing_rig::Error> {
         let [m, f, z, fs, zs, dir, gain] = self.dynamics;
-        RigDynamics::drive_end()
+        RigDynamics::for_end(self.end)
             .with_housing_mass_kg(m)?
             .with_housing_frequency_hz(f)?
             .with_housing_damping_ratio(z)?
@@ -768,15 +791,15 @@ impl Spec {
             if g.repeats == 0 {
                 return Err(DatasetError::invalid(field("repeats"), 0, "must be >= 1"));
             }
-            let defaults = if g.is_rig() {
-                let r = CwruRig::new();
+            let defaults = if let Some(end) = g.rig_end() {
+                let r = CwruRig::for_end(end);
                 (r.shaft_rpm(), r.load_n())
             } else {
                 let s = Scenario::new(Bearing::from_name(&g.preset).map_err(|e| {
                     DatasetError::invalid(
                         field("preset"),
                         &g.preset,
-                        format!("{e}, or the sensor preset cwru_rig"),
+                        format!("{e}, or the sensor presets cwru_rig, cwru_rig_fe"),
                     )
                 })?)?;
                 (s.shaft_rpm(), s.load_n())
@@ -857,9 +880,33 @@ impl Spec {
                     "signal.channels",
                     c.name(),
                     format!(
-                        "needs the sensor of preset cwru_rig in every group; group[{gi}] \
-                         has preset `{}`",
+                        "needs the sensor of preset {} in every group; group[{gi}] has \
+                         preset `{}`",
+                        c.rig_end()
+                            .map_or("cwru_rig or cwru_rig_fe", |e| e.preset()),
                         g.preset
+                    ),
+                ));
+            }
+        }
+        // a measured channel is one end's: `DE` every group cwru_rig, `FE` cwru_rig_fe
+        for c in &self.signal.channels {
+            let Some(end) = c.rig_end() else { continue };
+            let other = self
+                .groups
+                .iter()
+                .enumerate()
+                .find(|(_, g)| g.rig_end().is_some_and(|e| e != end));
+            if let Some((gi, g)) = other {
+                return Err(DatasetError::invalid(
+                    "signal.channels",
+                    c.name(),
+                    format!(
+                        "is the measured channel of preset {} only; group[{gi}] has preset \
+                         `{}` (its channel: {}; `sensor` is every rig's)",
+                        end.preset(),
+                        g.preset,
+                        RigEnd::from_preset(&g.preset).unwrap_or_default().channel()
                     ),
                 ));
             }
@@ -868,7 +915,7 @@ impl Spec {
         Ok(self)
     }
 
-    /// Checks the sensor fields of group `gi`: only on `cwru_rig`, which takes no
+    /// Checks the sensor fields of group `gi`: only on `cwru_rig` (or `cwru_rig_fe`), which takes no
     /// defect sizes, runs at 12 kHz with its own settling time and oversampling, and
     /// takes at most one of the noise settings.
     fn validate_sensor(&self, gi: usize) -> Result<(), DatasetError> {
@@ -893,13 +940,14 @@ impl Spec {
                     field(name),
                     "given",
                     format!(
-                        "needs the sensor of preset = \"cwru_rig\", not `{}`",
+                        "needs the sensor of preset = \"cwru_rig\" (or \"cwru_rig_fe\"), not `{}`",
                         g.preset
                     ),
                 )),
                 None => Ok(()),
             };
         }
+        let rig = g.rig_end().unwrap_or_default().preset();
         let mut sizes = AXES[DEFECT_DEG + 1..SLIP]
             .iter()
             .zip(&params[DEFECT_DEG + 1..SLIP]);
@@ -907,14 +955,14 @@ impl Spec {
             return Err(DatasetError::invalid(
                 field(name),
                 "given",
-                "preset cwru_rig's defects are EDM pits of cwru_size_in inches",
+                format!("preset {rig}'s defects are EDM pits of cwru_size_in inches"),
             ));
         }
         if g.shape != Shape::EdgeRadius {
             return Err(DatasetError::invalid(
                 field("shape"),
                 g.shape.name(),
-                "preset cwru_rig's defects are EDM pits of cwru_size_in inches",
+                format!("preset {rig}'s defects are EDM pits of cwru_size_in inches"),
             ));
         }
         let fs = self.signal.sample_rate_hz;
@@ -922,7 +970,7 @@ impl Spec {
             return Err(DatasetError::invalid(
                 "signal.sample_rate_hz",
                 fs,
-                format!("preset cwru_rig (group[{gi}]) records at {RIG_SAMPLE_RATE_HZ} Hz"),
+                format!("preset {rig} (group[{gi}]) records at {RIG_SAMPLE_RATE_HZ} Hz"),
             ));
         }
         let settle = CwruRig::new().settle_s();
@@ -930,14 +978,14 @@ impl Spec {
             return Err(DatasetError::invalid(
                 "signal.settle_s",
                 self.signal.settle_s,
-                format!("preset cwru_rig (group[{gi}]) settles for {settle} s"),
+                format!("preset {rig} (group[{gi}]) settles for {settle} s"),
             ));
         }
         if let Some(q) = self.signal.oversampling {
             return Err(DatasetError::invalid(
                 "signal.oversampling",
                 q,
-                format!("preset cwru_rig (group[{gi}]) uses its automatic oversampling"),
+                format!("preset {rig} (group[{gi}]) uses its automatic oversampling"),
             ));
         }
         if let Some(p) = &g.cwru_size_in {
@@ -1050,14 +1098,15 @@ impl Spec {
                 .map_or(default, |p| p.value(index[i], seed, AXES[i]))
         };
         let (rpm0, load0) = self.preset_defaults[gi];
-        let sensor = g.is_rig().then(|| SensorSettings {
+        let sensor = g.rig_end().map(|end| SensorSettings {
+            end,
             cwru_size_in: value(SIZE, DEFAULT_CWRU_SIZE_IN),
             noise_snr_db: g.noise_snr_db.as_ref().map(|_| value(SNR, f64::NAN)),
             noise_density: g.noise_density.as_ref().map(|_| value(DENSITY, f64::NAN)),
             no_noise: g.no_noise,
             background: g.background.clone(),
             dynamics: {
-                let preset = dynamics_values(&RigDynamics::drive_end());
+                let preset = dynamics_values(&RigDynamics::for_end(end));
                 std::array::from_fn(|i| value(DYNAMICS_START + i, preset[i]))
             },
         });
@@ -1136,7 +1185,7 @@ impl Record {
                 channel: "sensor",
                 preset: self.preset.clone(),
             })?;
-        let rig = CwruRig::new()
+        let rig = CwruRig::for_end(sensor.end)
             .with_fault(fault)?
             .with_duration_s(signal.settle_s + signal.duration_s)?
             .with_shaft_rpm(self.rpm)?
@@ -1210,9 +1259,9 @@ impl Record {
             .map(|c| match c {
                 Channel::Ax => cut(&sim.ax, from),
                 Channel::Ay => cut(&sim.ay, from),
-                Channel::De => de
+                Channel::De | Channel::Fe => de
                     .as_deref()
-                    .ok_or_else(|| no_sensor("DE"))
+                    .ok_or_else(|| no_sensor(c.name()))
                     .and_then(|d| cut(d, 0)),
                 Channel::Sensor => sim
                     .sensor

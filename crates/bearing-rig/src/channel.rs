@@ -3,25 +3,30 @@
 //! sensor, the measurement chain built from the noise and background options, and the
 //! record in g.
 //!
-//! The `cwru_rig` preset runs with its identified random slip unless a slip is given
-//! ([`preset_slip_percent`]). Only the `cwru_rig` preset has a sensor. Its chain is [`CwruRig::default_chain`]
-//! (white noise of `1797_Normal`'s RMS, density [`CwruRig::NOISE_DENSITY_M_S2`]
-//! (m/s²)/√Hz) seeded with the record's seed; `noise_snr_db` (σ = RMS(s) · 10^(−SNR/20),
+//! The rig presets run with their identified random slip unless a slip is given
+//! ([`preset_slip_percent`]). Only the rig presets have a sensor: `cwru_rig`, the drive
+//! end (channel `DE`), and `cwru_rig_fe`, the fan end (channel `FE`) ([`RigEnd`]). Their
+//! chain is [`RigEnd::default_chain`] (white noise of `1797_Normal`'s RMS in the end's
+//! channel: density [`CwruRig::NOISE_DENSITY_M_S2`] or
+//! [`crate::fan_end::FE_NOISE_DENSITY_M_S2`] (m/s²)/√Hz) seeded with the record's seed;
+//! `noise_snr_db` (σ = RMS(s) · 10^(−SNR/20),
 //! dB relative to the simulated sensor signal `s`) or `noise_density` (σ = ρ · √(fs/2),
 //! ρ in (m/s²)/√Hz) replace its noise, `no_noise` removes it, `background`
 //! (`FILE.npz[:KEY]`, a healthy recording in g) adds a measured background. The record in
 //! g is the measured signal (m/s²) divided by [`STANDARD_GRAVITY_M_S2`] (9.80665 m/s²).
 
+use crate::fan_end::RigEnd;
 use crate::measurement::{Background, Measured, MeasurementChain, NoiseLevel};
 use crate::CwruRig;
 use crate::Error;
 use bearing_kinematics::units::STANDARD_GRAVITY_M_S2;
 use bearing_simulation::Scenario;
 
-/// Whether the preset name `preset` is `cwru_rig` (case and `-`/`_` insensitive), the
-/// preset with a housing, a sensor and a measurement chain.
+/// Whether the preset name `preset` is a rig preset, `cwru_rig` or `cwru_rig_fe` (case
+/// and `-`/`_` insensitive): a preset with a housing, a sensor and a measurement chain
+/// ([`RigEnd::from_preset`] tells which end).
 pub fn is_cwru_rig(preset: &str) -> bool {
-    preset.replace('-', "_").eq_ignore_ascii_case("cwru_rig")
+    RigEnd::from_preset(preset).is_some()
 }
 
 /// `scenario` of `preset` with the sensor's measuring direction `direction_deg` (degrees,
@@ -30,7 +35,7 @@ pub fn is_cwru_rig(preset: &str) -> bool {
 ///
 /// # Errors
 /// [`Error::NeedsSensor`] (`sensor_direction_deg`) for a preset without a sensor
-/// (any but `cwru_rig`); the scenario's error for an angle that is not finite.
+/// (any but `cwru_rig` and `cwru_rig_fe`); the scenario's error for an angle that is not finite.
 pub fn with_sensor_direction<I: ode::Integrator>(
     scenario: Scenario<I>,
     preset: &str,
@@ -49,8 +54,8 @@ pub fn with_sensor_direction<I: ode::Integrator>(
 }
 
 /// The random slip (rms percent of the cage speed) of a run of `preset`: `slip` if given,
-/// else the preset's default, [`CwruRig::SLIP_PERCENT`] for `cwru_rig` and 0 for the
-/// model presets (validated by `Scenario::with_slip_percent`).
+/// else the preset's default, [`CwruRig::SLIP_PERCENT`] for `cwru_rig` and `cwru_rig_fe`
+/// and 0 for the model presets (validated by `Scenario::with_slip_percent`).
 pub fn preset_slip_percent(preset: &str, slip: Option<f64>) -> f64 {
     slip.unwrap_or(if is_cwru_rig(preset) {
         CwruRig::SLIP_PERCENT
@@ -103,7 +108,7 @@ impl ChannelOptions {
     }
 
     /// The measurement chain of `preset`'s sensor channel at `fs` Hz, its noise drawn from
-    /// `seed`: `None` without a sensor (any preset but `cwru_rig`).
+    /// `seed`: `None` without a sensor (any preset but `cwru_rig` and `cwru_rig_fe`).
     ///
     /// # Errors
     /// [`Error::NeedsSensor`] naming the option (`noise_snr_db`, `noise_density`,
@@ -122,7 +127,7 @@ impl ChannelOptions {
             ("noise_density", self.noise_density.map(|v| v.to_string())),
             ("background", self.background.clone()),
         ];
-        if !is_cwru_rig(preset) {
+        let Some(end) = RigEnd::from_preset(preset) else {
             if let Some((name, _)) = asked.iter().find(|(_, v)| v.is_some()) {
                 return Err(Error::NeedsSensor {
                     option: name,
@@ -130,7 +135,7 @@ impl ChannelOptions {
                 });
             }
             return Ok(None);
-        }
+        };
         if let (Some(_), Some(_)) = (self.noise_snr_db, self.noise_density) {
             return Err(Error::ConflictingOptions {
                 option: "noise_density",
@@ -145,7 +150,7 @@ impl ChannelOptions {
                 });
             }
         }
-        let mut c = CwruRig::default_chain().with_seed(seed);
+        let mut c = end.default_chain().with_seed(seed);
         if let Some(db) = self.noise_snr_db {
             c = c.with_noise(NoiseLevel::snr_db(db)?);
         }
@@ -186,9 +191,24 @@ mod tests {
     use super::*;
 
     #[test]
-    fn only_cwru_rig_has_a_sensor() {
+    fn only_the_rig_presets_have_a_sensor() {
         assert!(is_cwru_rig("cwru_rig") && is_cwru_rig("CWRU-rig"));
-        assert!(!is_cwru_rig("cwru_6205"));
+        assert!(is_cwru_rig("cwru_rig_fe") && is_cwru_rig("CWRU-rig-FE"));
+        assert!(!is_cwru_rig("cwru_6205") && !is_cwru_rig("cwru_6203"));
+        assert!(!is_cwru_rig("cwru_rig_de") && !is_cwru_rig("cwru_rig_fe2"));
+        let fe = ChannelOptions::new()
+            .chain("cwru_rig_fe", 4, 12e3)
+            .unwrap()
+            .unwrap();
+        assert_eq!(
+            fe.noise(),
+            Some(NoiseLevel::Density(crate::fan_end::FE_NOISE_DENSITY_M_S2))
+        );
+        assert_eq!(fe.seed(), 4);
+        assert_eq!(
+            preset_slip_percent("cwru_rig_fe", None),
+            CwruRig::SLIP_PERCENT
+        );
         let none = ChannelOptions::new().chain("cwru_6205", 0, 12e3).unwrap();
         assert!(none.is_none());
         let rig = ChannelOptions::new()

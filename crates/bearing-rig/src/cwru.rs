@@ -1,5 +1,7 @@
 //! The `cwru_rig` preset: the CWRU drive-end bearing (SKF 6205-2RS JEM) at 0 HP,
-//! 1797 rpm, recorded at 12 kHz by the accelerometer on the motor housing.
+//! 1797 rpm, recorded at 12 kHz by the accelerometer on the motor housing; and
+//! `cwru_rig_fe`, the rig's fan end ([`CwruRig::fan_end`]: the SKF 6203-2RS JEM in the
+//! fan-end housing, its values in [`crate::fan_end`]).
 //!
 //! Every value, with where it comes from (`docs/identification.md` has the procedure and
 //! the numbers; `cargo run --release --example identify_rig` recomputes them):
@@ -39,12 +41,13 @@
 
 use bearing_model::{EdgeRadius, Housing, Race, RollingElements};
 
+use crate::fan_end::RigEnd;
 use crate::RigDynamics;
 
 use crate::measurement::{Background, MeasurementChain, NoiseLevel};
 use crate::Error;
 use bearing_kinematics::units::STANDARD_GRAVITY_M_S2;
-use bearing_simulation::{Bearing, Scenario, Signal};
+use bearing_simulation::{Scenario, Signal};
 
 /// One inch, m.
 pub const INCH_M: f64 = 0.0254;
@@ -149,6 +152,7 @@ impl CwruFault {
 /// settings.
 #[derive(Debug, Clone)]
 pub struct CwruRig {
+    end: RigEnd,
     fault: CwruFault,
     duration_s: f64,
     settle_s: f64,
@@ -203,6 +207,7 @@ impl CwruRig {
     /// ([`CwruRig::SLIP_PERCENT`], slip seed 0), the default noise, seed 0.
     pub fn new() -> Self {
         Self {
+            end: RigEnd::DriveEnd,
             fault: CwruFault::None,
             duration_s: 1.1,
             settle_s: 0.1,
@@ -214,6 +219,34 @@ impl CwruRig {
             rolling_elements: RollingElements::Inertial,
             chain: Self::default_chain(),
         }
+    }
+
+    /// The fan end (`cwru_rig_fe`): as [`CwruRig::new`], with the 6203, the fan end's
+    /// estimated load ([`crate::fan_end::FE_LOAD_N`]), its transmission path
+    /// ([`RigDynamics::fan_end`]) and its noise ([`RigEnd::default_chain`]); the
+    /// measured channel is what a CWRU file's `FE` holds.
+    pub fn fan_end() -> Self {
+        Self::for_end(RigEnd::FanEnd)
+    }
+
+    /// The rig of `end`: [`CwruRig::new`] for the drive end, [`CwruRig::fan_end`] for the
+    /// fan end.
+    pub fn for_end(end: RigEnd) -> Self {
+        match end {
+            RigEnd::DriveEnd => Self::new(),
+            RigEnd::FanEnd => Self {
+                end,
+                load_n: end.load_n(),
+                dynamics: RigDynamics::fan_end(),
+                chain: end.default_chain(),
+                ..Self::new()
+            },
+        }
+    }
+
+    /// Which end of the rig: its bearing, channel and preset name ([`RigEnd`]).
+    pub fn end(&self) -> RigEnd {
+        self.end
     }
 
     /// The default measurement chain: white noise of the density identified from
@@ -414,7 +447,7 @@ impl CwruRig {
     /// # Errors
     /// [`Error::Model`] if the model cannot be built.
     pub fn scenario(&self) -> Result<Scenario, Error> {
-        let s = Scenario::new(Bearing::Cwru6205)?
+        let s = Scenario::new(self.end.bearing())?
             .with_housing(self.dynamics.housing()?)?
             .with_sensor_direction_deg(self.dynamics.sensor_direction_deg())?
             .with_shaft_rpm(self.shaft_rpm)?
@@ -489,7 +522,7 @@ impl CwruRig {
     /// Metadata of a record of this rig (fault, duration, chain).
     pub fn metadata(&self) -> serde_json::Value {
         serde_json::json!({
-            "preset": "cwru_rig",
+            "preset": self.end.preset(),
             "fault": self.fault,
             "duration_s": self.duration_s,
             "settle_s": self.settle_s,

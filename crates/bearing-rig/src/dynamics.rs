@@ -64,6 +64,35 @@ impl RigDynamics {
         }
     }
 
+    /// The fan end of the CWRU rig, as identified from its `FE` records
+    /// ([`crate::fan_end`]: [`crate::fan_end::FE_HOUSING_MASS_KG`],
+    /// [`crate::fan_end::FE_HOUSING_FREQUENCY_HZ`],
+    /// [`crate::fan_end::FE_HOUSING_DAMPING_RATIO`], the chain
+    /// [`crate::fan_end::FE_RESONANCES`], the sensor vertical
+    /// ([`crate::fan_end::FE_SENSOR_DIRECTION_DEG`]), gain 1.
+    pub fn fan_end() -> Self {
+        use crate::fan_end as fe;
+        Self {
+            housing_mass_kg: fe::FE_HOUSING_MASS_KG,
+            housing_frequency_hz: fe::FE_HOUSING_FREQUENCY_HZ,
+            housing_damping_ratio: fe::FE_HOUSING_DAMPING_RATIO,
+            resonances: fe::FE_RESONANCES.to_vec(),
+            resonance_frequency_scale: 1.0,
+            resonance_damping_scale: 1.0,
+            sensor_direction_deg: fe::FE_SENSOR_DIRECTION_DEG,
+            sensor_gain: 1.0,
+        }
+    }
+
+    /// The identified transmission path of `end`: [`RigDynamics::drive_end`] or
+    /// [`RigDynamics::fan_end`].
+    pub fn for_end(end: crate::fan_end::RigEnd) -> Self {
+        match end {
+            crate::fan_end::RigEnd::DriveEnd => Self::drive_end(),
+            crate::fan_end::RigEnd::FanEnd => Self::fan_end(),
+        }
+    }
+
     /// Sets the housing's effective mass, kg (its frequency kept: the support stiffness
     /// follows, `k_h = m_h ω_h²`).
     ///

@@ -23,7 +23,7 @@ pub enum Error {
     #[error(transparent)]
     Report(#[from] bearing_report::Error),
     /// An option that needs a sensor channel, given for a preset without one.
-    #[error("`{option}`: needs a sensor channel (preset cwru_rig), not preset `{preset}`")]
+    #[error("`{option}`: needs a sensor channel (preset cwru_rig or cwru_rig_fe), not preset `{preset}`")]
     NeedsSensor {
         /// The option (`sensor_direction_deg`, `noise_snr_db`, `noise_density`, `background`).
         option: &'static str,

@@ -33,7 +33,9 @@
 //! uncertain by ±15 N, 10 N below the drive end's 45 N, which also carries the coupling.
 
 use bearing_model::{Housing, Resonance};
+use bearing_simulation::Bearing;
 
+use crate::measurement::{MeasurementChain, NoiseLevel};
 use crate::Error;
 
 /// Radial load on the fan-end bearing at 0 HP, N (module docs: an estimate).
@@ -87,10 +89,120 @@ pub fn fan_end_housing_of_mass(mass_kg: f64) -> Result<Housing, Error> {
     Ok(h.with_sensor_direction_rad(FE_SENSOR_DIRECTION_DEG.to_radians())?)
 }
 
-/// The fan-end housing with its identified values (module docs).
+/// The fan-end housing with its identified values (module docs): the housing of
+/// [`crate::RigDynamics::fan_end`], equal to [`fan_end_housing_of_mass`] at
+/// [`FE_HOUSING_MASS_KG`].
 ///
 /// # Errors
 /// Never in practice (the values are valid).
 pub fn fan_end_housing() -> Result<Housing, Error> {
-    fan_end_housing_of_mass(FE_HOUSING_MASS_KG)
+    crate::RigDynamics::fan_end().housing()
+}
+
+/// Which bearing of the CWRU rig a record is of: the preset, its bearing, channel, load
+/// and noise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+pub enum RigEnd {
+    /// The drive end (`cwru_rig`): the 6205, channel `DE`.
+    #[default]
+    DriveEnd,
+    /// The fan end (`cwru_rig_fe`): the 6203, channel `FE` (module docs).
+    FanEnd,
+}
+
+impl RigEnd {
+    /// Both ends, drive end first.
+    pub const ALL: [RigEnd; 2] = [RigEnd::DriveEnd, RigEnd::FanEnd];
+
+    /// The end of a preset name: `cwru_rig` → drive end, `cwru_rig_fe` → fan end (case
+    /// and `-`/`_` insensitive); `None` for any other name.
+    pub fn from_preset(preset: &str) -> Option<RigEnd> {
+        let p = preset.replace('-', "_").to_ascii_lowercase();
+        RigEnd::ALL.into_iter().find(|e| e.preset() == p)
+    }
+
+    /// The preset name: `cwru_rig` or `cwru_rig_fe`.
+    pub fn preset(&self) -> &'static str {
+        match self {
+            RigEnd::DriveEnd => "cwru_rig",
+            RigEnd::FanEnd => "cwru_rig_fe",
+        }
+    }
+
+    /// The accelerometer's channel, the key of a CWRU file: `DE` or `FE`.
+    pub fn channel(&self) -> &'static str {
+        match self {
+            RigEnd::DriveEnd => "DE",
+            RigEnd::FanEnd => "FE",
+        }
+    }
+
+    /// The bearing: [`Bearing::Cwru6205`] or [`Bearing::Cwru6203`].
+    pub fn bearing(&self) -> Bearing {
+        match self {
+            RigEnd::DriveEnd => Bearing::Cwru6205,
+            RigEnd::FanEnd => Bearing::Cwru6203,
+        }
+    }
+
+    /// The radial load at 0 HP, N: [`crate::RIG_LOAD_N`] or [`FE_LOAD_N`] (estimates).
+    pub fn load_n(&self) -> f64 {
+        match self {
+            RigEnd::DriveEnd => crate::RIG_LOAD_N,
+            RigEnd::FanEnd => FE_LOAD_N,
+        }
+    }
+
+    /// The identified noise density, (m/s²)/√Hz: [`crate::CwruRig::NOISE_DENSITY_M_S2`] or
+    /// [`FE_NOISE_DENSITY_M_S2`].
+    pub fn noise_density_m_s2(&self) -> f64 {
+        match self {
+            RigEnd::DriveEnd => crate::CwruRig::NOISE_DENSITY_M_S2,
+            RigEnd::FanEnd => FE_NOISE_DENSITY_M_S2,
+        }
+    }
+
+    /// The default measurement chain: white noise of [`RigEnd::noise_density_m_s2`], no
+    /// band limit, no background (the drive end's is [`crate::CwruRig::default_chain`]).
+    pub fn default_chain(&self) -> MeasurementChain {
+        MeasurementChain::new().with_noise(NoiseLevel::Density(self.noise_density_m_s2()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fan_end_housing_is_its_dynamics_housing_at_the_identified_mass() {
+        assert_eq!(
+            fan_end_housing().unwrap(),
+            fan_end_housing_of_mass(FE_HOUSING_MASS_KG).unwrap()
+        );
+        assert_ne!(
+            fan_end_housing().unwrap(),
+            fan_end_housing_of_mass(9.0).unwrap()
+        );
+    }
+
+    #[test]
+    fn each_end_answers_to_its_preset_name_only() {
+        for end in RigEnd::ALL {
+            assert_eq!(RigEnd::from_preset(end.preset()), Some(end));
+            assert_eq!(
+                RigEnd::from_preset(&end.preset().to_uppercase().replace('_', "-")),
+                Some(end)
+            );
+        }
+        assert_eq!(RigEnd::default(), RigEnd::DriveEnd);
+        for other in ["cwru_6205", "cwru_6203", "cwru_rig_de", "rig", ""] {
+            assert_eq!(RigEnd::from_preset(other), None, "{other}");
+        }
+        assert_eq!(RigEnd::FanEnd.bearing().name(), "cwru_6203");
+        assert_eq!(RigEnd::DriveEnd.bearing().name(), "cwru_6205");
+        assert_eq!(
+            RigEnd::DriveEnd.default_chain().metadata(),
+            crate::CwruRig::default_chain().metadata()
+        );
+    }
 }

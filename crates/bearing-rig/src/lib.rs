@@ -37,3 +37,4 @@ pub use cwru::{
 pub use detectability::{detection_rates, DetectionRow};
 pub use dynamics::RigDynamics;
 pub use error::Error;
+pub use fan_end::RigEnd;

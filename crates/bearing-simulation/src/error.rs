@@ -17,7 +17,9 @@ pub enum Error {
     #[error(transparent)]
     Parameter(#[from] bearing_kinematics::ParameterError),
     /// A bearing preset name that [`crate::Bearing::from_name`] does not know.
-    #[error("`bearing` = {name}: unknown preset (known presets: paper_table_i, cwru_6205)")]
+    #[error(
+        "`bearing` = {name}: unknown preset (known presets: paper_table_i, cwru_6205, cwru_6203)"
+    )]
     UnknownPreset {
         /// The name given.
         name: String,

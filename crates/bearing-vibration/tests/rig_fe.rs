@@ -8,13 +8,17 @@
 mod common;
 use common::cwru_dir;
 
-use bearing_vibration::prelude::{catalogue, io, EnvelopeAnalysis, Line};
+use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
+use bearing_vibration::measurement::NoiseLevel;
+use bearing_vibration::prelude::{catalogue, io, study, EnvelopeAnalysis, Line};
 use bearing_vibration::rig::fan_end::{
-    fan_end_housing_of_mass, FE_HOUSING_DAMPING_RATIO, FE_HOUSING_FREQUENCY_HZ,
-    FE_NOISE_DENSITY_M_S2, FE_RESONANCES,
+    fan_end_housing_of_mass, FE_HOUSING_DAMPING_RATIO, FE_HOUSING_FREQUENCY_HZ, FE_HOUSING_MASS_KG,
+    FE_LOAD_N, FE_NOISE_DENSITY_M_S2, FE_RESONANCES, FE_SENSOR_DIRECTION_DEG,
 };
 use bearing_vibration::rig::identify::{self, ResonanceSearch};
-use bearing_vibration::rig::{Error, RIG_RPM, RIG_SAMPLE_RATE_HZ};
+use bearing_vibration::rig::{
+    CwruFault, CwruRig, Error, RigDynamics, RigEnd, RIG_RPM, RIG_SAMPLE_RATE_HZ,
+};
 use std::path::PathBuf;
 
 /// `(cwru, cwru-extra)` folders, or `None` (after the message) when the fan-end records
@@ -179,4 +183,144 @@ fn bad_fan_end_housing_mass_names_the_parameter() {
             "{m}: {e}"
         );
     }
+}
+
+/// The fan-end rig is the 6203 with the fan end's dynamics, load, noise and channel; the
+/// drive end built through [`RigEnd`] is `CwruRig::new()`, record for record.
+#[test]
+fn fan_end_rig_is_the_6203_in_the_fan_end_housing() {
+    let fe = CwruRig::fan_end();
+    assert_eq!(fe.end(), RigEnd::FanEnd);
+    assert_eq!(fe.end().channel(), "FE");
+    assert_eq!(RigEnd::from_preset("cwru_rig_fe"), Some(RigEnd::FanEnd));
+    assert_eq!(RigEnd::from_preset("CWRU-rig"), Some(RigEnd::DriveEnd));
+    assert_eq!(RigEnd::from_preset("cwru_6203"), None);
+    assert_eq!(fe.scenario().unwrap().bearing().name(), "cwru_6203");
+    assert_eq!(fe.load_n(), FE_LOAD_N);
+    assert_eq!(fe.dynamics(), &RigDynamics::fan_end());
+    assert_eq!(fe.sensor_direction_deg(), FE_SENSOR_DIRECTION_DEG);
+    assert_eq!(
+        fe.chain().noise(),
+        Some(NoiseLevel::Density(FE_NOISE_DENSITY_M_S2))
+    );
+    assert_eq!(fe.metadata()["preset"], "cwru_rig_fe");
+    let d = RigDynamics::fan_end();
+    assert_eq!(d.housing_mass_kg(), FE_HOUSING_MASS_KG);
+    assert_eq!(d.housing_frequency_hz(), FE_HOUSING_FREQUENCY_HZ);
+    assert_eq!(d.resonances(), FE_RESONANCES.to_vec());
+    let short = |r: CwruRig| r.with_duration_s(0.25).unwrap().simulate().unwrap();
+    let de = short(CwruRig::for_end(RigEnd::DriveEnd));
+    let new = short(CwruRig::new());
+    assert_eq!(de.sensor_g, new.sensor_g);
+    assert_eq!(CwruRig::new().metadata()["preset"], "cwru_rig");
+}
+
+/// The simulated healthy fan end (the 6203's own response plus the preset's noise) has
+/// the RMS of `1797_Normal` FE at 12 kHz within 5 %: the RMS of 12 000 samples of white
+/// noise scatters by `1/√(2N)` = 0.65 % (3σ ≈ 2 %), and the healthy bearing's response,
+/// adding in quadrature, may add up to 3 %.
+#[test]
+fn fan_end_healthy_record_has_the_rms_of_1797_normal_fe() {
+    let Some((dir, _)) = fan_end_dirs() else {
+        return;
+    };
+    let measured = rms(&healthy_fe(&dir)[..12_000]);
+    let rec = CwruRig::fan_end().simulate().unwrap();
+    let simulated = rms(&rec.sensor_g);
+    eprintln!("healthy fan end: simulated {simulated:.5} g, 1797_Normal FE {measured:.5} g");
+    assert!(
+        (simulated / measured - 1.0).abs() < 0.05,
+        "simulated {simulated} g vs 1797_Normal FE {measured} g"
+    );
+}
+
+/// A simulated outer-race pit at 6:00 in the fan end: demodulated in the dominant
+/// identified band, its envelope spectrum has the line at CWRU's BPFO of the 6203
+/// (3.0530 × shaft) within the 1 % search window, 10 dB over its background, and the
+/// project's diagnosis with the 6203's geometry names the outer race. The record's
+/// strongest band above 1 kHz is the identified dominant resonance (within ±300 Hz, the
+/// search's separation of modes). The record is 2 s long, as `sim_vs_measured`'s: at 1 s
+/// (1 Hz bins) the 6203's BPFO, 91.44 Hz, falls between two bins and the diagnosis's
+/// comb estimate (91.0 Hz) misses the harmonics, though each stands 27–35 dB high.
+#[test]
+fn fan_end_outer_race_record_shows_the_6203s_bpfo_in_the_identified_band() {
+    let rec = CwruRig::fan_end()
+        .with_fault(CwruFault::Outer {
+            position_deg: 270.0,
+            size_in: 0.007,
+        })
+        .unwrap()
+        .with_duration_s(2.1)
+        .unwrap()
+        .simulate()
+        .unwrap();
+    let x = &rec.sensor_g;
+    let shaft_hz = RIG_RPM / 60.0;
+    let g = catalogue::lookup("6203").unwrap();
+    let lines = g.fault_frequencies_hz(shaft_hz).unwrap();
+    let f0 = FE_RESONANCES[0].1;
+    let r = EnvelopeAnalysis::new()
+        .with_band(f0 - 500.0, f0 + 500.0)
+        .unwrap()
+        .run(x, RIG_SAMPLE_RATE_HZ, &lines)
+        .unwrap();
+    let l = r.line(Line::Bpfo).unwrap();
+    assert!(
+        (l.detected_hz / (3.0530 * shaft_hz) - 1.0).abs() < 0.01,
+        "line at {} Hz",
+        l.detected_hz
+    );
+    assert!(l.level_db > 10.0, "BPFO line {} dB", l.level_db);
+    let d = study::diagnose_signal(
+        x,
+        RIG_SAMPLE_RATE_HZ,
+        RIG_RPM,
+        &g,
+        &DiagnosisConfig::default(),
+    )
+    .unwrap();
+    assert_eq!(d.verdict, Verdict::Outer, "{}", d.summary);
+    let p = identify::psd(x, RIG_SAMPLE_RATE_HZ).unwrap();
+    let peak = (0..p.values.len())
+        .filter(|&k| p.frequency(k) >= 1000.0)
+        .max_by(|&a, &b| p.values[a].total_cmp(&p.values[b]))
+        .map(|k| p.frequency(k))
+        .unwrap();
+    eprintln!(
+        "simulated FE outer 6:00: BPFO {:.2} Hz {:.1} dB, PSD peak {peak:.0} Hz",
+        l.detected_hz, l.level_db
+    );
+    assert!((peak - f0).abs() < 300.0, "PSD peak {peak} Hz vs {f0} Hz");
+}
+
+/// Bad settings of the fan-end rig are typed errors naming the parameter.
+#[test]
+fn bad_fan_end_rig_settings_name_the_parameter() {
+    let name = |e: Error| e.parameter_name().map(str::to_owned);
+    let fe = CwruRig::fan_end;
+    assert_eq!(
+        name(fe().with_load_n(-1.0).unwrap_err()).as_deref(),
+        Some("load_n")
+    );
+    assert_eq!(
+        name(fe().with_duration_s(f64::NAN).unwrap_err()).as_deref(),
+        Some("duration_s")
+    );
+    let bad_pit = CwruFault::Outer {
+        position_deg: 270.0,
+        size_in: -0.007,
+    };
+    assert_eq!(
+        name(fe().with_fault(bad_pit).unwrap_err()).as_deref(),
+        Some("size_in")
+    );
+    assert_eq!(
+        name(
+            RigDynamics::fan_end()
+                .with_housing_mass_kg(0.0)
+                .unwrap_err()
+        )
+        .as_deref(),
+        Some("housing_mass_kg")
+    );
 }
