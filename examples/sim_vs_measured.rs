@@ -4,7 +4,13 @@
 //! ```text
 //! cargo run --release --example sim_vs_measured
 //! cargo run --release --example sim_vs_measured -- --duration 2.1 --figures docs/figures --json
+//! cargo run --release --example sim_vs_measured -- --fan-end      # cwru_rig_fe, the FE records
 //! ```
+//!
+//! `--fan-end` compares the fan-end preset (`CwruRig::fan_end()`, the 6203) with the five
+//! `*_FE` records of `cwru-extra` and `1797_Normal`'s `FE` channel, channel `FE`, the
+//! 6203's fault frequencies; it prints the table only (the criteria below are the drive
+//! end's).
 //!
 //! Each measured record (drive-end channel, g; `1797_Normal` decimated from 48 to 12 kHz)
 //! is cut to the simulated record's length, so both are analysed over the same number of
@@ -20,7 +26,7 @@ use bearing_vibration::diagnostics::frequencies::FaultKind;
 use bearing_vibration::plot::{self, Panel, SpectrumScale};
 use bearing_vibration::rig::compare::{bands_overlap, RecordMetrics};
 use bearing_vibration::rig::identify;
-use bearing_vibration::rig::{CwruFault, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
+use bearing_vibration::rig::{CwruFault, CwruRig, RigEnd, RIG_RPM, RIG_SAMPLE_RATE_HZ};
 use bearing_vibration::study::{self, CwruRecord};
 use bearing_vibration::sweep::par_map;
 use bearing_vibration::{io, Error};
@@ -48,6 +54,9 @@ struct Args {
     /// Print every figure as JSON too
     #[arg(long)]
     json: bool,
+    /// The fan end: cwru_rig_fe against the *_FE records (module docs)
+    #[arg(long)]
+    fan_end: bool,
 }
 
 /// One comparison: a simulated fault and the measured file of the same fault.
@@ -107,10 +116,119 @@ const CASES: [Case; 7] = [
     },
 ];
 
+/// The fan end's cases: the five `*_FE` records (in `cwru-extra`) and `1797_Normal`'s
+/// `FE` channel.
+const FE_CASES: [Case; 6] = [
+    Case {
+        label: "FE outer 0.007 in, 6:00",
+        fault: CwruFault::Outer {
+            position_deg: 270.0,
+            size_in: 0.007,
+        },
+        file: "1797_OR_at6_7_FE",
+    },
+    Case {
+        label: "FE outer 0.007 in, 3:00",
+        fault: CwruFault::Outer {
+            position_deg: 0.0,
+            size_in: 0.007,
+        },
+        file: "1797_OR_at3_7_FE",
+    },
+    Case {
+        label: "FE outer 0.007 in, 12:00",
+        fault: CwruFault::Outer {
+            position_deg: 90.0,
+            size_in: 0.007,
+        },
+        file: "1797_OR_at12_7_FE",
+    },
+    Case {
+        label: "FE inner 0.007 in",
+        fault: CwruFault::Inner { size_in: 0.007 },
+        file: "1797_IR_7_FE",
+    },
+    Case {
+        label: "FE ball 0.007 in",
+        fault: CwruFault::Ball { size_in: 0.007 },
+        file: "1797_B_7_FE",
+    },
+    Case {
+        label: "FE healthy",
+        fault: CwruFault::None,
+        file: "1797_Normal",
+    },
+];
+
+/// The fan end's table (`--fan-end`): `cwru_rig_fe` against the `FE` records.
+fn run_fan_end(a: &Args, dir: &Path) -> Result<(), Error> {
+    let extra = dir.with_file_name("cwru-extra");
+    let rig = CwruRig::fan_end()
+        .with_duration_s(a.duration)?
+        .with_slip_seed(a.seed)
+        .with_seed(a.seed);
+    eprintln!(
+        "simulating {} fan-end records of {} s ...",
+        FE_CASES.len(),
+        a.duration
+    );
+    let sims = par_map(&FE_CASES, |c| rig.clone().with_fault(c.fault)?.simulate())
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
+    let n = sims[0].sensor_g.len();
+    let geometry = bearing_vibration::prelude::catalogue::lookup(study::FAN_END)?;
+    let key = RigEnd::FanEnd.channel();
+    println!("| case | record | RMS g sim / meas | kurtosis sim / meas | 2-5 kHz power % sim / meas | kurtogram band Hz sim / meas | verdict sim / meas | BPFO A/B sim / meas |");
+    println!("|---|---|---|---|---|---|---|---|");
+    let mut rows = Vec::new();
+    for (c, s) in FE_CASES.iter().zip(&sims) {
+        let folder = if c.file.ends_with("_FE") { &extra } else { dir };
+        let meas = measured_key(folder, c.file, n, key)?;
+        let of = |name: &str, x: &[f64]| {
+            RecordMetrics::of_bearing(name, x, RIG_SAMPLE_RATE_HZ, RIG_RPM, &geometry)
+        };
+        let (ms, mm) = (
+            of(&format!("sim {}", c.label), &s.sensor_g)?,
+            of(c.file, &meas)?,
+        );
+        println!(
+            "| {} | {} | {:.3} / {:.3} | {:.1} / {:.1} | {:.0} / {:.0} | {:.0}-{:.0} / {:.0}-{:.0} | {} {} / {} {} | {:.1} / {:.1} |",
+            c.label,
+            c.file,
+            ms.rms_g,
+            mm.rms_g,
+            ms.kurtosis,
+            mm.kurtosis,
+            100.0 * ms.power_fraction_2_5_khz,
+            100.0 * mm.power_fraction_2_5_khz,
+            ms.kurtogram_band_hz.0,
+            ms.kurtogram_band_hz.1,
+            mm.kurtogram_band_hz.0,
+            mm.kurtogram_band_hz.1,
+            ms.verdict,
+            ms.grade,
+            mm.verdict,
+            mm.grade,
+            ms.bpfo_over_background,
+            mm.bpfo_over_background,
+        );
+        rows.push(serde_json::json!({"case": c.label, "simulated": ms, "measured": mm}));
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+    }
+    Ok(())
+}
+
 fn measured(dir: &Path, file: &str, n: usize) -> Result<Vec<f64>, Error> {
+    measured_key(dir, file, n, "DE")
+}
+
+/// Channel `key` of `dir/file.npz` at the rig's rate, its first `n` samples.
+fn measured_key(dir: &Path, file: &str, n: usize, key: &str) -> Result<Vec<f64>, Error> {
     let path = dir.join(format!("{file}.npz"));
     let rec = CwruRecord::parse(&path)?;
-    let x = io::read_npz(&path, "DE")?;
+    let x = io::read_npz(&path, key)?;
     let q = (rec.sample_rate_hz / RIG_SAMPLE_RATE_HZ).round() as usize;
     let mut y = bearing_vibration::diagnostics::resample::decimate(&x, q)?;
     if y.len() < n {
@@ -233,7 +351,10 @@ fn check(b: bool) -> &'static str {
 }
 
 fn run(a: Args) -> Result<(), Error> {
-    let dir = a.cwru_dir.unwrap_or_else(study::default_cwru_dir);
+    let dir = a.cwru_dir.clone().unwrap_or_else(study::default_cwru_dir);
+    if a.fan_end {
+        return run_fan_end(&a, &dir);
+    }
     let rig = CwruRig::new()
         .with_duration_s(a.duration)?
         .with_slip_seed(a.seed)

@@ -65,7 +65,22 @@ impl RecordMetrics {
     /// # Errors
     /// The diagnosis' and the analyses' errors (too short, non-finite samples).
     pub fn of(name: &str, x: &[f64], fs: f64, rpm: f64) -> Result<Self, Error> {
-        let geometry = cwru_drive_end()?;
+        Self::of_bearing(name, x, fs, rpm, &cwru_drive_end()?)
+    }
+
+    /// [`RecordMetrics::of`] for the bearing `geometry` (its fault frequencies for the
+    /// diagnosis and the lines), e.g. the fan end's 6203.
+    ///
+    /// # Errors
+    /// As [`RecordMetrics::of`].
+    pub fn of_bearing(
+        name: &str,
+        x: &[f64],
+        fs: f64,
+        rpm: f64,
+        geometry: &bearing_kinematics::Geometry,
+    ) -> Result<Self, Error> {
+        let geometry = *geometry;
         let (lo, hi) = RESONANCE_BAND_HZ;
         let s = identify::summarize(x, fs, lo, hi)?;
         let d = diagnose_signal(x, fs, rpm, &geometry, &DiagnosisConfig::default())?;
