@@ -356,7 +356,7 @@ fn run(a: Args) -> Result<(), Error> {
     }
     s = with_sensor_direction(s, &a.preset, a.sensor_direction_deg)?;
     let shape = profile(&a, rig)?;
-    let rig_pits = CwruRig::new()
+    let rig_pits = CwruRig::for_end(end.unwrap_or_default())
         .with_load_n(s.load_n())?
         .with_contact_patch(a.contact_patch);
     for (fault, d) in faults.iter().zip(&a.defect_deg) {

@@ -519,7 +519,7 @@ impl CwruRig {
     /// The EDM pit of width `size_in` on `race`, seen through the contact when
     /// [`CwruRig::with_contact_patch`] is on: the Hertz ellipse's semi-axis along the
     /// rolling direction at Stribeck's most loaded ball (`Q = 5 F_r / z`) of that race's
-    /// contact (a ball pit meets both: the mean of the two).
+    /// contact (a ball pit meets both: the mean of the two), of the rig end's bearing.
     ///
     /// # Errors
     /// [`Error::Parameter`] (`size_in`) for a bad width; the model's errors.
@@ -528,7 +528,9 @@ impl CwruRig {
         if !self.contact_patch {
             return Ok(pit);
         }
-        let model = Bearing::Cwru6205
+        let model = self
+            .end
+            .bearing()
             .builder()?
             .with_load_n(self.load_n)?
             .build()?;
