@@ -18,7 +18,9 @@
 //!   masses).
 //! * **Housing mass** [`FE_HOUSING_MASS_KG`] (the one level fitted): from the RMS of
 //!   `1797_OR_at6_7_FE` with the healthy noise removed, against the noise-free simulated
-//!   record of the same pit (`identify_rig --channel FE --housing-level`).
+//!   record of the same pit (`identify_rig --channel FE --housing-level`): the level
+//!   scales as `1/m_h`; from the first estimate, 9 kg as at the drive end, 9 × 0.1341 g /
+//!   0.4365 g = 2.765 kg, then one more step 2.692 kg, within 0.3 % of the record.
 //! * **Noise** [`FE_NOISE_DENSITY_M_S2`] (fitted): white noise with the RMS of
 //!   `1797_Normal`'s `FE` channel at 12 kHz.
 //! * **Sensor** [`FE_SENSOR_DIRECTION_DEG`] (assumed): vertical, like the drive end —
