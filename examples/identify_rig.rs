@@ -13,6 +13,17 @@
 //! half-power damping ratio, excess over the healthy PSD), then the healthy record's
 //! noise density and RMS.
 //!
+//! `--channel FE` reads the fan-end channel of every record (default faulty records: the
+//! five `*_FE` records of `cwru-extra`; the healthy one `1797_Normal`'s `FE`), for the
+//! `cwru_rig_fe` preset. `--housing-level` adds step 4: the noise-free simulated record of
+//! the 0.007 in pit at 6:00 (the drive end's preset, or for `FE` the fan end at
+//! `--housing-mass`, default the 9 kg first estimate) against the first faulty record's
+//! RMS with the healthy level removed, and the housing mass `m_0 · RMS_sim / RMS_meas`:
+//!
+//! ```text
+//! cargo run --release --example identify_rig -- --channel FE --housing-level --housing-mass 2.765
+//! ```
+//!
 //! `--slip-widths` adds step 5 of `docs/identification.md`: the equivalent widths of the
 //! first `--harmonics` BPFO harmonics in the squared envelope spectrum (2–5 kHz band) of
 //! the first faulty record (default `1797_OR_at6_7_DE12`) against `cwru_rig` simulations

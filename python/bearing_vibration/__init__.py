@@ -144,8 +144,8 @@ def simulate(
     """Simulates one run of the bearing model.
 
     Args:
-        bearing: model preset, ``"6205"`` (``"cwru_6205"``: SKF 6205-2RS, Hertz contacts)
-            or ``"paper_table_i"``.
+        bearing: model preset, ``"6205"`` (``"cwru_6205"``: SKF 6205-2RS, Hertz contacts),
+            ``"6203"`` (``"cwru_6203"``: the fan end's SKF 6203-2RS) or ``"paper_table_i"``.
         faults: defects, any number, each a dict ``{"race": "outer" | "inner" | "ball",
             "defect_deg": 270, "shape": "edge_radius" | "rectangular" | "half_sine",
             "defect_length_m": 4e-3, "defect_depth_m": 0.4e-3, "edge_radius_m": 0.5e-3}``
