@@ -926,14 +926,16 @@ impl Spec {
                 ));
             }
         }
-        // a measured channel is one end's: `DE` every group cwru_rig, `FE` cwru_rig_fe
+        // a measured channel is one end's: `DE` every group cwru_rig, `FE` cwru_rig_fe,
+        // unless both are listed (each record fills its own end's, the other is zeros)
+        let listed = |e: RigEnd| self.signal.channels.iter().any(|c| c.rig_end() == Some(e));
         for c in &self.signal.channels {
             let Some(end) = c.rig_end() else { continue };
             let other = self
                 .groups
                 .iter()
                 .enumerate()
-                .find(|(_, g)| g.rig_end().is_some_and(|e| e != end));
+                .find(|(_, g)| g.rig_end().is_some_and(|e| e != end && !listed(e)));
             if let Some((gi, g)) = other {
                 return Err(DatasetError::invalid(
                     "signal.channels",
@@ -1346,6 +1348,15 @@ impl Record {
             .map(|c| match c {
                 Channel::Ax => cut(&sim.ax, from),
                 Channel::Ay => cut(&sim.ay, from),
+                // the other end's measured channel of a two-end spec: zeros (validated)
+                Channel::De | Channel::Fe
+                    if self
+                        .sensor
+                        .as_ref()
+                        .is_some_and(|s| c.rig_end() != Some(s.end)) =>
+                {
+                    Ok(vec![0.0; n])
+                }
                 Channel::De | Channel::Fe => de
                     .as_deref()
                     .ok_or_else(|| no_sensor(c.name()))

@@ -8,7 +8,8 @@
 //! no defect, or `edge_radius_m` for a shape without one), the kinematic `ftf_hz`,
 //! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, `ball_axis_wander_deg`, the sensor settings of a `cwru_rig`
 //! record (`cwru_size_in`, `noise_snr_db`, `noise_density` in (m/s²)/√Hz — the preset's
-//! when neither is given, null without noise — `contact_patch` (`true`/`false`),
+//! when neither is given, null without noise — `sensor_channel` (`DE` or `FE`: the channel that holds the
+//! record; in a spec listing both, the other end's is zeros), `contact_patch` (`true`/`false`),
 //! `background` (the one drawn from `backgrounds`) and `background_offset`; null for the model
 //! presets), the transmission path of a `cwru_rig` record (`housing_mass_kg`,
 //! `housing_frequency_hz`, `housing_damping_ratio`, `resonance_frequency_scale`,
@@ -154,6 +155,14 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
                     .as_ref()
                     .and_then(|x| x.noise_density_m_s2())
             }),
+        ),
+        (
+            "sensor_channel",
+            Values::OptText(
+                rows.iter()
+                    .map(|r| r.record.sensor.as_ref().map(|x| x.end.channel().to_owned()))
+                    .collect(),
+            ),
         ),
         (
             "contact_patch",

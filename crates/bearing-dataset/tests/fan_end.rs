@@ -159,3 +159,48 @@ fn a_measured_channel_of_the_other_end_names_signal_channels() {
         "{e}"
     );
 }
+
+/// A spec listing both measured channels holds both ends: each record fills its own end's
+/// channel (the rig's record, bit for bit) and the other end's is zeros, and the table
+/// says which channel holds it.
+#[test]
+fn a_two_end_spec_fills_each_records_own_channel() {
+    let text = FE
+        .replace(
+            r#"channels = ["FE", "sensor"]"#,
+            r#"channels = ["DE", "FE"]"#,
+        )
+        .replace(
+            "[[group]]\nlabel = \"normal\"\npreset = \"cwru_rig_fe\"",
+            "[[group]]\nlabel = \"normal\"\npreset = \"cwru_rig\"",
+        )
+        .replace("housing_mass_kg = { uniform = [2.0, 3.5] }", "");
+    let spec = Spec::from_toml_str(&text).unwrap();
+    let n = spec.signal().samples();
+    for (id, end) in [(0u64, RigEnd::FanEnd), (1, RigEnd::DriveEnd)] {
+        let rec = spec.record(id).unwrap();
+        let got = rec.simulate(spec.signal()).unwrap();
+        let rig = rec.cwru_rig(spec.signal()).unwrap().unwrap();
+        let want = rig.simulate().unwrap().sensor_g;
+        let (own, other) = match end {
+            RigEnd::DriveEnd => (&got[0], &got[1]),
+            RigEnd::FanEnd => (&got[1], &got[0]),
+        };
+        assert_eq!(bits(own), bits(&want[..n]), "record {id}");
+        assert!(
+            other.iter().all(|&v| v == 0.0),
+            "record {id}: the other end"
+        );
+    }
+    let dir = out("two-ends");
+    generate(
+        &spec,
+        &dir,
+        &Selection::All,
+        &Options::default().with_progress(false),
+    )
+    .unwrap();
+    let rows = table(&dir);
+    assert_eq!(field(&rows[0], "sensor_channel"), Field::Str("FE".into()));
+    assert_eq!(field(&rows[1], "sensor_channel"), Field::Str("DE".into()));
+}
