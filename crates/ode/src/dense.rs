@@ -13,12 +13,16 @@
 //! * RK4, RK4 step doubling, Cash-Karp and Verner 6(5): cubic Hermite through
 //!   `(y_prev, f_prev)` and `(y_new, f_new)`:
 //!   `u = (1-θ) y0 + θ y1 + θ(θ-1) [(1-2θ)(y1-y0) + (θ-1) h f0 + θ h f1]`;
+//! * Dormand-Prince 8(5,3): the continuous extension of order 7 of Hairer's
+//!   `dop853.f`, the same form over the 13 stages of the step and 3 extra
+//!   stages, which are evaluated when a step's dense output is first used
+//!   (3 evaluations per step, none for a run that only reads the step ends);
 //! * a user tableau ([`FixedRk`](crate::FixedRk),
 //!   [`AdaptiveRk`](crate::AdaptiveRk)): its own
 //!   [`interpolant`](crate::tableau::ButcherTableau::interpolant), one of
-//!   the two forms above.
+//!   the forms above.
 //!
-//! Both are exact at the step ends.
+//! All are exact at the step ends.
 //!
 //! ```
 //! use ode::{Control, DenseStep, Integrator, Rk4};
@@ -35,10 +39,80 @@
 //! assert!((mid[0] - (-0.05f64).exp()).abs() < 1e-6);
 //! ```
 
-use crate::engine::kernel::combine;
+use std::cell::{Cell, RefCell};
+
+use crate::engine::kernel::{combine, combine_two};
 use crate::error::OdeError;
-use crate::tableau::{Interpolant, MAX_STAGES};
+use crate::tableau::{ExtraStages, Interpolant, MAX_STAGES};
 use crate::State;
+
+/// The right-hand side as the extra stages call it.
+pub(crate) type Rhs<'a, S> = &'a dyn Fn(f64, &S, &mut S);
+
+/// Work space of the extra stages of an [`Interpolant::Extended`] for one
+/// run: built once (from `y0`), the stages evaluated on the first `eval` of
+/// each step (interior mutability: [`DenseStep::eval`] takes `&self`).
+pub(crate) struct ExtraWork<'a, S> {
+    stages: &'static ExtraStages,
+    rhs: Rhs<'a, S>,
+    /// `m` stage buffers and the stage argument.
+    k: RefCell<(Vec<S>, S)>,
+    ready: Cell<bool>,
+    evals: Cell<usize>,
+}
+
+impl<S> std::fmt::Debug for ExtraWork<'_, S> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ExtraWork")
+            .field("ready", &self.ready.get())
+            .field("evals", &self.evals.get())
+            .finish_non_exhaustive()
+    }
+}
+
+impl<'a, S: State> ExtraWork<'a, S> {
+    /// The work space for `interpolant`, or `None` if it needs no extra stages.
+    pub(crate) fn new(interpolant: Interpolant, rhs: Rhs<'a, S>, y0: &S) -> Option<Self> {
+        match interpolant {
+            Interpolant::Extended(stages) => Some(ExtraWork {
+                stages,
+                rhs,
+                k: RefCell::new((vec![y0.clone(); stages.c.len()], y0.clone())),
+                ready: Cell::new(false),
+                evals: Cell::new(0),
+            }),
+            _ => None,
+        }
+    }
+
+    /// A new step: its extra stages are not evaluated yet.
+    pub(crate) fn begin_step(&self) {
+        self.ready.set(false);
+    }
+
+    /// Evaluations made so far.
+    pub(crate) fn evals(&self) -> usize {
+        self.evals.get()
+    }
+
+    /// Evaluates the extra stages of `step` unless done.
+    fn ensure(&self, step: &DenseStep<'_, S>) {
+        if self.ready.get() {
+            return;
+        }
+        let mut work = self.k.borrow_mut();
+        let (k, arg) = &mut *work;
+        let (y0, h, s) = (step.y_prev.as_slice(), step.h(), step.k.len());
+        for (j, (row, &c)) in self.stages.a.iter().zip(self.stages.c).enumerate() {
+            let (done, rest) = k.split_at_mut(j);
+            let (main, extra) = row.split_at(s.min(row.len()));
+            combine_two(arg.as_mut_slice(), y0, h, (main, step.k), (extra, done));
+            (self.rhs)(step.t_prev + c * h, arg, &mut rest[0]);
+        }
+        self.evals.set(self.evals.get() + self.stages.c.len());
+        self.ready.set(true);
+    }
+}
 
 /// What an observer asks the integrator to do after a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -76,6 +150,8 @@ pub struct DenseStep<'a, S> {
     /// `f(t_new, y_new)`.
     pub(crate) f_new: &'a S,
     pub(crate) interpolant: Interpolant,
+    /// The extra stages, for an [`Interpolant::Extended`].
+    pub(crate) extra: Option<&'a ExtraWork<'a, S>>,
 }
 
 impl<'a, S: State> DenseStep<'a, S> {
@@ -148,6 +224,25 @@ impl<'a, S: State> DenseStep<'a, S> {
                 }
                 let m = p.len().min(MAX_STAGES);
                 combine(out, y0, 1.0, &w[..m], self.k);
+            }
+            Interpolant::Extended(x) => {
+                let Some(extra) = self.extra else {
+                    // only the drivers build steps, always with the work space
+                    return Err(OdeError::DimensionMismatch {
+                        name: "extra stages",
+                        expected: x.c.len(),
+                        found: 0,
+                    });
+                };
+                extra.ensure(self);
+                let mut w = [0.0; MAX_STAGES];
+                for (wi, row) in w.iter_mut().zip(x.p) {
+                    *wi = h * theta * row.iter().rev().fold(0.0, |acc, &c| acc * theta + c);
+                }
+                let s = self.k.len().min(MAX_STAGES);
+                let m = x.p.len().min(MAX_STAGES);
+                let work = extra.k.borrow();
+                combine_two(out, y0, 1.0, (&w[..s], self.k), (&w[s..m], &work.0));
             }
         }
         Ok(())

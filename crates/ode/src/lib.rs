@@ -1,7 +1,9 @@
 //! Generic explicit Runge-Kutta integrators for `y' = f(t, y)`: fixed-step
 //! RK4, adaptive RK4 by step doubling, Dormand-Prince 5(4) (the method of
-//! MATLAB's `ode45` and SciPy's `RK45`), Bogacki-Shampine 3(2) and
-//! Cash-Karp 5(4), all Butcher-tableau data ([`tableau`]) driven by one
+//! MATLAB's `ode45` and SciPy's `RK45`), Bogacki-Shampine 3(2),
+//! Cash-Karp 5(4), Tsitouras 5(4), Verner 6(5) and Hairer's DOP853
+//! (Dormand-Prince 8(5,3), SciPy's `DOP853`), all Butcher-tableau data
+//! ([`tableau`]) driven by one
 //! engine, which also runs any valid tableau of your own; with dense output,
 //! uniform sampling, event location and run statistics. No allocation
 //! inside a step; no panic on user input.
@@ -20,7 +22,12 @@
 //!   [`CashKarp54::new()`](CashKarp54::new),
 //!   [`Tsitouras54::new()`](Tsitouras54::new),
 //!   [`Verner65::new()`](Verner65::new) (Verner's 6(5) pair, 8 evaluations
-//!   per step, Hermite dense output). Adaptive settings:
+//!   per step, Hermite dense output),
+//!   [`DormandPrince853::new()`](DormandPrince853::new) (Hairer's DOP853: 12
+//!   evaluations per step, the 5th- and 3rd-order estimates combined, dense
+//!   output of order 7 for 3 more evaluations in the steps where it is used;
+//!   default controller [`Controller::HAIRER_DOP853`], that of `dop853.f`).
+//!   Adaptive settings:
 //!   `with_rtol(f64)` (default 1e-6), `with_atol(f64)` (default 1e-9),
 //!   `with_rtol_vec(Vec<f64>)`, `with_atol_vec(Vec<f64>)`, `with_h_init(f64)`
 //!   (default: automatic, Hairer's starting step), `with_h_min(f64)`,
@@ -93,6 +100,9 @@
 //! combinations, `norm.rs` error norm, `hinit.rs` initial step,
 //! `control.rs` controllers, `scheme.rs`, `switch.rs` switch location,
 //! `driver.rs` fixed and adaptive drivers), `dense.rs`, `events.rs`, `ext.rs`, `settings.rs`, `stats.rs`.
+//!
+//! Work-precision benchmark against `ode_solvers` and SciPy:
+//! `cargo bench -p ode --bench work_precision` (see `README.md`).
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
@@ -112,8 +122,8 @@ pub use error::{OdeError, TableauError};
 pub use events::{Direction, Event, EventHit, EventSolution};
 pub use ext::{IntegratorExt, Solution};
 pub use methods::{
-    AdaptiveRk, BogackiShampine32, CashKarp54, DormandPrince54, FixedRk, Integrator, Rk4,
-    Rk4StepDoubling, Tsitouras54, Verner65,
+    AdaptiveRk, BogackiShampine32, CashKarp54, DormandPrince54, DormandPrince853, FixedRk,
+    Integrator, Rk4, Rk4StepDoubling, Tsitouras54, Verner65,
 };
 pub use settings::{AdaptiveSettings, Controller, Tolerance};
 pub use stats::Stats;

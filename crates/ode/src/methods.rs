@@ -7,6 +7,7 @@
 //! | [`DormandPrince54`] | [`DOPRI5`] | 5 (4) | embedded 4 | 6 (FSAL) |
 //! | [`Tsitouras54`] | [`TSIT5`] | 5 (4) | embedded 4 | 6 (FSAL) |
 //! | [`Verner65`] | [`VERN6`] | 6 (3, Hermite) | embedded 5 | 8 (FSAL) |
+//! | [`DormandPrince853`] | [`DOP853`] | 8 (7) | embedded 5 and 3 combined | 12 (FSAL; +3 where the dense output is used) |
 //! | [`BogackiShampine32`] | [`BS32`] | 3 (3) | embedded 2 | 3 (FSAL) |
 //! | [`CashKarp54`] | [`CASH_KARP`] | 5 (4, Hermite) | embedded 4 | 6 |
 //! | [`FixedRk`] | yours | yours | fixed `h` | `s` (`s - 1` if FSAL) |
@@ -27,7 +28,9 @@ use crate::engine::scheme::Scheme;
 use crate::error::{positive, OdeError, TableauError};
 use crate::settings::{adaptive_builders, AdaptiveSettings, Controller};
 use crate::stats::Stats;
-use crate::tableau::{ButcherTableau, BS32, CASH_KARP, DOPRI5, RK4, TSIT5, VERN6};
+use crate::tableau::{
+    ButcherTableau, BS32, CASH_KARP, DOP853, DOP853_ESTIMATE, DOPRI5, RK4, TSIT5, VERN6,
+};
 use crate::{State, System};
 
 /// An integration method: advances `y' = f(t, y)` from `(t0, y0)` to `t_end`,
@@ -93,16 +96,29 @@ impl Integrator for Rk4 {
 
 macro_rules! adaptive_method {
     ($(#[$doc:meta])* $ty:ident, $scheme:expr) => {
+        adaptive_method!(
+            $(#[$doc])* $ty,
+            $scheme,
+            AdaptiveSettings::default(),
+            "rtol 1e-6, atol 1e-9, automatic first step, Hairer's PI controller \
+             ([`Controller::HAIRER_DEFAULT`]), no `h_max`, 10^7 steps at most"
+        );
+    };
+    ($(#[$doc:meta])* $ty:ident, $scheme:expr, $settings:expr, $defaults:literal) => {
         $(#[$doc])*
-        #[derive(Debug, Clone, PartialEq, Default)]
+        #[derive(Debug, Clone, PartialEq)]
         pub struct $ty {
             settings: AdaptiveSettings,
         }
 
+        impl Default for $ty {
+            fn default() -> Self {
+                $ty { settings: $settings }
+            }
+        }
+
         impl $ty {
-            /// The method with default settings: rtol 1e-6, atol 1e-9,
-            /// automatic first step, Hairer's PI controller, no `h_max`,
-            /// 10^7 steps at most.
+            #[doc = concat!("The method with default settings: ", $defaults, ".")]
             pub fn new() -> Self {
                 Self::default()
             }
@@ -149,6 +165,26 @@ adaptive_method!(
     /// accuracy at tight tolerances.
     Verner65,
     Scheme::Embedded(&VERN6)
+);
+adaptive_method!(
+    /// Hairer's DOP853 ([`DOP853`]): the Dormand-Prince 8(5,3) pair
+    /// (SciPy's `DOP853`, `ode_solvers`' `Dop853`). FSAL, 12 evaluations per
+    /// step, 8th-order solution; the error estimate combines the 5th- and
+    /// 3rd-order estimates ([`DOP853_ESTIMATE`], behaves like `h^8`, so the
+    /// controller's exponent is 1/8); the dense output of order 7 costs 3
+    /// more evaluations in each step where it is used
+    /// ([`DOP853_DENSE`](crate::tableau::DOP853_DENSE)).
+    /// Default controller: that of `dop853.f`
+    /// ([`Controller::HAIRER_DOP853`]: safety 0.9, step ratio in [1/3, 6],
+    /// no PI term). For tight tolerances and smooth problems.
+    DormandPrince853,
+    Scheme::Combined(&DOP853, &DOP853_ESTIMATE),
+    AdaptiveSettings {
+        controller: Controller::HAIRER_DOP853,
+        ..AdaptiveSettings::default()
+    },
+    "rtol 1e-6, atol 1e-9, automatic first step, the controller of `dop853.f` \
+     ([`Controller::HAIRER_DOP853`]), no `h_max`, 10^7 steps at most"
 );
 adaptive_method!(
     /// Bogacki-Shampine 3(2) ([`BS32`]): MATLAB's

@@ -69,6 +69,19 @@ impl Controller {
         beta: 0.04,
     };
 
+    /// The controller of Hairer's `dop853.f` (its defaults `SAFE = 0.9`,
+    /// `FAC1 = 0.333`, `FAC2 = 6`, `BETA = 0`): safety 0.9, facmin 0.333,
+    /// facmax 6, beta 0, the default of
+    /// [`DormandPrince853`](crate::DormandPrince853). (With `beta > 0`,
+    /// `dop853.f` uses `err^(1/8 - 0.2 β)` where this controller uses
+    /// `err^(1/8 - 0.75 β)`; at its default `β = 0` the two are the same.)
+    pub const HAIRER_DOP853: Controller = Controller::HairerPi {
+        safety: 0.9,
+        facmin: 0.333,
+        facmax: 6.0,
+        beta: 0.0,
+    };
+
     fn validate(self) -> Result<Self, OdeError> {
         if let Controller::HairerPi {
             safety,

@@ -33,10 +33,14 @@
 //! }
 //! ```
 
+mod dop853;
 mod validate;
 
-/// Largest number of stages `s` the engine runs.
-pub const MAX_STAGES: usize = 9;
+pub use dop853::{DOP853, DOP853_DENSE, DOP853_ESTIMATE};
+
+/// Largest number of stages the engine runs: the `s` stages of a step plus
+/// the extra stages of an [`Interpolant::Extended`] (DOP853: 13 + 3).
+pub const MAX_STAGES: usize = 16;
 
 /// Absolute tolerance of the coefficient conditions checked by
 /// [`ButcherTableau::validate`].
@@ -53,6 +57,66 @@ pub enum Interpolant {
     /// with the given coefficient rows `P[i]` (one per stage; at `θ = 1`
     /// each row sums to `b_i`, so that `u(t_new) = y_new`).
     Polynomial(&'static [&'static [f64]]),
+    /// A continuous extension that needs extra stages: the polynomial form
+    /// of [`Interpolant::Polynomial`] over the `s` stages of the step and the
+    /// `m` extra ones. The extra stages are evaluated once per step, when the
+    /// step's dense output is first used (`m` more evaluations, counted in
+    /// [`Stats::rhs_evals`](crate::Stats::rhs_evals)); a run that uses no
+    /// dense output does not pay for them.
+    Extended(&'static ExtraStages),
+}
+
+/// The extra stages of an [`Interpolant::Extended`] and its polynomial.
+///
+/// With the step's stages `k_0..k_{s-1}` (for an FSAL tableau `k_{s-1} =
+/// f(t + h, y_new)`), extra stage `j` (`j = 0..m`) is
+///
+/// ```text
+/// k_{s+j} = f(t + c[j] h,  y + h Σ_{l < s+j} a[j][l] k_l)
+/// u(t + θh) = y + h Σ_{i < s+m} k_i Σ_j p[i][j] θ^(j+1)
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtraStages {
+    /// Nodes of the extra stages (length `m`).
+    pub c: &'static [f64],
+    /// Row `j` holds the `s + j` weights of the step's stages and of the
+    /// extra stages before `j`.
+    pub a: &'static [&'static [f64]],
+    /// The coefficient rows `P_i`, one per stage (`s + m` rows; at `θ = 1`
+    /// row `i < s` sums to `b_i`, an extra stage's row to 0).
+    pub p: &'static [&'static [f64]],
+}
+
+/// An error estimate that combines two embedded estimates, as Hairer's
+/// DOP853 does: with `E_x = Σ_i (Σ_j e_x,j k_j,i / sc_i)^2` (`sc_i` the
+/// scale of the error norm, `e_hi` the tableau's `e`, `e_lo` the weights
+/// below),
+///
+/// ```text
+/// err = |h| E_hi / sqrt(n (E_hi + weight E_lo))
+/// ```
+///
+/// (`dop853.f`; SciPy's `DOP853._estimate_error_norm`). With `q_hi` and
+/// `q_lo` the orders of the two embedded formulas `err` behaves like
+/// `h^(2 q_hi - q_lo + 1)` (DOP853: `h^8`), so the controller's exponent is
+/// `1/(2 q_hi - q_lo + 1)`; where the low-order estimate is small it is the
+/// high-order one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CombinedEstimate {
+    /// Weights `e_lo = b - b̂_lo` of the low-order estimate (length `s`).
+    pub e_lo: &'static [f64],
+    /// Order `q_lo` of `b̂_lo` (below the tableau's `error_order`).
+    pub low_order: u32,
+    /// Weight of `E_lo` (DOP853: 0.01).
+    pub weight: f64,
+}
+
+impl CombinedEstimate {
+    /// The order `q` the controller sees for a tableau whose own `e` is of
+    /// order `q_hi = error_order`: `2 q_hi - q_lo` (exponent `1/(q + 1)`).
+    pub fn effective_order(&self, tableau: &ButcherTableau) -> u32 {
+        (2 * tableau.error_order).saturating_sub(self.low_order)
+    }
 }
 
 /// An explicit Runge-Kutta method as Butcher-tableau data.
@@ -508,7 +572,7 @@ mod tests {
     /// independent of our engine, so a typo in a coefficient fails here.
     #[test]
     fn order_conditions() {
-        for t in [&RK4, &DOPRI5, &TSIT5, &BS32, &CASH_KARP] {
+        for t in [&RK4, &DOPRI5, &TSIT5, &BS32, &CASH_KARP, &DOP853] {
             let s = t.stages();
             let a = |i: usize, j: usize| if j < i { t.a[i][j] } else { 0.0 };
             let b = t.b;
@@ -625,11 +689,15 @@ mod tests {
         trees
     }
 
-    /// Largest residual `|Σ_i w_i Φ_i(τ) − 1/γ(τ)|` over the trees `τ` of
+    /// Largest residual `|Σ_i w_i Φ_i(τ) − θ^n/γ(τ)|` over the trees `τ` of
     /// order `n` (Butcher 2016, Sec. 31: elementary weights `Φ_i(τ) =
-    /// Π_{children u} Σ_j a_ij Φ_j(u)`, density `γ(τ) = |τ| Π γ(u)`).
-    fn worst_residual(t: &ButcherTableau, w: &[f64], n: usize) -> f64 {
-        let s = t.stages();
+    /// Π_{children u} Σ_j a_ij Φ_j(u)`, density `γ(τ) = |τ| Π γ(u)`), for the
+    /// strictly lower triangular `a` given by its rows; `θ = 1` for the
+    /// weights of a step, `θ` in `(0, 1)` for those of a continuous
+    /// extension at `t + θh` (HNW I Sec. II.6: `Σ_i b_i(θ) Φ_i(τ) =
+    /// θ^|τ|/γ(τ)`).
+    fn residual_in(a: &[&[f64]], w: &[f64], n: usize, theta: f64) -> f64 {
+        let s = a.len();
         let trees = rooted_trees(n);
         let mut phi: Vec<Vec<f64>> = Vec::with_capacity(trees.len());
         let mut gamma: Vec<f64> = Vec::with_capacity(trees.len());
@@ -639,18 +707,24 @@ mod tests {
             let mut g = *order as f64;
             for &u in children {
                 for (i, pi) in p.iter_mut().enumerate() {
-                    *pi *= (0..i).map(|j| t.a[i][j] * phi[u][j]).sum::<f64>();
+                    *pi *= (0..i).map(|j| a[i][j] * phi[u][j]).sum::<f64>();
                 }
                 g *= gamma[u];
             }
             if *order == n {
-                let r = w.iter().zip(&p).map(|(wi, pi)| wi * pi).sum::<f64>() - 1.0 / g;
+                let r = w.iter().zip(&p).map(|(wi, pi)| wi * pi).sum::<f64>()
+                    - theta.powi(n as i32) / g;
                 worst = worst.max(r.abs());
             }
             phi.push(p);
             gamma.push(g);
         }
         worst
+    }
+
+    /// [`residual_in`] for the weights `w` of the step of `t`.
+    fn worst_residual(t: &ButcherTableau, w: &[f64], n: usize) -> f64 {
+        residual_in(t.a, w, n, 1.0)
     }
 
     /// Every order condition from the rooted trees, for the propagated
@@ -669,7 +743,7 @@ mod tests {
             .map(|n| rooted_trees(7).iter().filter(|(_, o)| *o == n).count())
             .collect();
         assert_eq!(counts, [1, 1, 2, 4, 9, 20, 48]);
-        for t in [&RK4, &DOPRI5, &TSIT5, &VERN6, &BS32, &CASH_KARP] {
+        for t in [&RK4, &DOPRI5, &TSIT5, &VERN6, &BS32, &CASH_KARP, &DOP853] {
             let row_abs = |i: usize| t.a[i].iter().map(|x| x.abs()).sum::<f64>();
             let a_max = (0..t.stages()).map(row_abs).fold(1.0, f64::max);
             let b_abs: f64 = t.b.iter().map(|x| x.abs()).sum();
@@ -693,6 +767,86 @@ mod tests {
                     && worst_residual(t, bh, q + 1) > 1e-9
             });
             assert!(ok, "{} b̂ is not of order exactly {q}", t.name);
+        }
+    }
+
+    /// DOP853's pair, estimate and dense output.
+    mod dop853 {
+        use super::*;
+
+        /// Tolerance of the order conditions of DOP853, as in
+        /// `order_conditions_from_rooted_trees`: `n · 1e-15 · Σ|w| · max_i Σ_j
+        /// |a_ij|` (for DOP853 `Σ|b| = 13`, rows up to `Σ|a| = 96`: 1.3e-12 n).
+        fn tol(a: &[&[f64]], w: &[f64], n: usize) -> f64 {
+            let a_max = a
+                .iter()
+                .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+                .fold(1.0, f64::max);
+            n as f64 * 1e-15 * w.iter().map(|x| x.abs()).sum::<f64>() * a_max
+        }
+
+        /// The pair of HNW I Chap. II / `dop853.f` is "8(5,3)": `b` of order 8
+        /// (all 286 conditions of order 9 are not met), `b̂_5 = b ∓ e` of order
+        /// exactly 5 and `b̂_3 = b - e_3` of order exactly 3 (both signs of `e`
+        /// tried, as for the other pairs).
+        #[test]
+        fn dop853_is_an_8_5_3_pair() {
+            let t = &DOP853;
+            for n in 1..=8 {
+                let r = residual_in(t.a, t.b, n, 1.0);
+                assert!(r < tol(t.a, t.b, n), "b order {n}: {r:e}");
+            }
+            assert!(residual_in(t.a, t.b, 9, 1.0) > 1e-9, "b meets order 9");
+            let e5 = t.e.unwrap();
+            let hat = |e: &[f64], sg: f64| -> Vec<f64> {
+                t.b.iter().zip(e).map(|(b, e)| b + sg * e).collect()
+            };
+            let exactly = |w: &[f64], q: usize| {
+                (1..=q).all(|n| residual_in(t.a, w, n, 1.0) < tol(t.a, w, n))
+                    && residual_in(t.a, w, q + 1, 1.0) > 1e-9
+            };
+            assert!(
+                exactly(&hat(e5, 1.0), 5) || exactly(&hat(e5, -1.0), 5),
+                "b̂_5 is not of order exactly 5"
+            );
+            assert!(
+                exactly(&hat(DOP853_ESTIMATE.e_lo, -1.0), 3),
+                "b - e_3 is not of order exactly 3"
+            );
+            assert_eq!(DOP853_ESTIMATE.effective_order(t), 7);
+        }
+
+        /// The continuous extension over the 16 stages (13 of the step, 3
+        /// extra) meets every order condition up to order 7 at each `θ`,
+        /// `Σ_i b_i(θ) Φ_i(τ) = θ^|τ|/γ(τ)` (HNW I Sec. II.6), and not all of
+        /// order 8 (so its order is 7, the order `dop853.f` states).
+        #[test]
+        fn dop853_dense_output_is_of_order_7() {
+            let Interpolant::Extended(x) = DOP853.interpolant else {
+                panic!("DOP853 has no extended interpolant");
+            };
+            let mut a: Vec<&[f64]> = DOP853.a.to_vec();
+            a.extend_from_slice(x.a);
+            assert_eq!(a.len(), 16);
+            for (j, (row, c)) in x.a.iter().zip(x.c).enumerate() {
+                assert!((row.iter().sum::<f64>() - c).abs() < 1e-14, "extra c[{j}]");
+            }
+            for theta in [0.1, 0.3, 0.5, 0.77, 0.9, 1.0] {
+                // b_i(θ) = θ Σ_j P_ij θ^j
+                let w: Vec<f64> =
+                    x.p.iter()
+                        .map(|row| theta * row.iter().rev().fold(0.0, |acc, &c| acc * theta + c))
+                        .collect();
+                let big = tol(&a, &w, 1) * 10.0;
+                for n in 1..=7 {
+                    let r = residual_in(&a, &w, n, theta);
+                    assert!(r < big * n as f64, "θ = {theta}, order {n}: {r:e}");
+                }
+                if theta < 1.0 {
+                    let r = residual_in(&a, &w, 8, theta);
+                    assert!(r > 1e-9, "θ = {theta} meets order 8: {r:e}");
+                }
+            }
         }
     }
 }

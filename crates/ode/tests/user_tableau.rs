@@ -319,7 +319,7 @@ fn malformed_tableaux_are_typed_errors_naming_the_field() {
     let many: &'static [f64] = Box::leak(vec![0.0; MAX_STAGES + 1].into_boxed_slice());
     assert!(matches!(
         fixed(rk4_with(|t| t.c = many)),
-        TableauError::Stages { stages: 10, max: 9 }
+        TableauError::Stages { stages, max: MAX_STAGES } if stages == MAX_STAGES + 1
     ));
     assert!(matches!(
         fixed(rk4_with(|t| t.order = 0)),

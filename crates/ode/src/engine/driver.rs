@@ -25,7 +25,7 @@ use super::kernel::rk_stages;
 use super::norm::{check_finite, Tol};
 use super::scheme::{Layout, Scheme};
 use super::switch::{trial_dense, Switches, CROSSING_ACCEPT, MAX_LOCATIONS};
-use crate::dense::{Control, DenseStep, Observer};
+use crate::dense::{Control, DenseStep, ExtraWork, Observer};
 use crate::error::{check_span, OdeError};
 use crate::settings::AdaptiveSettings;
 use crate::stats::Stats;
@@ -54,6 +54,12 @@ fn attempt<S: State, Sys: System<S>>(
             *evals += rk_stages(tab, sys, t, y, h, k, y_new, y_stage);
             let e = tab.e.unwrap_or(&[]);
             tol.norm(h, e, k, y.as_slice(), y_new.as_slice())
+        }
+        Scheme::Combined(tab, est) => {
+            let [y_stage, _, _] = aux;
+            *evals += rk_stages(tab, sys, t, y, h, k, y_new, y_stage);
+            let e = tab.e.unwrap_or(&[]);
+            tol.combined_norm(h, (e, est), k, y.as_slice(), y_new.as_slice())
         }
         Scheme::StepDoubling => {
             let [y_stage, y_big, y_mid] = aux;
@@ -106,13 +112,15 @@ fn advance<S: State>(y: &mut S, y_new: &mut S, k: &mut [S], f_idx: usize) {
 
 /// The end of an accepted step `(t, t_new, h)`: `f(t_new, y_new)` into
 /// `k[f_idx]` (evaluated unless FSAL, checked for NaN/inf if the layout
-/// says so), the step counted and handed to the observer, then
-/// [`advance`]. Returns the observer's answer.
+/// says so), the step counted and handed to the observer (with the extra
+/// stages of an extended interpolant, if any, marked as not yet
+/// evaluated), then [`advance`]. Returns the observer's answer.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn finish_step<S: State, Sys: System<S>, O: Observer<S>>(
     lay: Layout,
     sys: &Sys,
+    extra: Option<&ExtraWork<'_, S>>,
     observer: &mut O,
     stats: &mut Stats,
     (t, t_new, h): (f64, f64, f64),
@@ -128,6 +136,9 @@ fn finish_step<S: State, Sys: System<S>, O: Observer<S>>(
         check_finite(&k[lay.f_idx], t_new)?;
     }
     stats.record_step(h, t_new);
+    if let Some(x) = extra {
+        x.begin_step();
+    }
     let control = observer.observe(&DenseStep {
         t_prev: t,
         t_new,
@@ -136,6 +147,7 @@ fn finish_step<S: State, Sys: System<S>, O: Observer<S>>(
         k: &k[..lay.stages],
         f_new: &k[lay.f_idx],
         interpolant: lay.interpolant,
+        extra,
     });
     advance(y, y_new, k, lay.f_idx);
     Ok(control)
@@ -167,6 +179,8 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
     let mut y = y0.clone();
     let mut y_new = y0.clone();
     let mut aux = [y0.clone(), y0.clone(), y0.clone()];
+    let rhs = |t: f64, y: &S, d: &mut S| sys.rhs(t, y, d);
+    let extra = ExtraWork::new(lay.interpolant, &rhs, y0);
     sys.rhs(t0, &y, &mut k[0]);
     stats.rhs_evals += 1;
     check_finite(&k[0], t0)?;
@@ -229,11 +243,11 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
                 }
                 let trial = trial_dense(
                     (t, t_new),
-                    &y,
-                    &y_new,
+                    (&y, &y_new),
                     &k,
                     (lay.stages, lay.f_idx),
                     lay.interpolant,
+                    extra.as_ref(),
                 );
                 let bracket = sw.locate(sys, &trial, ulp(t));
                 h = sw.retry(bracket, e, h_step, 2.0 * h_floor);
@@ -250,11 +264,20 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
                 }
                 let step = (t, t_new, h_step);
                 let control = finish_step(
-                    lay, sys, observer, &mut stats, step, &mut y, &mut y_new, &mut k,
+                    lay,
+                    sys,
+                    extra.as_ref(),
+                    observer,
+                    &mut stats,
+                    step,
+                    &mut y,
+                    &mut y_new,
+                    &mut k,
                 )?;
                 t = t_new;
                 last_non_finite = false;
                 if t >= t_end || control == Control::Stop {
+                    stats.rhs_evals += extra.as_ref().map_or(0, |x| x.evals());
                     return Ok(stats);
                 }
             }
@@ -300,6 +323,8 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
     let mut y = y0.clone();
     let mut y_new = y0.clone();
     let mut y_stage = y0.clone();
+    let rhs = |t: f64, y: &S, d: &mut S| sys.rhs(t, y, d);
+    let extra = ExtraWork::new(lay.interpolant, &rhs, y0);
     sys.rhs(t0, &y, &mut k[0]);
     stats.rhs_evals += 1;
     check_finite(&k[0], t0)?;
@@ -315,7 +340,15 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
         check_finite(&y_new, t_new)?;
         let step = (t, t_new, h_step);
         let control = finish_step(
-            lay, sys, observer, &mut stats, step, &mut y, &mut y_new, &mut k,
+            lay,
+            sys,
+            extra.as_ref(),
+            observer,
+            &mut stats,
+            step,
+            &mut y,
+            &mut y_new,
+            &mut k,
         )?;
         t = t_new;
         if control == Control::Stop {
@@ -323,6 +356,7 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
         }
         i += 1.0;
     }
+    stats.rhs_evals += extra.as_ref().map_or(0, |x| x.evals());
     Ok(stats)
 }
 

@@ -51,6 +51,36 @@ impl<'a> Terms<'a> {
         t
     }
 
+    /// The terms of `h Σ_j w_j k_j` over two stage lists (the step's
+    /// stages and the extra stages of an extended interpolant).
+    #[inline(always)]
+    pub(crate) fn two<S: State>(
+        h: f64,
+        (w1, k1): (&[f64], &'a [S]),
+        (w2, k2): (&[f64], &'a [S]),
+        n: usize,
+    ) -> Self {
+        let mut t = Self::new(h, w1, k1, n);
+        for (&wj, kj) in w2.iter().zip(&k2[..w2.len()]) {
+            if wj != 0.0 && t.m < MAX_STAGES {
+                t.c[t.m] = h * wj;
+                t.k[t.m] = &kj.as_slice()[..n];
+                t.m += 1;
+            }
+        }
+        t
+    }
+
+    /// `Σ_l c_l k_l[i]` over the `m` terms (a loop of run-time length).
+    #[inline(always)]
+    pub(crate) fn sum_at(&self, i: usize) -> f64 {
+        let mut acc = 0.0;
+        for l in 0..self.m.min(MAX_STAGES) {
+            acc += self.c[l] * self.k[l][i];
+        }
+        acc
+    }
+
     /// The first `M` terms as fixed-size arrays of slices of length exactly
     /// `n`, which lets the compiler drop the bounds checks in the component
     /// loops and vectorise them.
@@ -94,6 +124,13 @@ macro_rules! with_term_count {
             6 => $f::<6>($($arg),*),
             7 => $f::<7>($($arg),*),
             8 => $f::<8>($($arg),*),
+            9 => $f::<9>($($arg),*),
+            10 => $f::<10>($($arg),*),
+            11 => $f::<11>($($arg),*),
+            12 => $f::<12>($($arg),*),
+            13 => $f::<13>($($arg),*),
+            14 => $f::<14>($($arg),*),
+            15 => $f::<15>($($arg),*),
             _ => $f::<{ $crate::tableau::MAX_STAGES }>($($arg),*),
         }
     };
@@ -105,6 +142,20 @@ pub(crate) use with_term_count;
 #[inline(always)]
 pub(crate) fn combine<S: State>(out: &mut [f64], base: &[f64], h: f64, w: &[f64], k: &[S]) {
     let terms = Terms::new(h, w, k, out.len());
+    with_term_count!(terms.m, combine_n(out, base, &terms));
+}
+
+/// `out = base + h (Σ_j w1_j k1_j + Σ_j w2_j k2_j)`: [`combine`] over two
+/// stage lists (the extra stages of an extended interpolant).
+#[inline]
+pub(crate) fn combine_two<S: State>(
+    out: &mut [f64],
+    base: &[f64],
+    h: f64,
+    first: (&[f64], &[S]),
+    second: (&[f64], &[S]),
+) {
+    let terms = Terms::two(h, first, second, out.len());
     with_term_count!(terms.m, combine_n(out, base, &terms));
 }
 
@@ -176,6 +227,13 @@ pub(crate) fn rk_stages<S: State, Sys: System<S>>(
     rk_stage(6, tab, sys, t, y, h, k, y_out, y_stage);
     rk_stage(7, tab, sys, t, y, h, k, y_out, y_stage);
     rk_stage(8, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(9, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(10, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(11, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(12, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(13, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(14, tab, sys, t, y, h, k, y_out, y_stage);
+    rk_stage(15, tab, sys, t, y, h, k, y_out, y_stage);
     if !tab.fsal {
         combine(y_out.as_mut_slice(), y.as_slice(), h, tab.b, k);
     }
@@ -183,4 +241,4 @@ pub(crate) fn rk_stages<S: State, Sys: System<S>>(
 }
 
 // `rk_stages` writes one call per stage: it covers exactly `MAX_STAGES`.
-const _: () = assert!(MAX_STAGES == 9);
+const _: () = assert!(MAX_STAGES == 16);

@@ -15,6 +15,7 @@
 
 use super::kernel::{term_sum, with_term_count, Terms};
 use crate::error::OdeError;
+use crate::tableau::CombinedEstimate;
 use crate::State;
 
 /// All components finite, branch-free: `x * 0` is 0 for finite `x` and NaN
@@ -64,6 +65,42 @@ impl Tol {
     ) -> Option<f64> {
         let terms = Terms::new(h, w, k, y.len());
         with_term_count!(terms.m, norm_n(self, &terms, y, yn))
+    }
+
+    /// The combined error norm of a [`CombinedEstimate`] (Hairer's
+    /// `dop853.f`, SciPy's `DOP853`): with `sc_i` the scale of [`Tol::norm`],
+    /// `E_x = Σ_i (Σ_j e_x,j k_j,i / sc_i)^2` for the tableau's `e_hi` and
+    /// the estimate's `e_lo`, `err = |h| E_hi / sqrt(n (E_hi + weight
+    /// E_lo))` (0 if both sums are 0); `None` if it or `y_new` is not finite.
+    #[inline(always)]
+    pub(crate) fn combined_norm<S: State>(
+        &self,
+        h: f64,
+        (e_hi, est): (&[f64], &CombinedEstimate),
+        k: &[S],
+        y: &[f64],
+        yn: &[f64],
+    ) -> Option<f64> {
+        let n = y.len();
+        if n == 0 {
+            return Some(0.0);
+        }
+        let hi = Terms::new(1.0, e_hi, k, n);
+        let lo = Terms::new(1.0, est.e_lo, k, n);
+        let (y, yn) = (&y[..n], &yn[..n]);
+        let (atol, rtol) = (&self.atol[..n], &self.rtol[..n]);
+        let (mut s_hi, mut s_lo) = (0.0f64, 0.0f64);
+        for i in 0..n {
+            let sc = atol[i] + rtol[i] * y[i].abs().max(yn[i].abs());
+            let (a, b) = (hi.sum_at(i) / sc, lo.sum_at(i) / sc);
+            s_hi += a * a + yn[i] * 0.0;
+            s_lo += b * b;
+        }
+        if s_hi == 0.0 && s_lo == 0.0 {
+            return Some(0.0);
+        }
+        let err = h.abs() * s_hi / (n as f64 * (s_hi + est.weight * s_lo)).sqrt();
+        err.is_finite().then_some(err)
     }
 
     /// RMS of `v_i / (atol_i + rtol_i |y_i|)` (initial-step norm).

@@ -3,13 +3,16 @@
 //! with Richardson extrapolation), and the [`Layout`] of a step's
 //! derivative buffers, which both drivers follow.
 
-use crate::tableau::{ButcherTableau, Interpolant, RK4};
+use crate::tableau::{ButcherTableau, CombinedEstimate, Interpolant, RK4};
 
 /// What an adaptive step is made of.
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Scheme {
     /// An embedded pair given by its (validated) tableau.
     Embedded(&'static ButcherTableau),
+    /// An embedded pair whose estimate `e` is combined with a second,
+    /// lower-order one (Hairer's DOP853).
+    Combined(&'static ButcherTableau, &'static CombinedEstimate),
     /// RK4 with step doubling and Richardson extrapolation.
     StepDoubling,
 }
@@ -19,6 +22,7 @@ impl Scheme {
     pub(crate) fn error_order(&self) -> u32 {
         match self {
             Scheme::Embedded(t) => t.error_order,
+            Scheme::Combined(t, est) => est.effective_order(t),
             Scheme::StepDoubling => RK4.order,
         }
     }
@@ -27,7 +31,7 @@ impl Scheme {
     /// is nonzero has its `f(t_new, y_new)` checked by the error norm already.
     pub(crate) fn layout(&self) -> Layout {
         match self {
-            Scheme::Embedded(t) => {
+            Scheme::Embedded(t) | Scheme::Combined(t, _) => {
                 let last = t.stages() - 1;
                 let seen_by_norm = t.fsal && t.e.is_some_and(|e| e[last] != 0.0);
                 Layout {

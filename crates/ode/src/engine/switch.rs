@@ -45,7 +45,7 @@
 //! point that did not halve the bracket is followed by the midpoint. It stops
 //! at a bracket of `1e-10` of the step (or 4 ulp of `t`) or after 40 points.
 
-use crate::dense::DenseStep;
+use crate::dense::{DenseStep, ExtraWork};
 use crate::tableau::Interpolant;
 use crate::{State, System};
 
@@ -263,16 +263,20 @@ impl<S: State> Switches<S> {
 }
 
 /// The dense output of a trial step (accepted or not): `k` holds its stages
-/// and, at `f_idx`, `f(t_new, y_new)`.
+/// and, at `f_idx`, `f(t_new, y_new)`; the extra stages of an extended
+/// interpolant, if any, are marked as not yet evaluated.
 #[inline]
-pub(crate) fn trial_dense<'a, S>(
+pub(crate) fn trial_dense<'a, S: State>(
     (t, t_new): (f64, f64),
-    y: &'a S,
-    y_new: &'a S,
+    (y, y_new): (&'a S, &'a S),
     k: &'a [S],
     (stages, f_idx): (usize, usize),
     interpolant: Interpolant,
+    extra: Option<&'a ExtraWork<'a, S>>,
 ) -> DenseStep<'a, S> {
+    if let Some(x) = extra {
+        x.begin_step();
+    }
     DenseStep {
         t_prev: t,
         t_new,
@@ -281,5 +285,6 @@ pub(crate) fn trial_dense<'a, S>(
         k: &k[..stages],
         f_new: &k[f_idx],
         interpolant,
+        extra,
     }
 }

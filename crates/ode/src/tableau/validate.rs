@@ -1,7 +1,7 @@
 //! [`ButcherTableau::validate`]: the checks a tableau passes before the
 //! engine runs it (see the parent module's docs for the list).
 
-use super::{ButcherTableau, Interpolant, MAX_STAGES, TABLEAU_TOL};
+use super::{ButcherTableau, ExtraStages, Interpolant, MAX_STAGES, TABLEAU_TOL};
 use crate::error::TableauError;
 
 type Check = Result<(), TableauError>;
@@ -62,7 +62,11 @@ impl ButcherTableau {
     /// coefficient finite; `c_i = Σ_j a_ij`, `Σ_i b_i = 1`, `Σ_i e_i = 0`
     /// and `e` not all zero; for an FSAL tableau `c_s = 1`, `b_s = 0` and
     /// the last row of `a` equal to `b`; for a polynomial interpolant
-    /// `Σ_j P_ij = b_i` (it ends on `y_new`); `order >= 1` and
+    /// `Σ_j P_ij = b_i` (it ends on `y_new`); for an extended one also at
+    /// most [`MAX_STAGES`] stages with the extra ones, `m` nodes and rows
+    /// (`"interpolant.c"`, `"interpolant.a"`; row `j` with `s + j` entries),
+    /// `s + m` rows of `P`, `c_j = Σ_l a_jl` and `Σ_j P_ij = 0` for an extra
+    /// stage; `order >= 1` and
     /// `1 <= error_order <= order`. Coefficient conditions hold to
     /// [`TABLEAU_TOL`] (absolute).
     ///
@@ -89,18 +93,27 @@ impl ButcherTableau {
                 max: MAX_STAGES,
             });
         }
-        let p = match self.interpolant {
-            Interpolant::Polynomial(p) => p,
-            Interpolant::Hermite => &[],
+        let (p, extra) = match self.interpolant {
+            Interpolant::Polynomial(p) => (p, None),
+            Interpolant::Hermite => (&[][..], None),
+            Interpolant::Extended(x) => (x.p, Some(x)),
         };
-        self.check_lengths(p)?;
-        self.check_finite(p)?;
-        self.check_sums(p)?;
+        if let Some(x) = extra {
+            if s + x.c.len() > MAX_STAGES {
+                return Err(TableauError::Stages {
+                    stages: s + x.c.len(),
+                    max: MAX_STAGES,
+                });
+            }
+        }
+        self.check_lengths(p, extra)?;
+        self.check_finite(p, extra)?;
+        self.check_sums(p, extra)?;
         self.check_fsal()?;
         self.check_orders()
     }
 
-    fn check_lengths(&self, p: &[&[f64]]) -> Check {
+    fn check_lengths(&self, p: &[&[f64]], extra: Option<&ExtraStages>) -> Check {
         let s = self.stages();
         length("a", None, s, self.a.len())?;
         for (i, row) in self.a.iter().enumerate() {
@@ -110,13 +123,22 @@ impl ButcherTableau {
         if let Some(e) = self.e {
             length("e", None, s, e.len())?;
         }
-        if let Interpolant::Polynomial(_) = self.interpolant {
-            length("interpolant", None, s, p.len())?;
+        match (self.interpolant, extra) {
+            (Interpolant::Polynomial(_), _) => length("interpolant", None, s, p.len())?,
+            (_, Some(x)) => {
+                let m = x.c.len();
+                length("interpolant.a", None, m, x.a.len())?;
+                for (j, row) in x.a.iter().enumerate() {
+                    length("interpolant.a", Some(j), s + j, row.len())?;
+                }
+                length("interpolant", None, s + m, p.len())?;
+            }
+            _ => {}
         }
         Ok(())
     }
 
-    fn check_finite(&self, p: &[&[f64]]) -> Check {
+    fn check_finite(&self, p: &[&[f64]], extra: Option<&ExtraStages>) -> Check {
         finite("c", None, self.c)?;
         for (i, row) in self.a.iter().enumerate() {
             finite("a", Some(i), row)?;
@@ -126,10 +148,16 @@ impl ButcherTableau {
         for (i, row) in p.iter().enumerate() {
             finite("interpolant", Some(i), row)?;
         }
+        if let Some(x) = extra {
+            finite("interpolant.c", None, x.c)?;
+            for (j, row) in x.a.iter().enumerate() {
+                finite("interpolant.a", Some(j), row)?;
+            }
+        }
         Ok(())
     }
 
-    fn check_sums(&self, p: &[&[f64]]) -> Check {
+    fn check_sums(&self, p: &[&[f64]], extra: Option<&ExtraStages>) -> Check {
         let sum = |v: &[f64]| v.iter().sum::<f64>();
         for (i, (row, &ci)) in self.a.iter().zip(self.c).enumerate() {
             close(("c", None, Some(i)), ci, sum(row), "c_i = Σ_j a_ij")?;
@@ -146,6 +174,20 @@ impl ButcherTableau {
         for (i, (row, &bi)) in p.iter().zip(self.b).enumerate() {
             let cond = "u(t_new) = y_new: Σ_j P_ij = b_i";
             close(("interpolant", Some(i), None), sum(row), bi, cond)?;
+        }
+        if let Some(x) = extra {
+            for (j, (row, &cj)) in x.a.iter().zip(x.c).enumerate() {
+                close(
+                    ("interpolant.c", None, Some(j)),
+                    cj,
+                    sum(row),
+                    "c_j = Σ_l a_jl",
+                )?;
+            }
+            for (i, row) in p.iter().enumerate().skip(self.stages()) {
+                let cond = "u(t_new) = y_new: Σ_j P_ij = 0 for an extra stage";
+                close(("interpolant", Some(i), None), sum(row), 0.0, cond)?;
+            }
         }
         Ok(())
     }
@@ -184,12 +226,12 @@ impl ButcherTableau {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{BS32, CASH_KARP, DOPRI5, RK4, TSIT5, VERN6};
+    use super::super::{BS32, CASH_KARP, DOP853, DOPRI5, RK4, TSIT5, VERN6};
     use super::*;
 
     #[test]
     fn the_crate_tableaux_are_valid() {
-        for t in [&RK4, &DOPRI5, &TSIT5, &VERN6, &BS32, &CASH_KARP] {
+        for t in [&RK4, &DOPRI5, &TSIT5, &VERN6, &BS32, &CASH_KARP, &DOP853] {
             assert_eq!(t.validate(), Ok(()), "{}", t.name);
         }
     }
@@ -200,7 +242,10 @@ mod tests {
         let cases: [(ButcherTableau, TableauError); 8] = [
             (
                 ButcherTableau { c: &[], ..RK4 },
-                TableauError::Stages { stages: 0, max: 9 },
+                TableauError::Stages {
+                    stages: 0,
+                    max: MAX_STAGES,
+                },
             ),
             (
                 ButcherTableau {
