@@ -158,8 +158,9 @@ fn references() -> Vec<Reference> {
         .collect()
 }
 
-const T_ARENSTORF: f64 = 17.065_216_560_157_962_558_891_720_624_9;
-const Y0_ARENSTORF: [f64; 4] = [0.994, 0.0, 0.0, -2.001_585_106_379_082_522_405_378_622_24];
+/// One period (HNW I eq. II.0.1: 17.0652165601579625588917206249, rounded to f64).
+const T_ARENSTORF: f64 = 17.065_216_560_157_964;
+const Y0_ARENSTORF: [f64; 4] = [0.994, 0.0, 0.0, -2.001_585_106_379_082_4];
 
 /// Arenstorf orbit (HNW I Sec. II.0, eq. 0.1).
 fn arenstorf(_t: f64, y: &[f64; 4], d: &mut [f64; 4]) {
