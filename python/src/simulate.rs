@@ -8,6 +8,7 @@
 
 use std::sync::Arc;
 
+use bearing_vibration::bearing_kinematics::check;
 use bearing_vibration::bearing_model::{DefectProfile, RollingElements};
 use bearing_vibration::dataset::Fault;
 use bearing_vibration::ode::DormandPrince54;
@@ -19,14 +20,14 @@ use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 
-use crate::errors::py_err;
+use crate::errors::py_err_named;
 
 /// The model preset of a bearing name: `6205` / `cwru_6205` (SKF 6205-2RS with Hertz
 /// contacts) or `paper_table_i` / `paper`.
 fn preset(name: &str) -> Result<Bearing, Error> {
     match name {
         "6205" | "6205-2RS JEM" => Ok(Bearing::Cwru6205),
-        other => Bearing::from_name(other),
+        other => Ok(Bearing::from_name(other)?),
     }
 }
 
@@ -87,7 +88,7 @@ fn parse_faults(faults_json: &str, rig: bool) -> Result<Vec<(Fault, bool)>, Erro
 /// CWRU drive end with its housing, whose bearing is the 6205).
 fn base_scenario(preset_name: Option<&str>, bearing: &str) -> Result<Scenario, Error> {
     match preset_name {
-        None => Scenario::new(preset(bearing)?),
+        None => Ok(Scenario::new(preset(bearing)?)?),
         Some(p) if is_cwru_rig(p) => {
             if !matches!(preset(bearing)?, Bearing::Cwru6205) {
                 return Err(Error::InvalidParameter {
@@ -96,7 +97,7 @@ fn base_scenario(preset_name: Option<&str>, bearing: &str) -> Result<Scenario, E
                     reason: "preset cwru_rig is the 6205 of the CWRU drive end".into(),
                 });
             }
-            CwruRig::new().scenario()
+            Ok(CwruRig::new().scenario()?)
         }
         Some(other) => Err(Error::InvalidParameter {
             name: "preset",
@@ -107,6 +108,10 @@ fn base_scenario(preset_name: Option<&str>, bearing: &str) -> Result<Scenario, E
         }),
     }
 }
+
+/// The Rust parameters that `simulate`'s keyword arguments set under another name, with
+/// the value unchanged (`rpm_end` is checked here instead: the ramp takes rad/s).
+const SIMULATE_NAMES: &[(&str, &str)] = &[("shaft_rpm", "rpm"), ("sample_rate_hz", "fs")];
 
 /// Simulates `bearing` (or the `preset`, `cwru_rig`: the CWRU drive end with housing,
 /// resonances, accelerometer and noise, the `simulate` example's `--preset cwru_rig`) at
@@ -169,6 +174,7 @@ pub fn simulate<'py>(
         }
         let rpm_start = s.shaft_rpm();
         if let Some(end) = rpm_end {
+            let end = check::finite("rpm_end", end)?;
             s = s.with_rpm_ramp(rpm_start, end, duration_s)?;
         }
         let slip_percent = preset_slip_percent(preset.unwrap_or(bearing), slip_percent);
@@ -243,7 +249,9 @@ pub fn simulate<'py>(
         }
         Ok((signal, de, meta.to_string()))
     };
-    let (signal, de, meta) = py.detach(run).map_err(py_err)?;
+    let (signal, de, meta) = py
+        .detach(run)
+        .map_err(|e| py_err_named(e, SIMULATE_NAMES))?;
     Ok((
         signal.t.into_pyarray(py),
         signal.ax.into_pyarray(py),

@@ -104,6 +104,8 @@ def test_diagnose_prewhitening_equals_the_cli(cwru_dir, prewhitening, tmp_path):
     cli = json.loads(subprocess.run(cmd, cwd=REPO, check=True, capture_output=True, text=True).stdout)
     for key in ("verdict", "grade", "band", "summary"):
         assert d[key] == cli[key], key
+    with pytest.raises(ValueError, match="`alpha` = 2"):
+        bv.diagnose(np.zeros(12_000) + np.random.default_rng(0).normal(size=12_000), 12_000.0, 1797.0, "6205", alpha=2.0)
     with pytest.raises(ValueError, match="prewhitening"):
         bv.diagnose(np.zeros(1000), fs=12_000.0, rpm=1797.0, prewhitening="whiten")
 
@@ -169,8 +171,11 @@ def test_simulate_outer_race_shows_bpfo_and_meta():
 
 
 def test_simulate_rejects_bad_arguments():
-    with pytest.raises(ValueError, match="shaft_rpm"):
+    # Errors name the Python keyword, not the Rust parameter it sets (`shaft_rpm`).
+    with pytest.raises(ValueError, match="`rpm` = -1"):
         bv.simulate(rpm=-1.0, duration_s=0.05)
+    with pytest.raises(ValueError, match="`fs` = -5"):
+        bv.simulate(fs=-5.0, duration_s=0.05)
     with pytest.raises(ValueError, match="unknown variant `cage`"):
         bv.simulate(faults=[{"race": "cage", "defect_deg": 0.0}], duration_s=0.05)
     with pytest.raises(ValueError, match="`ball` = 2"):
@@ -179,7 +184,7 @@ def test_simulate_rejects_bad_arguments():
         bv.simulate(faults=[{"race": "ball", "ball": 9, "defect_deg": 0.0}], duration_s=0.05)
     with pytest.raises(ValueError, match="slip_percent"):
         bv.simulate(slip_percent=20.0, duration_s=0.05)
-    with pytest.raises(ValueError, match="ramp_end_rad_s` = NaN"):
+    with pytest.raises(ValueError, match="`rpm_end` = NaN"):
         bv.simulate(rpm_end=float("nan"), duration_s=0.05)
     with pytest.raises(ValueError, match="unknown field `angle`"):
         bv.simulate(faults=[{"race": "outer", "angle": 0.0}], duration_s=0.05)

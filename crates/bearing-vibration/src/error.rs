@@ -1,9 +1,10 @@
-//! The facade's error type: every error of the workspace's crates in one enum.
+//! The facade's error type: every crate's error nested, with `From` for each, so that `?`
+//! works on any call of the workspace.
 
-pub use crate::io::FormatError;
+pub use bearing_io::FormatError;
 
-/// Any error of the workspace: I/O, file formats, integrator, model, diagnostics, or a bad
-/// parameter given to the facade itself.
+/// Any error of the workspace: each crate's error as it was returned, or a bad parameter
+/// given to the facade's studies.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
@@ -31,10 +32,49 @@ pub enum Error {
     /// JSON serialisation failed.
     #[error("JSON error: {0}")]
     Json(#[from] serde_json::Error),
-    /// A figure could not be drawn.
-    #[error("plotting error: {0}")]
-    Plot(String),
-    /// A parameter given to the facade is out of range.
+    /// A scenario could not be built, run or analysed ([`bearing_simulation`]).
+    #[error(transparent)]
+    Simulation(#[from] bearing_simulation::Error),
+    /// A figure, table or report could not be made ([`bearing_report`]).
+    #[error(transparent)]
+    Report(#[from] bearing_report::Error),
+    /// A rig, its measurement chain, identification or comparison failed ([`bearing_rig`]).
+    #[error(transparent)]
+    Rig(#[from] bearing_rig::Error),
+    /// The dataset engine failed ([`bearing_dataset`]).
+    #[error(transparent)]
+    Dataset(#[from] bearing_dataset::DatasetError),
+    /// An analysis without a line that a study's table needs.
+    #[error("`analysis`: the study needs the {line} line (outer family, >= 3 harmonics), the analysis has {present:?}")]
+    MissingLine {
+        /// The line needed (`BPFO`, `2×BPFO`, `FTF`, ...).
+        line: String,
+        /// The lines the analysis has.
+        present: Vec<String>,
+    },
+    /// A paper-table row asked of a run without a defect.
+    #[error("`defects` = none: the paper table needs a run with a defect")]
+    NoDefect,
+    /// The positions figure without the 6:00 record and the model's row at 270°.
+    #[error("`measured` ({records} records): needs the 6:00 record and a model row at 270°")]
+    NoReferencePosition {
+        /// How many measured records were given.
+        records: usize,
+    },
+    /// A folder without CWRU records.
+    #[error("`dir` = {}: holds no CWRU .npz record (e.g. 1797_OR_at6_7_DE12.npz)", dir.display())]
+    NoCwruRecords {
+        /// The folder.
+        dir: std::path::PathBuf,
+    },
+    /// A clock position that is not `h:00`.
+    #[error("`position` = {position}: not a clock position h:00")]
+    ClockPosition {
+        /// The position read from the file name.
+        position: String,
+    },
+    /// An argument of a front end (an example's flags, a Python argument) that its own
+    /// rules reject; the library's functions return the typed errors above.
     #[error("invalid parameter `{name}` = {value}: {reason}")]
     InvalidParameter {
         /// Parameter name.
@@ -44,4 +84,13 @@ pub enum Error {
         /// What is required.
         reason: String,
     },
+}
+
+impl From<bearing_io::Error> for Error {
+    fn from(e: bearing_io::Error) -> Self {
+        match e {
+            bearing_io::Error::Io(e) => Error::Io(e),
+            bearing_io::Error::Format(e) => Error::Format(e),
+        }
+    }
 }

@@ -11,8 +11,9 @@ use common::cwru_dir;
 
 use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 use bearing_vibration::measurement::{Background, MeasurementChain, NoiseLevel, SensorBand};
+use bearing_vibration::rig::Error;
 use bearing_vibration::rig::{edm_pit, identify, CwruFault, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
-use bearing_vibration::{io, study, Error};
+use bearing_vibration::{io, study};
 
 fn verdict(fault: CwruFault) -> (Verdict, String) {
     verdict_of(CwruRig::new().with_fault(fault).unwrap())
@@ -131,12 +132,8 @@ fn same_seed_same_record_other_seed_other_noise() {
 }
 
 fn name_of(e: Error) -> &'static str {
-    match e {
-        Error::InvalidParameter { name, .. } => name,
-        Error::Parameter(p) => p.name,
-        Error::Model(bearing_vibration::bearing_model::ModelError::Parameter(p)) => p.name,
-        other => panic!("not a parameter error: {other}"),
-    }
+    e.parameter_name()
+        .unwrap_or_else(|| panic!("not a parameter error: {e}"))
 }
 
 #[test]

@@ -82,10 +82,10 @@ pub fn write_paper_outputs(
     };
     let write_cols = |path: &Path, cols: &[(&str, &[f64])]| -> Result<(), Error> {
         match format {
-            DataFormat::Csv => io::write_csv(path, cols),
+            DataFormat::Csv => Ok(io::write_csv(path, cols)?),
             DataFormat::Npy => {
                 let c: Vec<&[f64]> = cols.iter().map(|(_, c)| *c).collect();
-                io::write_npy_columns(path, &c)
+                Ok(io::write_npy_columns(path, &c)?)
             }
         }
     };
@@ -300,7 +300,7 @@ impl CwruValidation {
 /// divided by its value at 6:00 (270°), versus the position in the paper's convention.
 ///
 /// # Errors
-/// [`Error::Plot`] if drawing fails; [`Error::InvalidParameter`] if `measured` has no
+/// [`Error::Report`] if drawing fails; [`Error::NoReferencePosition`] if `measured` has no
 /// 6:00 record or the two lists differ in length.
 pub fn positions_figure(measured: &[PositionRow], model: &[AngleRow]) -> Result<String, Error> {
     let mut pairs: Vec<(&PositionRow, &AngleRow)> = measured
@@ -316,10 +316,8 @@ pub fn positions_figure(measured: &[PositionRow], model: &[AngleRow]) -> Result<
         .iter()
         .find(|(m, _)| m.angle_deg == 270.0)
         .copied()
-        .ok_or_else(|| Error::InvalidParameter {
-            name: "measured",
-            value: format!("{} records", measured.len()),
-            reason: "needs the 6:00 record and a model row at 270°".into(),
+        .ok_or(Error::NoReferencePosition {
+            records: measured.len(),
         })?;
     pairs.sort_by(|a, b| a.0.angle_deg.total_cmp(&b.0.angle_deg));
     let x: Vec<f64> = pairs.iter().map(|(m, _)| m.angle_deg).collect();
@@ -336,7 +334,7 @@ pub fn positions_figure(measured: &[PositionRow], model: &[AngleRow]) -> Result<
         .map(|(_, r)| r.bpfo_amplitude / reference.1.bpfo_amplitude)
         .collect();
     let pr: Vec<f64> = pairs.iter().map(|(_, r)| r.rms / reference.1.rms).collect();
-    plot::curves(
+    Ok(plot::curves(
         "CWRU outer-race 0.007 in records vs model (relative to 6:00 = 270°)",
         "defect position (deg, paper convention: 0 = 3:00, 90 = 12:00, 270 = 6:00)",
         "value relative to 6:00 (ratio)",
@@ -362,5 +360,5 @@ pub fn positions_figure(measured: &[PositionRow], model: &[AngleRow]) -> Result<
                 y: &pr,
             },
         ],
-    )
+    )?)
 }
