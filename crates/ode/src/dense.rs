@@ -223,7 +223,7 @@ impl<'a, S: State> DenseStep<'a, S> {
                     *wi = h * theta * row.iter().rev().fold(0.0, |acc, &c| acc * theta + c);
                 }
                 let m = p.len().min(MAX_STAGES);
-                combine(out, y0, 1.0, &w[..m], self.k);
+                combine::<0, S>(out, y0, 1.0, &w[..m], self.k);
             }
             Interpolant::Extended(x) => {
                 let Some(extra) = self.extra else {

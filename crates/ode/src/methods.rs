@@ -90,7 +90,9 @@ impl Integrator for Rk4 {
         t_end: f64,
         observer: &mut O,
     ) -> Result<Stats, OdeError> {
-        integrate_fixed(&RK4, self.h, system, t0, y0, t_end, observer)
+        integrate_fixed::<{ RK4.stages() }, S, Sys, O>(
+            &RK4, self.h, system, t0, y0, t_end, observer,
+        )
     }
 }
 
@@ -135,7 +137,17 @@ macro_rules! adaptive_method {
                 t_end: f64,
                 observer: &mut O,
             ) -> Result<Stats, OdeError> {
-                integrate_adaptive(&$scheme, &self.settings, system, t0, y0, t_end, observer)
+                // the scheme's stage count is a constant: only its stages
+                // are unrolled
+                integrate_adaptive::<{ $scheme.unroll() }, S, Sys, O>(
+                    &$scheme,
+                    &self.settings,
+                    system,
+                    t0,
+                    y0,
+                    t_end,
+                    observer,
+                )
             }
         }
     };
@@ -274,7 +286,7 @@ impl Integrator for FixedRk {
         t_end: f64,
         observer: &mut O,
     ) -> Result<Stats, OdeError> {
-        integrate_fixed(self.tableau, self.h, system, t0, y0, t_end, observer)
+        integrate_fixed::<0, S, Sys, O>(self.tableau, self.h, system, t0, y0, t_end, observer)
     }
 }
 
@@ -352,6 +364,6 @@ impl Integrator for AdaptiveRk {
         observer: &mut O,
     ) -> Result<Stats, OdeError> {
         let scheme = Scheme::Embedded(self.tableau);
-        integrate_adaptive(&scheme, &self.settings, system, t0, y0, t_end, observer)
+        integrate_adaptive::<0, S, Sys, O>(&scheme, &self.settings, system, t0, y0, t_end, observer)
     }
 }

@@ -153,7 +153,7 @@ pub struct ButcherTableau {
 
 impl ButcherTableau {
     /// Number of stages `s`.
-    pub fn stages(&self) -> usize {
+    pub const fn stages(&self) -> usize {
         self.c.len()
     }
 }

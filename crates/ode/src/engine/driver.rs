@@ -17,7 +17,15 @@
 //!
 //! Both are always inlined into each method's `integrate`, so that for the
 //! named methods the tableau is a compile-time constant and the stage loops,
-//! zero weights and the `combine` dispatch fold away.
+//! zero weights and the `combine` dispatch fold away. `UNROLL` is the
+//! method's stage count (`Scheme::unroll`): only that many stages are
+//! unrolled, and stage `i`'s dispatch on its term count only compiles the
+//! counts up to `i`. The methods of a run-time tableau (`FixedRk`,
+//! `AdaptiveRk`) pass `UNROLL = 0`: their stages run in a loop and their
+//! combinations and norm are single non-generic functions. Either way the
+//! code inlined into each state and system type before the constants fold
+//! stays small; with 16 stages allowed, 15 unrolled stages of 17 term counts
+//! each had multiplied the build time of the test binaries.
 
 use super::control::{ulp, StepControl};
 use super::hinit::initial_step;
@@ -30,13 +38,16 @@ use crate::error::{check_span, OdeError};
 use crate::settings::AdaptiveSettings;
 use crate::stats::Stats;
 use crate::tableau::{ButcherTableau, RK4};
+
+/// The stages of [`RK4`], the unrolled count of step doubling.
+const RK4_STAGES: usize = RK4.stages();
 use crate::{State, System};
 
 /// One attempted adaptive step: writes `y_new`, returns the error norm
 /// (`None` if non-finite) and counts evaluations.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn attempt<S: State, Sys: System<S>>(
+fn attempt<const UNROLL: usize, S: State, Sys: System<S>>(
     scheme: Scheme,
     sys: &Sys,
     t: f64,
@@ -51,13 +62,13 @@ fn attempt<S: State, Sys: System<S>>(
     match scheme {
         Scheme::Embedded(tab) => {
             let [y_stage, _, _] = aux;
-            *evals += rk_stages(tab, sys, t, y, h, k, y_new, y_stage);
+            *evals += rk_stages::<UNROLL, S, Sys>(tab, sys, t, y, h, k, y_new, y_stage);
             let e = tab.e.unwrap_or(&[]);
-            tol.norm(h, e, k, y.as_slice(), y_new.as_slice())
+            tol.norm::<UNROLL, S>(h, e, k, y.as_slice(), y_new.as_slice())
         }
         Scheme::Combined(tab, est) => {
             let [y_stage, _, _] = aux;
-            *evals += rk_stages(tab, sys, t, y, h, k, y_new, y_stage);
+            *evals += rk_stages::<UNROLL, S, Sys>(tab, sys, t, y, h, k, y_new, y_stage);
             let e = tab.e.unwrap_or(&[]);
             tol.combined_norm(h, (e, est), k, y.as_slice(), y_new.as_slice())
         }
@@ -65,10 +76,11 @@ fn attempt<S: State, Sys: System<S>>(
             let [y_stage, y_big, y_mid] = aux;
             let (first, second) = k.split_at_mut(4);
             // one step of h, then two of h/2 (k[0] = f(t, y) is shared)
-            *evals += rk_stages(&RK4, sys, t, y, h, first, y_big, y_stage);
-            *evals += rk_stages(&RK4, sys, t, y, 0.5 * h, first, y_mid, y_stage);
+            *evals += rk_stages::<RK4_STAGES, S, Sys>(&RK4, sys, t, y, h, first, y_big, y_stage);
+            *evals +=
+                rk_stages::<RK4_STAGES, S, Sys>(&RK4, sys, t, y, 0.5 * h, first, y_mid, y_stage);
             sys.rhs(t + 0.5 * h, y_mid, &mut second[0]);
-            *evals += 1 + rk_stages(
+            *evals += 1 + rk_stages::<RK4_STAGES, S, Sys>(
                 &RK4,
                 sys,
                 t + 0.5 * h,
@@ -85,7 +97,7 @@ fn attempt<S: State, Sys: System<S>>(
                 *n += *b;
             }
             let e = std::slice::from_ref(y_big);
-            tol.norm(1.0, &[1.0], e, y.as_slice(), y_new.as_slice())
+            tol.norm::<1, S>(1.0, &[1.0], e, y.as_slice(), y_new.as_slice())
         }
     }
 }
@@ -155,7 +167,7 @@ fn finish_step<S: State, Sys: System<S>, O: Observer<S>>(
 
 /// The adaptive driver shared by every embedded pair and step doubling.
 #[inline(always)]
-pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
+pub(crate) fn integrate_adaptive<const UNROLL: usize, S: State, Sys: System<S>, O: Observer<S>>(
     scheme: &Scheme,
     set: &AdaptiveSettings,
     sys: &Sys,
@@ -218,7 +230,7 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
         }
         attempts += 1;
         let (h_step, t_new) = ctl.clip(t, h, t_end, set.h_max);
-        let err = attempt(
+        let err = attempt::<UNROLL, S, Sys>(
             scheme,
             sys,
             t,
@@ -301,7 +313,7 @@ pub(crate) fn integrate_adaptive<S: State, Sys: System<S>, O: Observer<S>>(
 /// The fixed-step driver for any tableau: `n = ceil((t_end - t0)/h)` steps
 /// at `t0 + i h`, the last one ending exactly at `t_end`.
 #[inline(always)]
-pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
+pub(crate) fn integrate_fixed<const UNROLL: usize, S: State, Sys: System<S>, O: Observer<S>>(
     tab: &ButcherTableau,
     h: f64,
     sys: &Sys,
@@ -336,7 +348,8 @@ pub(crate) fn integrate_fixed<S: State, Sys: System<S>, O: Observer<S>>(
         if h_step <= 0.0 {
             return Err(OdeError::StepSizeUnderflow { t, h });
         }
-        stats.rhs_evals += rk_stages(tab, sys, t, &y, h_step, &mut k, &mut y_new, &mut y_stage);
+        stats.rhs_evals +=
+            rk_stages::<UNROLL, S, Sys>(tab, sys, t, &y, h_step, &mut k, &mut y_new, &mut y_stage);
         check_finite(&y_new, t_new)?;
         let step = (t, t_new, h_step);
         let control = finish_step(

@@ -9,8 +9,12 @@
 //! the components with the zero weights skipped. With a constant tableau
 //! (each named method inlines the driver) the weights, their count and the
 //! unrolled stage loop fold to constants, and each combination compiles to
-//! one straight, vectorised loop; with a run-time tableau (a user's own) the
-//! same code runs with the weights read at run time.
+//! one straight, vectorised loop. With a run-time tableau (a user's own,
+//! `UNROLL = 0`) the stages run in a loop and every combination goes
+//! through one non-generic function, [`combine_terms`], compiled once for
+//! the crate: inlining and unrolling code whose weights are not constants
+//! gains nothing and multiplies the code per state and system type (with
+//! 16 stages, 15 unrolled stages of 17 term counts each).
 
 use crate::tableau::{ButcherTableau, MAX_STAGES};
 use crate::{State, System};
@@ -112,7 +116,36 @@ pub(crate) fn term_sum<const M: usize>(
 
 /// Calls `f::<M>(args..)` with `M` the run-time term count `m` (a constant
 /// after inlining for a constant tableau, so the match folds away).
+///
+/// `with_term_count!(K; m, f(args..), fallback)`: only the arms `M <= K`
+/// are compiled, `K` a const generic of the caller (their guards are
+/// constants, removed before any inlining), and a count above `K` (not
+/// reached by a valid tableau) runs `fallback`. A stage row `i` has at most
+/// `i` terms: bounding each stage's dispatch by its index keeps the code
+/// that is inlined before the constants fold small.
 macro_rules! with_term_count {
+    ($k:ident; $m:expr, $f:ident($($arg:expr),*), $fallback:expr) => {
+        match $m {
+            0 => $f::<0>($($arg),*),
+            1 if const { $k >= 1 } => $f::<1>($($arg),*),
+            2 if const { $k >= 2 } => $f::<2>($($arg),*),
+            3 if const { $k >= 3 } => $f::<3>($($arg),*),
+            4 if const { $k >= 4 } => $f::<4>($($arg),*),
+            5 if const { $k >= 5 } => $f::<5>($($arg),*),
+            6 if const { $k >= 6 } => $f::<6>($($arg),*),
+            7 if const { $k >= 7 } => $f::<7>($($arg),*),
+            8 if const { $k >= 8 } => $f::<8>($($arg),*),
+            9 if const { $k >= 9 } => $f::<9>($($arg),*),
+            10 if const { $k >= 10 } => $f::<10>($($arg),*),
+            11 if const { $k >= 11 } => $f::<11>($($arg),*),
+            12 if const { $k >= 12 } => $f::<12>($($arg),*),
+            13 if const { $k >= 13 } => $f::<13>($($arg),*),
+            14 if const { $k >= 14 } => $f::<14>($($arg),*),
+            15 if const { $k >= 15 } => $f::<15>($($arg),*),
+            16 if const { $k >= 16 } => $f::<16>($($arg),*),
+            _ => $fallback,
+        }
+    };
     ($m:expr, $f:ident($($arg:expr),*)) => {
         match $m {
             0 => $f::<0>($($arg),*),
@@ -139,14 +172,43 @@ pub(crate) use with_term_count;
 
 /// `out = base + h Σ_j w_j k_j`, zero weights skipped, in a single pass
 /// over the components (each element's sum is formed in registers).
+/// `K > 0`: the weights are constants (a named method's tableau) with at
+/// most `K` nonzero ones, and the dispatch on the term count is inlined and
+/// folds away. `K = 0`: run-time weights, the combination is
+/// [`combine_terms`], the same arithmetic in one call.
 #[inline(always)]
-pub(crate) fn combine<S: State>(out: &mut [f64], base: &[f64], h: f64, w: &[f64], k: &[S]) {
+pub(crate) fn combine<const K: usize, S: State>(
+    out: &mut [f64],
+    base: &[f64],
+    h: f64,
+    w: &[f64],
+    k: &[S],
+) {
     let terms = Terms::new(h, w, k, out.len());
-    with_term_count!(terms.m, combine_n(out, base, &terms));
+    if const { K == 0 } {
+        combine_terms(out, base, &terms);
+    } else {
+        with_term_count!(
+            K; terms.m,
+            combine_n(out, base, &terms),
+            combine_terms(out, base, &terms)
+        );
+    }
+}
+
+/// `out = base + Σ_l c_l k_l` over the terms of a combination whose weights
+/// are only known at run time (a user's tableau, the dense output's
+/// polynomial weights): [`combine_n`] for the run's term count, not inlined
+/// and not generic, so the crate holds one copy. Bit-identical to the
+/// inlined form (the same sums in the same order).
+#[inline(never)]
+pub(crate) fn combine_terms(out: &mut [f64], base: &[f64], terms: &Terms<'_>) {
+    with_term_count!(terms.m, combine_n(out, base, terms));
 }
 
 /// `out = base + h (Σ_j w1_j k1_j + Σ_j w2_j k2_j)`: [`combine`] over two
-/// stage lists (the extra stages of an extended interpolant).
+/// stage lists (the extra stages of an extended interpolant), weights read
+/// at run time ([`combine_terms`]).
 #[inline]
 pub(crate) fn combine_two<S: State>(
     out: &mut [f64],
@@ -156,7 +218,7 @@ pub(crate) fn combine_two<S: State>(
     second: (&[f64], &[S]),
 ) {
     let terms = Terms::two(h, first, second, out.len());
-    with_term_count!(terms.m, combine_n(out, base, &terms));
+    combine_terms(out, base, &terms);
 }
 
 /// [`combine`] with `M` terms known at compile time.
@@ -169,10 +231,12 @@ fn combine_n<const M: usize>(out: &mut [f64], base: &[f64], terms: &Terms<'_>) {
     }
 }
 
-/// One stage `i` of `tab` (see [`rk_stages`]); nothing for `i >= s`.
+/// One stage `i` of `tab` (see [`rk_stages`]); nothing for `i >= s`. `K`:
+/// the bound of [`combine`] on the row's terms (`i` for a constant tableau,
+/// 0 for a run-time one).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn rk_stage<S: State, Sys: System<S>>(
+fn rk_stage<const K: usize, S: State, Sys: System<S>>(
     i: usize,
     tab: &ButcherTableau,
     sys: &Sys,
@@ -193,7 +257,7 @@ fn rk_stage<S: State, Sys: System<S>>(
     } else {
         y_stage
     };
-    combine(arg.as_mut_slice(), y.as_slice(), h, tab.a[i], done);
+    combine::<K, S>(arg.as_mut_slice(), y.as_slice(), h, tab.a[i], done);
     sys.rhs(t + tab.c[i] * h, arg, &mut rest[0]);
 }
 
@@ -201,13 +265,16 @@ fn rk_stage<S: State, Sys: System<S>>(
 /// given; writes the propagated solution into `y_out`. For FSAL tableaux the
 /// last stage is `f(t + h, y_out)`. Returns the number of evaluations.
 ///
-/// The stage loop is unrolled by hand (literal stage indices, one call per
-/// stage up to [`MAX_STAGES`]): with a constant tableau every row's weights
-/// are then constants, zero weights vanish and each combination is a
-/// fixed-length loop.
+/// `UNROLL > 0`: `tab` is a compile-time constant of `UNROLL` stages (a
+/// named method). The stage loop is unrolled by hand (literal stage
+/// indices, one call per stage up to `UNROLL`, the calls beyond it not
+/// compiled), so that every row's weights are constants, zero weights
+/// vanish and each combination is a fixed-length loop. `UNROLL = 0`: a
+/// run-time tableau (`FixedRk`, `AdaptiveRk`); the stages run in a plain
+/// loop, each combination a call of [`combine_terms`].
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub(crate) fn rk_stages<S: State, Sys: System<S>>(
+pub(crate) fn rk_stages<const UNROLL: usize, S: State, Sys: System<S>>(
     tab: &ButcherTableau,
     sys: &Sys,
     t: f64,
@@ -219,23 +286,64 @@ pub(crate) fn rk_stages<S: State, Sys: System<S>>(
 ) -> usize {
     let s = tab.stages();
     debug_assert!(s <= MAX_STAGES);
-    rk_stage(1, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(2, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(3, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(4, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(5, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(6, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(7, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(8, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(9, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(10, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(11, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(12, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(13, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(14, tab, sys, t, y, h, k, y_out, y_stage);
-    rk_stage(15, tab, sys, t, y, h, k, y_out, y_stage);
+    if const { UNROLL > 0 } {
+        debug_assert!(
+            s <= UNROLL,
+            "{} has {s} stages, unrolled {UNROLL}",
+            tab.name
+        );
+        if const { 1 < UNROLL } {
+            rk_stage::<1, S, Sys>(1, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 2 < UNROLL } {
+            rk_stage::<2, S, Sys>(2, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 3 < UNROLL } {
+            rk_stage::<3, S, Sys>(3, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 4 < UNROLL } {
+            rk_stage::<4, S, Sys>(4, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 5 < UNROLL } {
+            rk_stage::<5, S, Sys>(5, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 6 < UNROLL } {
+            rk_stage::<6, S, Sys>(6, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 7 < UNROLL } {
+            rk_stage::<7, S, Sys>(7, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 8 < UNROLL } {
+            rk_stage::<8, S, Sys>(8, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 9 < UNROLL } {
+            rk_stage::<9, S, Sys>(9, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 10 < UNROLL } {
+            rk_stage::<10, S, Sys>(10, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 11 < UNROLL } {
+            rk_stage::<11, S, Sys>(11, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 12 < UNROLL } {
+            rk_stage::<12, S, Sys>(12, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 13 < UNROLL } {
+            rk_stage::<13, S, Sys>(13, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 14 < UNROLL } {
+            rk_stage::<14, S, Sys>(14, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+        if const { 15 < UNROLL } {
+            rk_stage::<15, S, Sys>(15, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+    } else {
+        for i in 1..s.min(MAX_STAGES) {
+            rk_stage::<0, S, Sys>(i, tab, sys, t, y, h, k, y_out, y_stage);
+        }
+    }
     if !tab.fsal {
-        combine(y_out.as_mut_slice(), y.as_slice(), h, tab.b, k);
+        combine::<UNROLL, S>(y_out.as_mut_slice(), y.as_slice(), h, tab.b, k);
     }
     s - 1
 }

@@ -54,8 +54,11 @@ impl Tol {
     /// RMS of `e_i / (atol_i + rtol_i max(|y_i|, |y_new_i|))` (Hairer's
     /// norm) of the error `e = h Σ_j w_j k_j`, formed component by component
     /// in the same pass (never stored); `None` if it or `y_new` is not finite.
+    /// `K` as for [`combine`](super::kernel::combine): `K > 0`, constant
+    /// weights (at most `K` nonzero) fold the dispatch on the term count;
+    /// `K = 0`, run-time weights go through [`Tol::norm_terms`].
     #[inline(always)]
-    pub(crate) fn norm<S: State>(
+    pub(crate) fn norm<const K: usize, S: State>(
         &self,
         h: f64,
         w: &[f64],
@@ -64,7 +67,23 @@ impl Tol {
         yn: &[f64],
     ) -> Option<f64> {
         let terms = Terms::new(h, w, k, y.len());
-        with_term_count!(terms.m, norm_n(self, &terms, y, yn))
+        if const { K == 0 } {
+            self.norm_terms(&terms, y, yn)
+        } else {
+            with_term_count!(
+                K; terms.m,
+                norm_n(self, &terms, y, yn),
+                self.norm_terms(&terms, y, yn)
+            )
+        }
+    }
+
+    /// [`Tol::norm`] of terms whose weights are only known at run time (a
+    /// user's tableau): not inlined and not generic (one copy in the
+    /// crate), bit-identical to the inlined form.
+    #[inline(never)]
+    pub(crate) fn norm_terms(&self, terms: &Terms<'_>, y: &[f64], yn: &[f64]) -> Option<f64> {
+        with_term_count!(terms.m, norm_n(self, terms, y, yn))
     }
 
     /// The combined error norm of a [`CombinedEstimate`] (Hairer's
@@ -220,13 +239,17 @@ mod tests {
             sum += (e / sc).powi(2);
         }
         let want = (sum / n as f64).sqrt();
-        let got = tol.norm(h, &w, &k, &y, &yn).unwrap();
+        let got = tol.norm::<2, _>(h, &w, &k, &y, &yn).unwrap();
         assert!((got - want).abs() <= 1e-14 * want, "{got} vs {want}");
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             for i in 0..n {
                 let mut yb = yn;
                 yb[i] = bad;
-                assert_eq!(tol.norm(h, &w, &k, &y, &yb), None, "y_new[{i}] = {bad}");
+                assert_eq!(
+                    tol.norm::<2, _>(h, &w, &k, &y, &yb),
+                    None,
+                    "y_new[{i}] = {bad}"
+                );
             }
         }
     }
@@ -234,7 +257,9 @@ mod tests {
     /// The blocked norm sums in the order of a direct four-way sum
     /// (`acc[i % 4]` in increasing `i`, the last `n mod 4` into `acc[0]`,
     /// then `(acc0 + acc1) + (acc2 + acc3)`), bit for bit, for every length
-    /// up to three blocks and beyond, so that no result of a run moves.
+    /// up to three blocks and beyond, so that no result of a run moves; the
+    /// inlined (constant tableau) and the non-inlined (run-time tableau)
+    /// forms alike.
     #[test]
     fn blocked_norm_is_bit_identical_to_the_direct_four_way_sum() {
         for n in 1..=3 * super::BLOCK + 7 {
@@ -266,8 +291,15 @@ mod tests {
                 acc[0] += sq(i);
             }
             let want = (((acc[0] + acc[1]) + (acc[2] + acc[3])) / n as f64).sqrt();
-            let got = tol.norm(h, &w, &k, &y, &yn).unwrap();
+            let got = tol.norm::<2, _>(h, &w, &k, &y, &yn).unwrap();
             assert_eq!(got.to_bits(), want.to_bits(), "n = {n}: {got} vs {want}");
+            // the run-time-tableau path (one non-inlined copy) sums alike
+            let run_time = tol.norm::<0, _>(h, &w, &k, &y, &yn).unwrap();
+            assert_eq!(
+                run_time.to_bits(),
+                want.to_bits(),
+                "n = {n}: {run_time} vs {want}"
+            );
         }
     }
 }

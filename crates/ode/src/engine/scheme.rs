@@ -27,6 +27,16 @@ impl Scheme {
         }
     }
 
+    /// The stages the kernel unrolls for this scheme when it is a
+    /// compile-time constant (a named method): the tableau's stage count,
+    /// [`RK4`]'s for step doubling.
+    pub(crate) const fn unroll(&self) -> usize {
+        match self {
+            Scheme::Embedded(t) | Scheme::Combined(t, _) => t.stages(),
+            Scheme::StepDoubling => RK4.stages(),
+        }
+    }
+
     /// The buffers of an adaptive step. An FSAL pair whose last error weight
     /// is nonzero has its `f(t_new, y_new)` checked by the error norm already.
     pub(crate) fn layout(&self) -> Layout {
