@@ -18,6 +18,13 @@ use bearing_rig::measurement::NoiseLevel;
 use bearing_rig::{ChannelOptions, CwruFault, CwruRig};
 use parquet::record::Field;
 
+mod common;
+use common::{bits, field, table};
+
+fn out(name: &str) -> PathBuf {
+    common::out("bv-dataset", name)
+}
+
 const TINY: &str = r#"
 master_seed = 5
 records_per_shard = 2
@@ -42,14 +49,6 @@ fn tiny() -> Spec {
     Spec::from_toml_str(&TINY.replace("dtype_check = 0\n", "")).unwrap()
 }
 
-fn out(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("bv-dataset")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
 fn quiet() -> Options {
     Options::default().with_progress(false)
 }
@@ -66,26 +65,6 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
             )
         })
         .collect()
-}
-
-/// The rows of a dataset's metadata table, read with parquet's reader.
-fn table(dir: &Path) -> Vec<parquet::record::Row> {
-    use parquet::file::reader::{FileReader, SerializedFileReader};
-    let reader =
-        SerializedFileReader::new(std::fs::File::open(dir.join(METADATA)).unwrap()).unwrap();
-    reader
-        .get_row_iter(None)
-        .unwrap()
-        .map(|r| r.unwrap())
-        .collect()
-}
-
-/// The value of column `name` in a table row.
-fn field(r: &parquet::record::Row, name: &str) -> Field {
-    r.get_column_iter()
-        .find(|(n, _)| n.as_str() == name)
-        .map(|(_, v)| v.clone())
-        .unwrap()
 }
 
 #[test]
@@ -424,10 +403,6 @@ slip_percent = 0.5
 
 fn spec() -> Spec {
     Spec::from_toml_str(RIG).unwrap()
-}
-
-fn bits(x: &[f64]) -> Vec<u64> {
-    x.iter().map(|v| v.to_bits()).collect()
 }
 
 #[test]

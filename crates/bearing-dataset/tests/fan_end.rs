@@ -4,12 +4,19 @@
 //! had, and a measured channel of the other end is a typed error naming
 //! `signal.channels`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use bearing_dataset::{generate, DatasetError, Options, Selection, Spec, METADATA};
+use bearing_dataset::{generate, DatasetError, Options, Selection, Spec};
 use bearing_rig::fan_end::{RigEnd, FE_HOUSING_MASS_KG, FE_LOAD_N, FE_NOISE_DENSITY_M_S2};
 use bearing_rig::{CwruFault, CwruRig, RigDynamics};
 use parquet::record::Field;
+
+mod common;
+use common::{bits, field, table};
+
+fn out(name: &str) -> PathBuf {
+    common::out("bv-dataset-fe", name)
+}
 
 /// A fan-end outer-race group (0.15 s records after the rig's 0.1 s settling) and a
 /// healthy fan-end group whose housing mass is drawn per record.
@@ -31,36 +38,6 @@ label = "normal"
 preset = "cwru_rig_fe"
 housing_mass_kg = { uniform = [2.0, 3.5] }
 "#;
-
-fn bits(x: &[f64]) -> Vec<u64> {
-    x.iter().map(|v| v.to_bits()).collect()
-}
-
-fn out(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("bv-dataset-fe")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-fn table(dir: &Path) -> Vec<parquet::record::Row> {
-    use parquet::file::reader::{FileReader, SerializedFileReader};
-    let reader =
-        SerializedFileReader::new(std::fs::File::open(dir.join(METADATA)).unwrap()).unwrap();
-    reader
-        .get_row_iter(None)
-        .unwrap()
-        .map(|r| r.unwrap())
-        .collect()
-}
-
-fn field(r: &parquet::record::Row, name: &str) -> Field {
-    r.get_column_iter()
-        .find(|(n, _)| n.as_str() == name)
-        .map(|(_, v)| v.clone())
-        .unwrap()
-}
 
 #[test]
 fn a_fan_end_record_of_the_spec_is_the_fan_end_rigs_record() {

@@ -6,9 +6,12 @@
 //! every kind of bad input is a typed error naming `group[i].field`.
 
 use bearing_dataset::spec::dynamics_fields;
-use bearing_dataset::{generate, Options, Selection, Spec, METADATA};
-use bearing_rig::{CwruFault, CwruRig, RigDynamics};
+use bearing_dataset::{generate, Options, Selection, Spec};
+use bearing_rig::RigDynamics;
 use parquet::record::Field;
+
+mod common;
+use common::{bits, field, outer_rig, table};
 
 /// Records drawn for the distribution tests (no simulation: the spec alone).
 const DRAWS: u64 = 4000;
@@ -131,10 +134,6 @@ fn correlation(a: &[f64], b: &[f64]) -> f64 {
     cov / (va * vb).sqrt()
 }
 
-fn bits(x: &[f64]) -> Vec<u64> {
-    x.iter().map(|v| v.to_bits()).collect()
-}
-
 #[test]
 fn a_randomised_record_is_the_rigs_record_with_the_drawn_path() {
     let spec = Spec::from_toml_str(&rig_spec(
@@ -165,16 +164,7 @@ fn a_randomised_record_is_the_rigs_record_with_the_drawn_path() {
         .unwrap()
         .with_sensor_gain(gain)
         .unwrap();
-    let rig = CwruRig::new()
-        .with_fault(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        })
-        .unwrap()
-        .with_duration_s(0.25)
-        .unwrap()
-        .with_slip_seed(rec.seed)
-        .with_seed(rec.seed);
+    let rig = outer_rig(rec.seed).with_seed(rec.seed);
     let n = spec.signal().samples();
     let got = rec.simulate(spec.signal()).unwrap();
     let want = rig.clone().with_dynamics(dynamics).simulate().unwrap();
@@ -195,22 +185,13 @@ fn the_table_holds_every_drawn_value() {
     let _ = std::fs::remove_dir_all(&dir);
     let opts = Options::default().with_progress(false);
     generate(&spec, &dir, &Selection::All, &opts).unwrap();
-    let file = std::fs::File::open(dir.join(METADATA)).unwrap();
-    let reader = parquet::file::reader::SerializedFileReader::new(file).unwrap();
-    let rows: Vec<_> = parquet::file::reader::FileReader::get_row_iter(&reader, None)
-        .unwrap()
-        .map(|r| r.unwrap())
-        .collect();
+    let rows = table(&dir);
     assert_eq!(rows.len(), 2);
     for (id, row) in rows.iter().enumerate() {
         let rec = spec.record(id as u64).unwrap();
         let values = rec.sensor.unwrap().dynamics;
         for (name, want) in dynamics_fields().iter().zip(values) {
-            let got = row
-                .get_column_iter()
-                .find(|(n, _)| n.as_str() == *name)
-                .map(|(_, v)| v.clone());
-            assert_eq!(got, Some(Field::Double(want)), "record {id}: {name}");
+            assert_eq!(field(row, name), Field::Double(want), "record {id}: {name}");
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
@@ -328,16 +309,7 @@ fn backgrounds_are_drawn_per_record_at_a_drawn_offset() {
         .chain("cwru_rig", rec.seed, 12_000.0)
         .unwrap()
         .unwrap();
-    let rig = CwruRig::new()
-        .with_fault(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        })
-        .unwrap()
-        .with_duration_s(0.25)
-        .unwrap()
-        .with_slip_seed(rec.seed)
-        .with_chain(chain);
+    let rig = outer_rig(rec.seed).with_chain(chain);
     let n = spec.signal().samples();
     let got = rec.simulate(spec.signal()).unwrap();
     assert_eq!(bits(&got[0]), bits(&rig.simulate().unwrap().sensor_g[..n]));

@@ -1,0 +1,59 @@
+//! The dataset tests' shared harness: an output folder per test, the metadata table read
+//! back with parquet's reader, a column of a row, the bits of a signal, and the rig record
+//! the randomisation tests rebuild by hand.
+#![allow(dead_code)] // each test binary uses its part
+
+use std::path::{Path, PathBuf};
+
+use bearing_dataset::METADATA;
+use bearing_rig::{CwruFault, CwruRig};
+use parquet::record::Field;
+
+/// An empty folder `name` under the test's target folder, in `group`.
+pub fn out(group: &str, name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(group)
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// Every row of the metadata table of the dataset in `dir`.
+pub fn table(dir: &Path) -> Vec<parquet::record::Row> {
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    let reader =
+        SerializedFileReader::new(std::fs::File::open(dir.join(METADATA)).unwrap()).unwrap();
+    reader
+        .get_row_iter(None)
+        .unwrap()
+        .map(|r| r.unwrap())
+        .collect()
+}
+
+/// The value of column `name` in a table row.
+pub fn field(r: &parquet::record::Row, name: &str) -> Field {
+    r.get_column_iter()
+        .find(|(n, _)| n.as_str() == name)
+        .map(|(_, v)| v.clone())
+        .unwrap_or_else(|| panic!("no column {name}"))
+}
+
+/// The bit patterns of a signal (to compare records bit for bit).
+pub fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+/// The drive-end rig with a 0.007 in pit at 6:00, 0.1 s settling and 0.15 s kept, its
+/// slip seeded with `seed`: the record of the randomisation tests' groups before their
+/// drawn values are applied.
+pub fn outer_rig(seed: u64) -> CwruRig {
+    CwruRig::new()
+        .with_fault(CwruFault::Outer {
+            position_deg: 270.0,
+            size_in: 0.007,
+        })
+        .unwrap()
+        .with_duration_s(0.25)
+        .unwrap()
+        .with_slip_seed(seed)
+}
