@@ -617,16 +617,9 @@ fn bad_rig_values_name_the_field_and_value() {
         assert!(e.contains(needle), "{from} → {to}: {e}");
     }
     // a sensor field on a model preset
-    let model = r#"
-master_seed = 1
-[signal]
-duration_s = 0.1
-sample_rate_hz = 12000.0
-[[group]]
-label = "normal"
-noise_snr_db = 3
-"#;
-    let e = Spec::from_toml_str(model).unwrap_err().to_string();
+    let e = Spec::from_toml_str(&common::model_spec("noise_snr_db = 3"))
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("`group[0].noise_snr_db`") && e.contains("cwru_rig"),
         "{e}"

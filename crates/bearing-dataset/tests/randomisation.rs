@@ -236,16 +236,8 @@ fn bad_randomisation_is_a_typed_error_naming_the_field() {
         assert!(e.contains(why), "{field}: {e}");
     }
     // on a model preset, which has no transmission path
-    let model = r#"
-master_seed = 1
-[signal]
-duration_s = 0.1
-sample_rate_hz = 12000.0
-[[group]]
-label = "normal"
-sensor_gain = 1.1
-"#;
-    let e = Spec::from_toml_str(model).unwrap_err().to_string();
+    let model = common::model_spec("sensor_gain = 1.1");
+    let e = Spec::from_toml_str(&model).unwrap_err().to_string();
     assert!(
         e.contains("`group[0].sensor_gain`") && e.contains("cwru_rig"),
         "{e}"

@@ -57,3 +57,12 @@ pub fn outer_rig(seed: u64) -> CwruRig {
         .unwrap()
         .with_slip_seed(seed)
 }
+
+/// A spec of one healthy group of the model preset (12 kHz, 0.1 s) with the extra line
+/// `field`: for the errors of a rig field given to a preset without a sensor.
+pub fn model_spec(field: &str) -> String {
+    format!(
+        "master_seed = 1\n[signal]\nduration_s = 0.1\nsample_rate_hz = 12000.0\n\
+         [[group]]\nlabel = \"normal\"\n{field}\n"
+    )
+}
