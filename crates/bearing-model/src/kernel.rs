@@ -359,7 +359,7 @@ impl BearingModel {
     /// The switching functions of the right-hand side (what the [`ode::System::switches`]
     /// implementation writes, `2z` of them): the contact deflections of the ball loop,
     /// `g[i] = δ_o,i` and `g[z + i] = δ_i,i` (m; the inner one also for a ball out of reach,
-    /// `R_i + D/2 − X_i − h_i`), from [`Contacts::ball`] as everywhere. Where one turns positive a contact closes and its force
+    /// `R_i + D/2 − X_i − h_i`), from `Contacts::ball` as everywhere. Where one turns positive a contact closes and its force
     /// jumps by the damper's `c δ̇` (module docs, `N = max(0, E + c δ̇)` while `δ > 0`):
     /// the discontinuities an adaptive integrator with switch location steps onto
     /// (`docs/numerics.md` §1.14). `g` must have `2z` entries, `y` the state's length.

@@ -74,7 +74,7 @@ impl Report {
     }
 
     /// `confusion[label][verdict]` over the labelled records (indices in the order of
-    /// [`crate::batch::VERDICTS`]), `None` if no record is labelled.
+    /// [`crate::table::VERDICTS`]), `None` if no record is labelled.
     pub fn confusion(&self) -> Option<[[usize; 4]; 4]> {
         let pairs: Vec<_> = self
             .records()

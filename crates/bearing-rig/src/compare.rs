@@ -10,7 +10,7 @@
 //!   over its local median background (`A/B`, linear), and BPFI's with its `± f_r`
 //!   sidebands (levels over the same background, dB, and whether each is detected);
 //! * the envelope amplitude at BPFO of the fixed-band analysis of the angular-position
-//!   study ([`crate::study::position_analysis`]), whose ratios between clock positions are
+//!   study (`bearing_simulation::analysis::position_analysis`), whose ratios between clock positions are
 //!   compared.
 
 use diagnostics::diagnosis::{DiagnosisConfig, FaultEvidence};

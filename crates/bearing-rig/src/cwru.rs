@@ -199,7 +199,7 @@ impl CwruRig {
 
     /// Noise density of the default chain, (m/s²)/√Hz: white noise up to 6 kHz with the
     /// RMS of `1797_Normal` decimated to 12 kHz, 0.070 727 g: `ρ = RMS/√(fs/2)` =
-    /// 9.1309e-4 g/√Hz ([`crate::rig::identify::noise_density`], `identify_rig`).
+    /// 9.1309e-4 g/√Hz ([`crate::identify::noise_density`], `identify_rig`).
     pub const NOISE_DENSITY_M_S2: f64 = 8.954e-3;
 
     /// Measuring direction of the accelerometer, degrees (0° = +x = 3:00, 90° = 12:00):

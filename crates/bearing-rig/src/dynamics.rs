@@ -26,8 +26,9 @@ use bearing_model::{Housing, Resonance};
 
 use crate::Error;
 
-/// The drive end of the CWRU rig: housing, resonance chain and sensor as identified
-/// (`docs/identification.md`; constants of [`crate::cwru`]).
+/// A rig's transmission path (module docs): the housing mode, the resonance chain with
+/// its scales, the sensor's direction and gain; [`RigDynamics::drive_end`] and
+/// `RigDynamics::fan_end` are the CWRU rig's, as identified (`docs/identification.md`).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RigDynamics {
     housing_mass_kg: f64,

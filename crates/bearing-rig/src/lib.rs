@@ -13,7 +13,7 @@
 //! | [`measurement`] | the measurement chain: sensor band limit, a healthy background recording, seeded noise at an SNR or density ([`measurement::MeasurementChain`]) |
 //! | [`dynamics`] | the transmission path of a rig as one value a dataset can vary: housing mode, resonance chain (scalable), sensor direction and gain ([`RigDynamics`]) |
 //! | `detectability` | detection rates of the diagnosis against the SNR ([`detection_rates`]) |
-//! | [`identify`] | the identification of a rig from one healthy and one faulty record ([`identify()`]) |
+//! | [`identify`] | the identification of a rig from one healthy and one faulty record ([`identify::resonances`], [`identify::noise_density`]) |
 //! | [`error`] | [`Error`] |
 
 mod channel;

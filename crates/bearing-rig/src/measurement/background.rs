@@ -2,7 +2,7 @@
 //! 2022: the simulated fault signature on top of a measured healthy record closes much of
 //! the gap between simulation and measurement).
 //!
-//! The recording is read from a file ([`crate::io::read_signal`]: `.npz` array, `.npy`,
+//! The recording is read from a file ([`bearing_io::read_signal`]: `.npz` array, `.npy`,
 //! `.wav`, `.csv`, `.mat`), multiplied by `scale` to m/s² (9.806 65 for records in g, such
 //! as CWRU's) and brought to the output rate `fs` with the project's resampler
 //! [`diagnostics::resample::decimate`] (zero-phase order-16 Butterworth anti-alias

@@ -1,8 +1,8 @@
 //! Seeded additive white Gaussian noise and the two ways of stating its level.
 //!
 //! The noise is `n_k = σ · g_k`, `g_k` independent standard normal variates of the
-//! SplitMix64 stream of [`crate::dataset::seed`] started at `seed XOR fnv1a64("measurement_noise")`
-//! (Box–Muller, [`crate::dataset::seed`]'s one definition), so the same seed gives the same
+//! SplitMix64 stream of [`bearing_model::seed`] started at `seed XOR fnv1a64("measurement_noise")`
+//! (Box–Muller, [`bearing_model::seed`]'s one definition), so the same seed gives the same
 //! noise to the last bit on any machine. Its level:
 //!
 //! * [`NoiseLevel::SnrDb`]: `σ = RMS(s) · 10^(−SNR/20)`, `RMS(s) = √(Σ s_k² / n)` the RMS of

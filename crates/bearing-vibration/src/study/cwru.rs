@@ -185,7 +185,7 @@ pub fn cwru_positions(dir: &Path) -> Result<Vec<PositionRow>, Error> {
 /// `cwru_6205` preset (Table I defect, settings of `cfg`) at each of `angles_deg`.
 ///
 /// # Errors
-/// As [`paper_study`].
+/// As [`super::paper_study`].
 pub fn model_positions(cfg: &PaperStudyConfig, angles_deg: &[f64]) -> Result<Vec<AngleRow>, Error> {
     par_map(angles_deg, |&d| {
         let r = paper_scenario(&Bearing::Cwru6205, cfg, d)?.run()?;

@@ -155,7 +155,7 @@ fn spectrum_up_to(s: &diagnostics::spectrum::Spectrum, f_max: f64) -> (Vec<f64>,
 /// sweep is not empty) the sweep (see [`write_paper_outputs`]).
 ///
 /// # Errors
-/// [`Error::Plot`] if drawing fails.
+/// [`Error::Report`] if drawing fails.
 pub fn paper_figures(st: &PresetStudy) -> Result<Vec<(String, String)>, Error> {
     let f = &st.frequencies;
     let mut time_data = Vec::new();
