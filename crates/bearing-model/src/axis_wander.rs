@@ -35,7 +35,7 @@
 use std::f64::consts::PI;
 
 use crate::error::ModelError;
-use crate::slip::{spline_slope, spline_value, unit_uniform, SPLINE_VARIANCE};
+use crate::slip::SplineProcess;
 use bearing_kinematics::check;
 
 /// Largest accepted rms latitude, degrees.
@@ -50,9 +50,7 @@ const STREAM: u64 = 0xBA11_A815_0000_0001;
 pub struct BallAxisWander {
     rms_rad: f64,
     seed: u64,
-    knot_spacing: f64,
-    inv_spacing: f64,
-    scale: f64,
+    process: SplineProcess,
 }
 
 impl BallAxisWander {
@@ -70,13 +68,10 @@ impl BallAxisWander {
             "an rms angle in [0, 180] degrees",
         )?
         .to_radians();
-        let knot_spacing = 2.0 * PI;
         Ok(Self {
             rms_rad: rms,
             seed,
-            knot_spacing,
-            inv_spacing: 1.0 / knot_spacing,
-            scale: rms / SPLINE_VARIANCE.sqrt(),
+            process: SplineProcess::new(rms, seed ^ STREAM, 2.0 * PI),
         })
     }
 
@@ -86,8 +81,8 @@ impl BallAxisWander {
     /// [`ModelError::Parameter`] (`ball_axis_knot_spacing_rev`) unless finite and
     /// positive.
     pub fn with_knot_spacing_rev(mut self, revolutions: f64) -> Result<Self, ModelError> {
-        self.knot_spacing = 2.0 * PI * check::positive("ball_axis_knot_spacing_rev", revolutions)?;
-        self.inv_spacing = 1.0 / self.knot_spacing;
+        let spacing = 2.0 * PI * check::positive("ball_axis_knot_spacing_rev", revolutions)?;
+        self.process = self.process.with_spacing(spacing);
         Ok(self)
     }
 
@@ -101,7 +96,7 @@ impl BallAxisWander {
     }
     /// The knot spacing, cage revolutions.
     pub fn knot_spacing_rev(&self) -> f64 {
-        self.knot_spacing / (2.0 * PI)
+        self.process.knot_spacing() / (2.0 * PI)
     }
     /// True if the axis does not wander (the fixed-axis model).
     pub fn is_zero(&self) -> bool {
@@ -111,15 +106,7 @@ impl BallAxisWander {
     /// The spot's latitude `λ` (rad) and its slope `dλ/dθ_c` at cage angle
     /// `cage_angle_rad`.
     pub fn latitude_and_slope(&self, cage_angle_rad: f64) -> (f64, f64) {
-        let x = cage_angle_rad * self.inv_spacing;
-        let k = x.floor();
-        let (k, u) = (k as i64, x - k);
-        let v = |j: i64| self.scale * unit_uniform(self.seed ^ STREAM, j);
-        let knots = [v(k - 1), v(k), v(k + 1), v(k + 2)];
-        (
-            spline_value(u, knots),
-            spline_slope(u, knots) * self.inv_spacing,
-        )
+        self.process.value_and_slope(cage_angle_rad)
     }
 }
 

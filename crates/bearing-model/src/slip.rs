@@ -42,7 +42,7 @@ use crate::error::ModelError;
 use bearing_kinematics::check;
 
 /// `∫₀¹ Σ_j b_j(u)² du` of the uniform cubic B-spline.
-pub(crate) const SPLINE_VARIANCE: f64 = 151.0 / 315.0;
+const SPLINE_VARIANCE: f64 = 151.0 / 315.0;
 
 /// Largest accepted rms slip fraction (literature: 0.01–0.02).
 const MAX_RMS: f64 = 0.1;
@@ -52,9 +52,7 @@ const MAX_RMS: f64 = 0.1;
 pub struct Slip {
     rms: f64,
     seed: u64,
-    knot_spacing: f64,
-    inv_spacing: f64,
-    scale: f64,
+    process: SplineProcess,
 }
 
 impl Slip {
@@ -73,9 +71,7 @@ impl Slip {
         Ok(Self {
             rms,
             seed,
-            knot_spacing: PI,
-            inv_spacing: 1.0 / PI,
-            scale: rms / SPLINE_VARIANCE.sqrt(),
+            process: SplineProcess::new(rms, seed, PI),
         })
     }
 
@@ -84,8 +80,8 @@ impl Slip {
     /// # Errors
     /// [`ModelError::Parameter`] (`slip_knot_spacing_rev`) unless finite and positive.
     pub fn with_knot_spacing_rev(mut self, revolutions: f64) -> Result<Self, ModelError> {
-        self.knot_spacing = 2.0 * PI * check::positive("slip_knot_spacing_rev", revolutions)?;
-        self.inv_spacing = 1.0 / self.knot_spacing;
+        let spacing = 2.0 * PI * check::positive("slip_knot_spacing_rev", revolutions)?;
+        self.process = self.process.with_spacing(spacing);
         Ok(self)
     }
 
@@ -99,7 +95,7 @@ impl Slip {
     }
     /// The knot spacing, cage revolutions.
     pub fn knot_spacing_rev(&self) -> f64 {
-        self.knot_spacing / (2.0 * PI)
+        self.process.knot_spacing / (2.0 * PI)
     }
     /// True if the slip is zero (the model then takes the slip-free path).
     pub fn is_zero(&self) -> bool {
@@ -109,21 +105,76 @@ impl Slip {
     /// Slip fraction `ε(Θ)` at the kinematic cage angle `cage_angle_rad` (module docs).
     #[inline]
     pub fn fraction_at(&self, cage_angle_rad: f64) -> f64 {
-        let (k, u) = self.knot(cage_angle_rad);
-        spline_value(u, self.values(k))
+        self.process.value(cage_angle_rad)
     }
 
     /// Its slope `dε/dΘ`, 1/rad.
     pub fn fraction_slope(&self, cage_angle_rad: f64) -> f64 {
-        let (k, u) = self.knot(cage_angle_rad);
-        spline_slope(u, self.values(k)) * self.inv_spacing
+        self.process.slope(cage_angle_rad)
     }
 
     /// [`Self::fraction_at`] and [`Self::fraction_slope`] at one angle, the knot values
     /// drawn once (the same numbers to the bit as the two calls).
     #[inline]
     pub(crate) fn fraction_and_slope(&self, cage_angle_rad: f64) -> (f64, f64) {
-        let (k, u) = self.knot(cage_angle_rad);
+        self.process.value_and_slope(cage_angle_rad)
+    }
+}
+
+/// The seeded smooth process of the module docs: a uniform cubic B-spline of the cage
+/// angle through knots every `Δ` rad, the knot values `s u_k` from the SplitMix64 hash of
+/// `(seed, k)`, scaled so that the process has rms `σ` (`s = σ/√(151/315)`). The slip and
+/// the balls' wandering spin axis ([`crate::axis_wander`]) are two of them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SplineProcess {
+    seed: u64,
+    knot_spacing: f64,
+    inv_spacing: f64,
+    scale: f64,
+}
+
+impl SplineProcess {
+    /// The process of rms `rms` for `seed`, knots every `spacing_rad`.
+    pub(crate) fn new(rms: f64, seed: u64, spacing_rad: f64) -> Self {
+        Self {
+            seed,
+            knot_spacing: spacing_rad,
+            inv_spacing: 1.0 / spacing_rad,
+            scale: rms / SPLINE_VARIANCE.sqrt(),
+        }
+    }
+
+    /// The same process with knots every `spacing_rad`.
+    pub(crate) fn with_spacing(self, spacing_rad: f64) -> Self {
+        Self {
+            knot_spacing: spacing_rad,
+            inv_spacing: 1.0 / spacing_rad,
+            ..self
+        }
+    }
+
+    /// The knot spacing, rad.
+    pub(crate) fn knot_spacing(&self) -> f64 {
+        self.knot_spacing
+    }
+
+    /// The value at `theta` (rad).
+    #[inline]
+    pub(crate) fn value(&self, theta: f64) -> f64 {
+        let (k, u) = self.knot(theta);
+        spline_value(u, self.values(k))
+    }
+
+    /// The slope per radian at `theta`.
+    pub(crate) fn slope(&self, theta: f64) -> f64 {
+        let (k, u) = self.knot(theta);
+        spline_slope(u, self.values(k)) * self.inv_spacing
+    }
+
+    /// [`Self::value`] and [`Self::slope`] at one angle, the knot values drawn once.
+    #[inline]
+    pub(crate) fn value_and_slope(&self, theta: f64) -> (f64, f64) {
+        let (k, u) = self.knot(theta);
         let v = self.values(k);
         (spline_value(u, v), spline_slope(u, v) * self.inv_spacing)
     }
@@ -147,7 +198,7 @@ impl Slip {
 /// The uniform cubic B-spline through the knot values `v_{k−1} … v_{k+2}` at `u ∈ [0, 1)`
 /// (module docs).
 #[inline(always)]
-pub(crate) fn spline_value(u: f64, v: [f64; 4]) -> f64 {
+fn spline_value(u: f64, v: [f64; 4]) -> f64 {
     let u2 = u * u;
     let u3 = u2 * u;
     let w = 1.0 - u;
@@ -162,7 +213,7 @@ pub(crate) fn spline_value(u: f64, v: [f64; 4]) -> f64 {
 
 /// Its derivative in `u` (multiply by `1/Δ` for the slope per radian).
 #[inline(always)]
-pub(crate) fn spline_slope(u: f64, v: [f64; 4]) -> f64 {
+fn spline_slope(u: f64, v: [f64; 4]) -> f64 {
     let w = 1.0 - u;
     let b = [
         -3.0 * w * w,
@@ -176,7 +227,7 @@ pub(crate) fn spline_slope(u: f64, v: [f64; 4]) -> f64 {
 /// A value uniform on `[−√3, √3]` (zero mean, unit variance) from the SplitMix64 hash of
 /// `(seed, index)` (Steele, Lea & Flood 2014; the finaliser of `java.util.SplittableRandom`).
 #[inline]
-pub(crate) fn unit_uniform(seed: u64, index: i64) -> f64 {
+fn unit_uniform(seed: u64, index: i64) -> f64 {
     let z = crate::seed::splitmix64(seed, index as u64);
     let u = (z >> 11) as f64 * (1.0 / (1u64 << 53) as f64); // [0, 1)
     3f64.sqrt() * (2.0 * u - 1.0)
@@ -220,7 +271,7 @@ mod tests {
         let (mean, rms) = (m1 / n as f64, (m2 / n as f64).sqrt());
         assert!(mean.abs() < 0.1 * 0.02, "mean {mean}");
         assert!((rms / 0.02 - 1.0).abs() < 0.05, "rms {rms}");
-        assert!(peak <= 3f64.sqrt() * s.scale + 1e-15);
+        assert!(peak <= 3f64.sqrt() * s.process.scale + 1e-15);
         // continuity of ε and ε' across a knot, and the slope against a central difference
         let knot = 7.0 * PI;
         for f in [Slip::fraction_at, Slip::fraction_slope] {

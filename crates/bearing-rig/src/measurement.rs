@@ -111,15 +111,7 @@ impl MeasurementChain {
     /// # Errors
     /// [`Error::Parameter`] (`background_offset`) unless finite and in `[0, 1]`.
     pub fn with_background_offset(mut self, offset: f64) -> Result<Self, Error> {
-        if !(0.0..=1.0).contains(&offset) {
-            return Err(bearing_kinematics::ParameterError::new(
-                "background_offset",
-                offset,
-                "a fraction in [0, 1] of the recording's room",
-            )
-            .into());
-        }
-        self.background_offset = offset;
+        self.background_offset = background::check_offset(offset)?;
         Ok(self)
     }
 

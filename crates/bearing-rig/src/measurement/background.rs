@@ -127,14 +127,7 @@ impl Background {
     /// As [`Background::at_rate`], and [`Error::Parameter`] (`background_offset`) unless
     /// `offset` is finite and in `[0, 1]`.
     pub fn window_at_rate(&self, fs: f64, offset: f64, n: usize) -> Result<Vec<f64>, Error> {
-        if !(0.0..=1.0).contains(&offset) {
-            return Err(bearing_kinematics::ParameterError::new(
-                "background_offset",
-                offset,
-                "a fraction in [0, 1] of the recording's room",
-            )
-            .into());
-        }
+        check_offset(offset)?;
         let ratio = self.sample_rate_hz / fs;
         let q = ratio.round();
         if !(q >= 1.0 && (ratio - q).abs() <= RATIO_TOLERANCE * ratio) {
@@ -164,6 +157,17 @@ impl Background {
         y.truncate(n);
         Ok(y)
     }
+}
+
+/// `offset` if it is a valid background offset, a fraction in `[0, 1]` of the room a
+/// recording leaves, else [`Error::Parameter`] naming `background_offset`.
+pub(crate) fn check_offset(offset: f64) -> Result<f64, Error> {
+    Ok(check::in_range(
+        "background_offset",
+        offset,
+        0.0..=1.0,
+        "a fraction in [0, 1] of the recording's room",
+    )?)
 }
 
 /// `FILE[:KEY]` → (file, key), key `DE` when absent (a `:` followed by a path separator,
