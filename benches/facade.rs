@@ -5,10 +5,11 @@
 //! `cargo bench -p bearing-vibration --bench facade` (`-- report` for the report benches,
 //! `-- cwru_rig_vs_rigid` for the housing's, the roughness' and the rotor's cost)
 
+use bearing_vibration::bearing_model::Race;
 use bearing_vibration::bearing_model::RollingElements;
 use bearing_vibration::diagnostics::diagnosis::DiagnosisConfig;
 use bearing_vibration::report::{DiagnosedRecord, FigureOptions, Recording, Report};
-use bearing_vibration::rig::{CwruFault, CwruRig};
+use bearing_vibration::rig::{edm_fault, CwruRig};
 use bearing_vibration::study;
 use bearing_vibration::sweep::par_map;
 use bearing_vibration::{io, Bearing, EnvelopeAnalysis, Scenario};
@@ -70,11 +71,8 @@ fn scenario_bench(c: &mut Criterion) {
 /// DOFs (issue 10's goal: at most +30 % wall time).
 fn rig_bench(c: &mut Criterion) {
     let rig = CwruRig::new()
-        .with_fault(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        })
-        .and_then(|r| r.with_duration_s(0.2))
+        .with_fault(edm_fault(Race::Outer, 270.0, 0.007).unwrap())
+        .with_duration_s(0.2)
         .and_then(|r| r.scenario())
         .unwrap();
     let rigid = rig.clone().with_rigid_housing();

@@ -18,8 +18,11 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use bearing_vibration::bearing_model::Race;
 use bearing_vibration::plot::{self, Curve};
-use bearing_vibration::rig::{detection_rates, CwruFault, CwruRig, DetectionRow, CWRU_SIZES_IN};
+use bearing_vibration::rig::{
+    detection_rates, edm_fault, pit_position_deg, CwruRig, DetectionRow, CWRU_SIZES_IN,
+};
 use bearing_vibration::Error;
 use clap::Parser;
 
@@ -63,12 +66,9 @@ fn run(a: Args) -> Result<(), Error> {
     };
     let mut faults = Vec::new();
     for &size_in in &sizes {
-        faults.push(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in,
-        });
-        faults.push(CwruFault::Inner { size_in });
-        faults.push(CwruFault::Ball { size_in });
+        for race in [Race::Outer, Race::Inner, Race::Ball { ball: 0 }] {
+            faults.push((edm_fault(race, pit_position_deg(race), size_in)?, size_in));
+        }
     }
     let mut rig = CwruRig::new().with_duration_s(a.duration)?;
     if let Some(slip) = a.slip {

@@ -39,8 +39,9 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use bearing_vibration::bearing_model::Race;
 use bearing_vibration::rig::identify::{self, LineWidth, ResonanceSearch};
-use bearing_vibration::rig::{fan_end, CwruFault, CwruRig};
+use bearing_vibration::rig::{edm_fault, fan_end, CwruRig};
 use bearing_vibration::study::{self, CwruRecord};
 use bearing_vibration::sweep::par_map;
 use bearing_vibration::{io, Error};
@@ -101,11 +102,7 @@ fn housing_level(
     healthy_rms: f64,
 ) -> Result<serde_json::Value, Error> {
     let fs = a.fs;
-    let fault = CwruFault::Outer {
-        position_deg: 270.0,
-        size_in: 0.007,
-    };
-    let rig = CwruRig::new().with_fault(fault)?;
+    let rig = CwruRig::new().with_fault(edm_fault(Race::Outer, 270.0, 0.007)?);
     let (m0, sim) = if a.channel == "FE" {
         let m0 = a.housing_mass.unwrap_or(9.0);
         let s = bearing_vibration::Scenario::new(bearing_vibration::Bearing::Cwru6203)?
@@ -188,10 +185,7 @@ fn slip_widths(a: &Args, record: &std::path::Path) -> Result<serde_json::Value, 
     };
     let measured = widths(&x)?;
     let duration = base.settle_s() + x.len() as f64 / fs;
-    let fault = CwruFault::Outer {
-        position_deg: 270.0,
-        size_in: 0.007,
-    };
+    let fault = edm_fault(Race::Outer, 270.0, 0.007)?;
     eprintln!(
         "step 5: simulating {} records of {duration:.2} s (slips {:?} %) ...",
         a.slips.len(),
@@ -200,7 +194,7 @@ fn slip_widths(a: &Args, record: &std::path::Path) -> Result<serde_json::Value, 
     let simulated = par_map(&a.slips, |&slip| -> Result<Vec<LineWidth>, Error> {
         let rec = base
             .clone()
-            .with_fault(fault)?
+            .with_fault(fault)
             .with_duration_s(duration)?
             .with_slip_percent(slip)?
             .with_slip_seed(a.slip_seed)

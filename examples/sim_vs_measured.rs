@@ -21,13 +21,14 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use bearing_vibration::bearing_model::{Fault, Race};
 use bearing_vibration::diagnostics::diagnosis::DiagnosisConfig;
 use bearing_vibration::diagnostics::frequencies::FaultKind;
 use bearing_vibration::plot::{self, Panel, SpectrumScale};
-use bearing_vibration::rig::compare::{bands_overlap, RecordMetrics};
+use bearing_vibration::rig::compare::{bands_overlap, expected_kind, RecordMetrics};
 use bearing_vibration::rig::identify;
 use bearing_vibration::rig::{
-    ChannelOptions, CwruFault, CwruRig, RigEnd, RIG_RPM, RIG_SAMPLE_RATE_HZ,
+    edm_fault, ChannelOptions, CwruRig, RigEnd, RIG_RPM, RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::study::{self, CwruRecord};
 use bearing_vibration::sweep::par_map;
@@ -94,56 +95,55 @@ fn rig_of(a: &Args, end: RigEnd) -> Result<CwruRig, Error> {
 /// One comparison: a simulated fault and the measured file of the same fault.
 struct Case {
     label: &'static str,
-    fault: CwruFault,
+    /// The rig's EDM pit: race, position (degrees, the rig's: [`pit_position_deg`]) and
+    /// width (inches); `None`: healthy.
+    pit: Option<(Race, f64, f64)>,
     file: &'static str,
+}
+
+impl Case {
+    /// The simulated fault.
+    fn fault(&self) -> Result<Option<Fault>, bearing_vibration::rig::Error> {
+        self.pit
+            .map(|(race, deg, size_in)| edm_fault(race, deg, size_in))
+            .transpose()
+    }
 }
 
 const CASES: [Case; 7] = [
     Case {
         label: "outer 0.007 in, 6:00",
-        fault: CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        },
+        pit: Some((Race::Outer, 270.0, 0.007)),
         file: "1797_OR_at6_7_DE12",
     },
     Case {
         label: "outer 0.007 in, 3:00",
-        fault: CwruFault::Outer {
-            position_deg: 0.0,
-            size_in: 0.007,
-        },
+        pit: Some((Race::Outer, 0.0, 0.007)),
         file: "1797_OR_at3_7_DE12",
     },
     Case {
         label: "outer 0.007 in, 12:00",
-        fault: CwruFault::Outer {
-            position_deg: 90.0,
-            size_in: 0.007,
-        },
+        pit: Some((Race::Outer, 90.0, 0.007)),
         file: "1797_OR_at12_7_DE12",
     },
     Case {
         label: "outer 0.021 in, 6:00",
-        fault: CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.021,
-        },
+        pit: Some((Race::Outer, 270.0, 0.021)),
         file: "1797_OR_at6_21_DE12",
     },
     Case {
         label: "inner 0.007 in",
-        fault: CwruFault::Inner { size_in: 0.007 },
+        pit: Some((Race::Inner, 270.0, 0.007)),
         file: "1797_IR_7_DE12",
     },
     Case {
         label: "ball 0.007 in",
-        fault: CwruFault::Ball { size_in: 0.007 },
+        pit: Some((Race::Ball { ball: 0 }, 0.0, 0.007)),
         file: "1797_B_7_DE12",
     },
     Case {
         label: "healthy",
-        fault: CwruFault::None,
+        pit: None,
         file: "1797_Normal",
     },
 ];
@@ -153,41 +153,32 @@ const CASES: [Case; 7] = [
 const FE_CASES: [Case; 6] = [
     Case {
         label: "FE outer 0.007 in, 6:00",
-        fault: CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        },
+        pit: Some((Race::Outer, 270.0, 0.007)),
         file: "1797_OR_at6_7_FE",
     },
     Case {
         label: "FE outer 0.007 in, 3:00",
-        fault: CwruFault::Outer {
-            position_deg: 0.0,
-            size_in: 0.007,
-        },
+        pit: Some((Race::Outer, 0.0, 0.007)),
         file: "1797_OR_at3_7_FE",
     },
     Case {
         label: "FE outer 0.007 in, 12:00",
-        fault: CwruFault::Outer {
-            position_deg: 90.0,
-            size_in: 0.007,
-        },
+        pit: Some((Race::Outer, 90.0, 0.007)),
         file: "1797_OR_at12_7_FE",
     },
     Case {
         label: "FE inner 0.007 in",
-        fault: CwruFault::Inner { size_in: 0.007 },
+        pit: Some((Race::Inner, 270.0, 0.007)),
         file: "1797_IR_7_FE",
     },
     Case {
         label: "FE ball 0.007 in",
-        fault: CwruFault::Ball { size_in: 0.007 },
+        pit: Some((Race::Ball { ball: 0 }, 0.0, 0.007)),
         file: "1797_B_7_FE",
     },
     Case {
         label: "FE healthy",
-        fault: CwruFault::None,
+        pit: None,
         file: "1797_Normal",
     },
 ];
@@ -201,7 +192,7 @@ fn run_fan_end(a: &Args, dir: &Path) -> Result<(), Error> {
         FE_CASES.len(),
         a.duration
     );
-    let sims = par_map(&FE_CASES, |c| rig.clone().with_fault(c.fault)?.simulate())
+    let sims = par_map(&FE_CASES, |c| rig.clone().with_fault(c.fault()?).simulate())
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     let n = sims[0].sensor_g.len();
@@ -387,7 +378,7 @@ fn run(a: Args) -> Result<(), Error> {
     let rig = rig_of(&a, RigEnd::DriveEnd)?;
     eprintln!("simulating {} records of {} s ...", CASES.len(), a.duration);
     let t0 = std::time::Instant::now();
-    let sims = par_map(&CASES, |c| rig.clone().with_fault(c.fault)?.simulate())
+    let sims = par_map(&CASES, |c| rig.clone().with_fault(c.fault()?).simulate())
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     eprintln!("simulated in {:.1} s", t0.elapsed().as_secs_f64());
@@ -403,15 +394,12 @@ fn run(a: Args) -> Result<(), Error> {
         )?;
         let mm = RecordMetrics::of(c.file, &meas, RIG_SAMPLE_RATE_HZ, RIG_RPM)?;
         if let Some(fig) = &a.figures {
-            let family = match c.fault {
-                CwruFault::Inner { .. } => Some(FaultKind::Inner),
-                CwruFault::Ball { .. } => Some(FaultKind::Ball),
-                CwruFault::Outer {
-                    position_deg,
-                    size_in,
-                } if position_deg == 270.0 && size_in == 0.007 => Some(FaultKind::Outer),
-                CwruFault::None => Some(FaultKind::Outer),
-                CwruFault::Outer { .. } => None,
+            // the 6:00 0.007 in pit, the inner and ball pits, and the healthy record with
+            // the outer race's lines
+            let family = match c.pit {
+                Some((Race::Outer, deg, size_in)) if deg != 270.0 || size_in != 0.007 => None,
+                Some((race, ..)) => Some(expected_kind(race)),
+                None => Some(FaultKind::Outer),
             };
             if let Some(family) = family {
                 figures(fig, c.file, &s.sensor_g, &meas, family)?;

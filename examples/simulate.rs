@@ -58,11 +58,11 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::Arc;
 
-use bearing_vibration::bearing_model::{
-    DefectProfile, EdgeRadius, HalfSine, Race, Rectangular, RollingElements,
+use bearing_vibration::bearing_model::presets::{
+    PAPER_SPALL_DEPTH_M, PAPER_SPALL_EDGE_RADIUS_M, PAPER_SPALL_LENGTH_M,
 };
+use bearing_vibration::bearing_model::{Fault, Profile, Race, RollingElements, Shape};
 use bearing_vibration::io::{self, NpzArray, WavNormalization};
 use bearing_vibration::ode::{BogackiShampine32, CashKarp54, DormandPrince54, Rk4};
 use bearing_vibration::report::STANDARD_GRAVITY_M_S2;
@@ -88,34 +88,16 @@ enum Method {
     Rk4,
 }
 
-#[derive(Clone, Copy, Debug, ValueEnum)]
-enum Fault {
-    /// Outer race (fixed)
-    Outer,
-    /// Inner race (turning with the shaft)
-    Inner,
-    /// Rolling element (ball 0)
-    Ball,
+/// `--fault`: a race by its label (`ball`: ball 0).
+fn race_flag() -> impl clap::builder::TypedValueParser<Value = Race> {
+    clap::builder::PossibleValuesParser::new(Race::LABELS)
+        .map(|l| Race::from_label(&l).expect("clap passes only the listed labels"))
 }
 
-impl Fault {
-    fn race(self) -> Race {
-        match self {
-            Fault::Outer => Race::Outer,
-            Fault::Inner => Race::Inner,
-            Fault::Ball => Race::Ball { ball: 0 },
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, ValueEnum)]
-enum Shape {
-    /// The paper's spall with rounded edge (length, depth, edge radius)
-    EdgeRadius,
-    /// Flat-bottomed pit (length, depth)
-    Rectangular,
-    /// Half-sine profile (length, depth)
-    HalfSine,
+/// `--shape`: a built-in profile by its name.
+fn shape_flag() -> impl clap::builder::TypedValueParser<Value = Shape> {
+    clap::builder::PossibleValuesParser::new(Shape::NAMES)
+        .map(|n| Shape::from_name(&n).expect("clap passes only the listed names"))
 }
 
 /// Simulate one bearing run and write time, x and y inner-race acceleration to a file.
@@ -196,25 +178,25 @@ struct Args {
     #[arg(long)]
     load: Option<f64>,
     /// Race of a defect, paired with the --defect-deg at the same place; repeat for
-    /// several (default: every defect on the outer race)
-    #[arg(long = "fault", value_enum)]
-    fault: Vec<Fault>,
+    /// several (default: every defect on the outer race; ball: ball 0)
+    #[arg(long = "fault", value_parser = race_flag())]
+    fault: Vec<Race>,
     /// Defect position in degrees (0 = +x, 90 = top, 270 = bottom/load zone): fixed on the
     /// outer race, at t = 0 on the inner race, the direction the defect faces at t = 0 on
     /// the ball (0 = outwards); repeat for several defects; omit for a healthy bearing
     #[arg(long = "defect-deg")]
     defect_deg: Vec<f64>,
     /// Defect shape (default: edge-radius; cwru_rig: the EDM pit of --cwru-size)
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = shape_flag())]
     shape: Option<Shape>,
     /// Defect length along the race, m (paper: 4e-3)
-    #[arg(long, default_value_t = 4e-3)]
+    #[arg(long, default_value_t = PAPER_SPALL_LENGTH_M)]
     defect_length: f64,
     /// Defect depth, m (paper: 0.4e-3)
-    #[arg(long, default_value_t = 0.4e-3)]
+    #[arg(long, default_value_t = PAPER_SPALL_DEPTH_M)]
     defect_depth: f64,
     /// Edge radius of the edge-radius shape, m (paper: 0.5e-3)
-    #[arg(long, default_value_t = 0.5e-3)]
+    #[arg(long, default_value_t = PAPER_SPALL_EDGE_RADIUS_M)]
     edge_radius: f64,
     /// Simulated duration, s
     #[arg(long, default_value_t = 1.0)]
@@ -282,27 +264,24 @@ impl Method {
     }
 }
 
-fn profile(a: &Args, rig: bool) -> Result<Arc<dyn DefectProfile>, Error> {
-    let shape = match a.shape {
-        None if rig => return Ok(Arc::new(edm_pit(a.cwru_size)?)),
-        None => Shape::EdgeRadius,
-        Some(s) => s,
-    };
-    Ok(match shape {
-        Shape::EdgeRadius => Arc::new(EdgeRadius::new(
+/// The defects' profile: `--shape` with its sizes, else the rig's EDM pit of
+/// `--cwru-size` or the paper's spall (the size flags' defaults).
+fn profile(a: &Args, rig: bool) -> Result<Profile, Error> {
+    Ok(match a.shape {
+        None if rig => edm_pit(a.cwru_size)?.into(),
+        shape => Profile::new(
+            shape.unwrap_or_default(),
             a.defect_length,
             a.defect_depth,
             a.edge_radius,
-        )?),
-        Shape::Rectangular => Arc::new(Rectangular::new(a.defect_length, a.defect_depth)?),
-        Shape::HalfSine => Arc::new(HalfSine::new(a.defect_length, a.defect_depth)?),
+        )?,
     })
 }
 
 /// The race of each `--defect-deg`: all outer without `--fault`, else paired one to one.
-fn faults(a: &Args) -> Result<Vec<Fault>, Error> {
+fn races(a: &Args) -> Result<Vec<Race>, Error> {
     if a.fault.is_empty() {
-        return Ok(vec![Fault::Outer; a.defect_deg.len()]);
+        return Ok(vec![Race::Outer; a.defect_deg.len()]);
     }
     if a.fault.len() != a.defect_deg.len() {
         return Err(Error::InvalidParameter {
@@ -332,7 +311,7 @@ fn run(a: Args) -> Result<(), Error> {
             reason: format!("unknown extension `{ext}` (expected npy, csv, npz or wav)"),
         });
     }
-    let faults = faults(&a)?;
+    let races = races(&a)?;
     let end = RigEnd::from_preset(&a.preset);
     let rig = end.is_some();
     let default_fs = if rig { RIG_SAMPLE_RATE_HZ } else { 20_000.0 };
@@ -395,22 +374,23 @@ fn run(a: Args) -> Result<(), Error> {
         s = s.with_load_n(w)?;
     }
     s = with_sensor_direction(s, &a.preset, a.sensor_direction_deg)?;
-    let shape = profile(&a, rig)?;
+    let profile = profile(&a, rig)?;
     let rig_pits = CwruRig::for_end(end.unwrap_or_default())
         .with_load_n(s.load_n())?
         .with_contact_patch(a.contact_patch);
-    for (fault, d) in faults.iter().zip(&a.defect_deg) {
-        let shape = if rig && a.shape.is_none() {
-            rig_pits.pit(a.cwru_size, fault.race())?
+    for (&race, &d) in races.iter().zip(&a.defect_deg) {
+        let fault = Fault::new(race, d, profile)?;
+        s = if rig && a.shape.is_none() {
+            // the rig's pit, seen through the contact with --contact-patch
+            s.with_shared_defect(race, d, rig_pits.seen_profile(&fault)?)?
         } else {
-            Arc::clone(&shape)
+            s.with_fault(&fault)?
         };
-        s = s.with_shared_defect(fault.race(), *d, shape)?;
     }
-    let labels: Vec<String> = faults
+    let labels: Vec<String> = races
         .iter()
         .zip(&a.defect_deg)
-        .map(|(f, d)| format!("{} {d}°", f.race().label()))
+        .map(|(r, d)| format!("{} {d}°", r.label()))
         .collect();
     let speed = match a.rpm_end {
         Some(end) => format!("a ramp from {rpm_start} to {end} rpm"),

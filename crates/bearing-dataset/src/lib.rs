@@ -35,16 +35,15 @@
 //! ```
 
 mod error;
-pub mod fault;
 mod generate;
 pub use bearing_model::seed;
 pub mod spec;
 mod table;
 mod writer;
 
+pub use bearing_model::{Fault, Profile, Race, Shape};
 pub use error::{DatasetError, RecordError};
-pub use fault::{Fault, Race, Shape};
 pub use generate::{
     finalize, generate, manifest, shard_file_name, Options, Selection, Summary, MANIFEST, METADATA,
 };
-pub use spec::{Channel, Dtype, FaultType, Param, Record, SensorSettings, SignalSpec, Spec};
+pub use spec::{Channel, Dtype, Param, Record, SensorSettings, SignalSpec, Spec};

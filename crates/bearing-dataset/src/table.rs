@@ -92,7 +92,12 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
             "fault",
             Values::Text(
                 rows.iter()
-                    .map(|r| r.record.fault_type.name().to_owned())
+                    .map(|r| {
+                        r.record
+                            .fault
+                            .map_or("none", |f| f.race().label())
+                            .to_owned()
+                    })
                     .collect(),
             ),
         ),
@@ -103,26 +108,26 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
         ("rpm", float(&|r| r.record.rpm)),
         ("shaft_hz", float(&|r| r.shaft_hz)),
         ("load_n", float(&|r| r.record.load_n)),
-        ("defect_deg", opt(&|r| fault(r).map(|f| f.defect_deg()))),
+        ("defect_deg", opt(&|r| fault(r).map(|f| f.position_deg()))),
         (
             "shape",
             Values::OptText(
                 rows.iter()
-                    .map(|r| fault(r).map(|f| f.shape().name().to_owned()))
+                    .map(|r| fault(r).map(|f| f.profile().shape().name().to_owned()))
                     .collect(),
             ),
         ),
         (
             "defect_length_m",
-            opt(&|r| fault(r).map(|f| f.defect_length_m())),
+            opt(&|r| fault(r).map(|f| f.profile().length_m())),
         ),
         (
             "defect_depth_m",
-            opt(&|r| fault(r).map(|f| f.defect_depth_m())),
+            opt(&|r| fault(r).map(|f| f.profile().depth_m())),
         ),
         (
             "edge_radius_m",
-            opt(&|r| fault(r).and_then(|f| f.edge_radius_m())),
+            opt(&|r| fault(r).and_then(|f| f.profile().edge_radius_m())),
         ),
         ("ftf_hz", float(&|r| r.lines_hz[0])),
         ("bpfo_hz", float(&|r| r.lines_hz[1])),

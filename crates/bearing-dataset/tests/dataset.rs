@@ -11,11 +11,11 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use bearing_dataset::{
-    generate, DatasetError, FaultType, Options, Selection, Spec, MANIFEST, METADATA,
+    generate, DatasetError, Options, Selection, Spec, MANIFEST, METADATA,
 };
-use bearing_model::RollingElements;
+use bearing_model::{Race, RollingElements};
 use bearing_rig::measurement::NoiseLevel;
-use bearing_rig::{ChannelOptions, CwruFault, CwruRig};
+use bearing_rig::{edm_fault, ChannelOptions, CwruRig};
 use parquet::record::Field;
 
 mod common;
@@ -85,11 +85,11 @@ fn records_follow_the_grid_order_and_are_pure() {
                     let r = spec.record(id).unwrap();
                     let f = r.fault.unwrap();
                     assert_eq!(
-                        (r.label.as_str(), r.fault_type, r.rpm),
-                        ("outer", FaultType::Outer, rpm)
+                        (r.label.as_str(), f.race(), r.rpm),
+                        ("outer", Race::Outer, rpm)
                     );
                     assert_eq!(
-                        (f.defect_deg(), f.defect_length_m(), f.defect_depth_m()),
+                        (f.position_deg(), f.profile().length_m(), f.profile().depth_m()),
                         (deg, len, 2.794e-4)
                     );
                     assert!((800.0..1200.0).contains(&r.load_n));
@@ -100,16 +100,17 @@ fn records_follow_the_grid_order_and_are_pure() {
         }
     }
     // Groups 2 and 3 (inner, ball): rpm → size → repeat, the position drawn per record.
-    for (label, fault) in [("inner", FaultType::Inner), ("ball", FaultType::Ball)] {
+    for (label, race) in [("inner", Race::Inner), ("ball", Race::Ball { ball: 0 })] {
         for rpm in [1797.0, 1772.0, 1750.0, 1730.0] {
             for len in [1.778e-4, 3.556e-4, 5.334e-4] {
                 for _ in 0..9 {
                     let r = spec.record(id).unwrap();
                     let f = r.fault.unwrap();
-                    assert_eq!((r.label.as_str(), r.fault_type, r.rpm), (label, fault, rpm));
-                    assert_eq!(f.race().name(), label);
-                    assert_eq!((f.defect_length_m(), f.defect_depth_m()), (len, 2.794e-4));
-                    assert!((0.0..360.0).contains(&f.defect_deg()));
+                    assert_eq!((r.label.as_str(), f.race(), r.rpm), (label, race, rpm));
+                    assert_eq!(f.race().label(), label);
+                    let p = f.profile();
+                    assert_eq!((p.length_m(), p.depth_m()), (len, 2.794e-4));
+                    assert!((0.0..360.0).contains(&f.position_deg()));
                     id += 1;
                 }
             }
@@ -234,7 +235,7 @@ fn shard_files_hold_the_records_and_the_table_their_parameters() {
         assert_eq!(field(r, "load_n"), Field::Double(rec.load_n));
         let deg = rec
             .fault
-            .map_or(Field::Null, |f| Field::Double(f.defect_deg()));
+            .map_or(Field::Null, |f| Field::Double(f.position_deg()));
         assert_eq!(field(r, "defect_deg"), deg);
         let bpfo = rec
             .scenario(spec.signal())
@@ -343,7 +344,7 @@ fn inner_and_ball_groups_simulate_the_models_defects() {
         let spec = Spec::from_toml_str(&text).unwrap();
         let r = spec.record(spec.n_records() - 1).unwrap();
         let f = r.fault.unwrap();
-        assert_eq!((r.fault_type.name(), f.race().name()), (fault, fault));
+        assert_eq!(f.race().label(), fault);
         let s = spec.signal();
         let healthy = Scenario::new(Bearing::Cwru6205)
             .unwrap()
@@ -359,7 +360,7 @@ fn inner_and_ball_groups_simulate_the_models_defects() {
             .clone()
             .with_defect(
                 race,
-                f.defect_deg(),
+                f.position_deg(),
                 EdgeRadius::new(1.778e-4, 2.794e-4, 5e-5).unwrap(),
             )
             .unwrap()
@@ -414,22 +415,24 @@ fn a_record_of_the_spec_is_the_rigs_record() {
     for (id, fault, rpm, slip, snr) in [
         (
             1u64,
-            CwruFault::Outer {
-                position_deg: 270.0,
-                size_in: 0.021,
-            },
+            edm_fault(Race::Outer, 270.0, 0.021),
             1797.0,
             CwruRig::SLIP_PERCENT,
             None,
         ),
-        (2, CwruFault::Ball { size_in: 0.014 }, 1772.0, 0.5, Some(())),
+        (
+            2,
+            edm_fault(Race::Ball { ball: 0 }, 0.0, 0.014),
+            1772.0,
+            0.5,
+            Some(()),
+        ),
     ] {
         let rec = spec.record(id).unwrap();
         let got = rec.simulate(spec.signal()).unwrap();
         // the same record through the rig's API, with the record's seed for slip and noise
         let mut rig = CwruRig::new()
-            .with_fault(fault)
-            .unwrap()
+            .with_fault(fault.unwrap())
             .with_duration_s(0.25)
             .unwrap()
             .with_shaft_rpm(rpm)
@@ -480,8 +483,7 @@ fn quasi_static_records_are_the_rigs_and_the_table_says_so() {
     );
     let got = rec.simulate(qs.signal()).unwrap();
     let rig = CwruRig::new()
-        .with_fault(CwruFault::Ball { size_in: 0.014 })
-        .unwrap()
+        .with_fault(edm_fault(Race::Ball { ball: 0 }, 0.0, 0.014).unwrap())
         .with_duration_s(0.25)
         .unwrap()
         .with_shaft_rpm(1772.0)

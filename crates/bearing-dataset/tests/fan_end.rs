@@ -7,8 +7,9 @@
 use std::path::PathBuf;
 
 use bearing_dataset::{generate, DatasetError, Options, Selection, Spec};
+use bearing_model::Race;
 use bearing_rig::fan_end::{RigEnd, FE_HOUSING_MASS_KG, FE_LOAD_N, FE_NOISE_DENSITY_M_S2};
-use bearing_rig::{CwruFault, CwruRig, RigDynamics};
+use bearing_rig::{edm_fault, CwruRig, RigDynamics};
 use parquet::record::Field;
 
 mod common;
@@ -51,11 +52,7 @@ fn a_fan_end_record_of_the_spec_is_the_fan_end_rigs_record() {
     assert_eq!(sensor.noise_density_m_s2(), Some(FE_NOISE_DENSITY_M_S2));
     let got = outer.simulate(spec.signal()).unwrap();
     let want = CwruRig::fan_end()
-        .with_fault(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        })
-        .unwrap()
+        .with_fault(edm_fault(Race::Outer, 270.0, 0.007).unwrap())
         .with_duration_s(0.25)
         .unwrap()
         .with_slip_seed(outer.seed)

@@ -216,6 +216,17 @@ impl Rectangular {
     }
 }
 
+impl Rectangular {
+    /// Length `a_d`, m.
+    pub fn length_m(&self) -> f64 {
+        2.0 * self.half_length
+    }
+    /// Depth `h_d` (the maximum), m.
+    pub fn depth_m(&self) -> f64 {
+        self.depth
+    }
+}
+
 impl DefectProfile for Rectangular {
     fn half_length_m(&self) -> f64 {
         self.half_length
@@ -246,6 +257,17 @@ impl HalfSine {
             half_length: check::positive("defect_length_m", length_m)? / 2.0,
             depth: check::positive("defect_depth_m", depth_m)?,
         })
+    }
+}
+
+impl HalfSine {
+    /// Length `a_d`, m.
+    pub fn length_m(&self) -> f64 {
+        2.0 * self.half_length
+    }
+    /// Depth `h_d` (the maximum), m.
+    pub fn depth_m(&self) -> f64 {
+        self.depth
     }
 }
 
@@ -283,12 +305,26 @@ pub enum Race {
 }
 
 impl Race {
+    /// The races' labels (`outer`, `inner`, `ball`), as [`Race::label`] gives them and the
+    /// file formats and flags spell them.
+    pub const LABELS: [&'static str; 3] = ["outer", "inner", "ball"];
+
     /// A short label: `outer`, `inner` or `ball`.
     pub fn label(self) -> &'static str {
         match self {
-            Race::Outer => "outer",
-            Race::Inner => "inner",
-            Race::Ball { .. } => "ball",
+            Race::Outer => Self::LABELS[0],
+            Race::Inner => Self::LABELS[1],
+            Race::Ball { .. } => Self::LABELS[2],
+        }
+    }
+
+    /// The race of label `label` (one of [`Race::LABELS`]); `ball` is ball 0.
+    pub fn from_label(label: &str) -> Option<Self> {
+        match label {
+            "outer" => Some(Race::Outer),
+            "inner" => Some(Race::Inner),
+            "ball" => Some(Race::Ball { ball: 0 }),
+            _ => None,
         }
     }
 }

@@ -74,6 +74,7 @@ mod drops;
 pub mod energies;
 pub mod equilibrium;
 pub mod error;
+pub mod fault;
 pub mod housing;
 pub mod kernel;
 pub mod model;
@@ -97,6 +98,7 @@ pub use defect::{Defect, DefectProfile, EdgeRadius, HalfSine, Race, Rectangular}
 pub use energies::Energies;
 pub use equilibrium::Equilibrium;
 pub use error::ModelError;
+pub use fault::{Fault, Profile, Shape};
 pub use housing::{Housing, Resonance};
 pub use model::BearingModel;
 pub use quasi_static::RollingElements;

@@ -76,8 +76,19 @@ pub fn paper_table_i() -> Result<BearingModel, ModelError> {
 /// # Errors
 /// Never in practice (the values are valid).
 pub fn paper_spall() -> Result<EdgeRadius, ModelError> {
-    EdgeRadius::new(4e-3, 0.4e-3, 0.5e-3)
+    EdgeRadius::new(
+        PAPER_SPALL_LENGTH_M,
+        PAPER_SPALL_DEPTH_M,
+        PAPER_SPALL_EDGE_RADIUS_M,
+    )
 }
+
+/// Length of the paper's Table I spall ([`paper_spall`]), `a_d` = 4 mm, in m.
+pub const PAPER_SPALL_LENGTH_M: f64 = 4e-3;
+/// Depth of the paper's Table I spall, `h_d` = 0.4 mm, in m.
+pub const PAPER_SPALL_DEPTH_M: f64 = 0.4e-3;
+/// Edge radius of the paper's Table I spall, `r_d` = 0.5 mm, in m.
+pub const PAPER_SPALL_EDGE_RADIUS_M: f64 = 0.5e-3;
 
 /// The paper's Table I spall ([`paper_spall`]) on the outer race at `position_rad` (rad,
 /// from +x counter-clockwise; 270° is the bottom). The ball that meets it is the model's.

@@ -11,8 +11,11 @@
 //!   sidebands (levels over the same background, dB, and whether each is detected);
 //! * the envelope amplitude at BPFO of the fixed-band analysis of the angular-position
 //!   study (`bearing_simulation::analysis::position_analysis`), whose ratios between clock positions are
-//!   compared.
+//!   compared;
+//! * [`expected_kind`]: the one mapping from a simulated fault's race to the diagnosis'
+//!   fault family, the verdict a record of that fault should get.
 
+use bearing_model::Race;
 use diagnostics::diagnosis::{DiagnosisConfig, FaultEvidence};
 use diagnostics::frequencies::{FaultKind, Line};
 
@@ -20,6 +23,18 @@ use super::identify;
 use crate::Error;
 use bearing_report::labels::{cwru_drive_end, diagnose_signal};
 use bearing_simulation::analysis::position_analysis;
+
+/// The diagnosis' fault family for a defect on `race`: the verdict a simulated record of
+/// that fault should get (`Verdict::from` it). The one mapping from the model's
+/// [`Race`] to the diagnosis' own type, which knows only what a measured signal shows.
+pub fn expected_kind(race: Race) -> FaultKind {
+    match race {
+        Race::Outer => FaultKind::Outer,
+        Race::Inner => FaultKind::Inner,
+        // a ball (`Race` is non-exhaustive)
+        _ => FaultKind::Ball,
+    }
+}
 
 /// Band whose power fraction is compared, Hz (the 2–5 kHz).
 pub const RESONANCE_BAND_HZ: (f64, f64) = (2000.0, 5000.0);

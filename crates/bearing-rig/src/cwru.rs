@@ -41,7 +41,9 @@
 
 use std::sync::Arc;
 
-use bearing_model::{ContactPatch, DefectProfile, EdgeRadius, Housing, Race, RollingElements};
+use bearing_model::{
+    ContactPatch, DefectProfile, EdgeRadius, Fault, Housing, Race, RollingElements,
+};
 
 use crate::fan_end::RigEnd;
 use crate::RigDynamics;
@@ -113,41 +115,25 @@ pub fn edm_pit(size_in: f64) -> Result<EdgeRadius, Error> {
     Ok(EdgeRadius::new(w, CWRU_DEPTH_M, 0.0)?)
 }
 
-/// The fault of a simulated CWRU record.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub enum CwruFault {
-    /// A healthy bearing.
-    None,
-    /// An outer-race pit at `position_deg` (paper convention: 270° = 6:00, the load
-    /// zone; 0° = 3:00; 90° = 12:00).
-    Outer {
-        /// Position, degrees.
-        position_deg: f64,
-        /// Width, inches.
-        size_in: f64,
-    },
-    /// An inner-race pit (at the bottom at `t = 0`).
-    Inner {
-        /// Width, inches.
-        size_in: f64,
-    },
-    /// A pit on ball 0 (facing the outer race at `t = 0`).
-    Ball {
-        /// Width, inches.
-        size_in: f64,
-    },
+/// Where the rig's pits sit by default, degrees (the [`Fault`] conventions): the outer
+/// race's at 6:00 (270°, the load zone's centre), the inner race's at the bottom at
+/// `t = 0` (270°), the ball's facing the outer race at `t = 0` (0°).
+pub fn pit_position_deg(race: Race) -> f64 {
+    match race {
+        Race::Outer | Race::Inner => 270.0,
+        _ => 0.0,
+    }
 }
 
-impl CwruFault {
-    /// `outer`, `inner`, `ball` or `none`.
-    pub fn label(&self) -> &'static str {
-        match self {
-            CwruFault::None => "none",
-            CwruFault::Outer { .. } => "outer",
-            CwruFault::Inner { .. } => "inner",
-            CwruFault::Ball { .. } => "ball",
-        }
-    }
+/// A CWRU fault as the one [`Fault`]: the EDM pit of width `size_in` inches
+/// ([`edm_pit`]) on `race` at `position_deg` (degrees, [`Fault`]'s conventions; the rig's
+/// own: [`pit_position_deg`]).
+///
+/// # Errors
+/// [`Error::Parameter`] (`size_in`) unless finite and positive, (`defect_deg`) for a
+/// position that is not finite.
+pub fn edm_fault(race: Race, position_deg: f64, size_in: f64) -> Result<Fault, Error> {
+    Ok(Fault::new(race, position_deg, edm_pit(size_in)?)?)
 }
 
 /// A simulated record of the CWRU rig (module docs), built with validated `with_*`
@@ -155,7 +141,7 @@ impl CwruFault {
 #[derive(Debug, Clone)]
 pub struct CwruRig {
     end: RigEnd,
-    fault: CwruFault,
+    fault: Option<Fault>,
     duration_s: f64,
     settle_s: f64,
     shaft_rpm: f64,
@@ -214,7 +200,7 @@ impl CwruRig {
     pub fn new() -> Self {
         Self {
             end: RigEnd::DriveEnd,
-            fault: CwruFault::None,
+            fault: None,
             duration_s: 1.1,
             settle_s: 0.1,
             shaft_rpm: RIG_RPM,
@@ -266,28 +252,11 @@ impl CwruRig {
         MeasurementChain::new().with_noise(NoiseLevel::Density(Self::NOISE_DENSITY_M_S2))
     }
 
-    /// Sets the fault.
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] (`size_in`, `position_deg`) for a width that is not finite
-    /// and positive or a position that is not finite.
-    pub fn with_fault(mut self, fault: CwruFault) -> Result<Self, Error> {
-        use bearing_kinematics::check;
-        match fault {
-            CwruFault::None => {}
-            CwruFault::Outer {
-                position_deg,
-                size_in,
-            } => {
-                check::finite("position_deg", position_deg)?;
-                check::positive("size_in", size_in)?;
-            }
-            CwruFault::Inner { size_in } | CwruFault::Ball { size_in } => {
-                check::positive("size_in", size_in)?;
-            }
-        }
-        self.fault = fault;
-        Ok(self)
+    /// Sets the fault (`None`: a healthy bearing, the default); a CWRU pit is
+    /// [`edm_fault`].
+    pub fn with_fault(mut self, fault: impl Into<Option<Fault>>) -> Self {
+        self.fault = fault.into();
+        self
     }
 
     /// Sets the simulated duration, s (it includes the settling time).
@@ -481,8 +450,8 @@ impl CwruRig {
         self
     }
 
-    /// The fault.
-    pub fn fault(&self) -> CwruFault {
+    /// The fault (`None`: healthy).
+    pub fn fault(&self) -> Option<Fault> {
         self.fault
     }
     /// The measurement chain.
@@ -537,33 +506,21 @@ impl CwruRig {
             .with_roughness_um(self.roughness_um)?
             .with_rotor(self.rotor)?
             .with_rolling_elements(self.rolling_elements)?;
-        Ok(match self.fault {
-            CwruFault::None => s,
-            CwruFault::Outer {
-                position_deg,
-                size_in,
-            } => {
-                s.with_shared_defect(Race::Outer, position_deg, self.pit(size_in, Race::Outer)?)?
-            }
-            CwruFault::Inner { size_in } => {
-                s.with_shared_defect(Race::Inner, 270.0, self.pit(size_in, Race::Inner)?)?
-            }
-            CwruFault::Ball { size_in } => {
-                let ball = Race::Ball { ball: 0 };
-                s.with_shared_defect(ball, 0.0, self.pit(size_in, ball)?)?
-            }
+        Ok(match &self.fault {
+            None => s,
+            Some(f) => s.with_shared_defect(f.race(), f.position_deg(), self.seen_profile(f)?)?,
         })
     }
 
-    /// The EDM pit of width `size_in` on `race`, seen through the contact when
-    /// [`CwruRig::with_contact_patch`] is on: the Hertz ellipse's semi-axis along the
+    /// The depth profile of `fault`, seen through the contact when
+    /// [`CwruRig::with_contact_patch`] is on (else the fault's own): the Hertz ellipse's semi-axis along the
     /// rolling direction at Stribeck's most loaded ball (`Q = 5 F_r / z`) of that race's
     /// contact (a ball pit meets both: the mean of the two), of the rig end's bearing.
     ///
     /// # Errors
-    /// [`Error::Parameter`] (`size_in`) for a bad width; the model's errors.
-    pub fn pit(&self, size_in: f64, race: Race) -> Result<Arc<dyn DefectProfile>, Error> {
-        let pit: Arc<dyn DefectProfile> = Arc::new(edm_pit(size_in)?);
+    /// The model's errors.
+    pub fn seen_profile(&self, fault: &Fault) -> Result<Arc<dyn DefectProfile>, Error> {
+        let pit = fault.profile().shared();
         if !self.contact_patch {
             return Ok(pit);
         }
@@ -575,7 +532,7 @@ impl CwruRig {
             .build()?;
         let q = 5.0 * self.load_n / model.n_balls() as f64;
         let [(_, b_out), (_, b_in)] = model.contact_semi_axes_m(q)?;
-        let b = match race {
+        let b = match fault.race() {
             Race::Outer => b_out,
             Race::Inner => b_in,
             _ => 0.5 * (b_out + b_in),

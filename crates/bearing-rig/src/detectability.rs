@@ -14,9 +14,11 @@
 
 use diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 
-use super::cwru::{sensor_channel, CwruFault, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
+use super::cwru::{sensor_channel, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
+use crate::compare::expected_kind;
 use crate::measurement::NoiseLevel;
 use crate::Error;
+use bearing_model::Fault;
 use bearing_report::labels::{cwru_drive_end, diagnose_signal};
 use bearing_simulation::sweep::par_map;
 
@@ -39,34 +41,16 @@ pub struct DetectionRow {
     pub missed: f64,
 }
 
-/// The verdict a fault should get.
-fn expected(fault: &CwruFault) -> Verdict {
-    match fault {
-        CwruFault::None => Verdict::None,
-        CwruFault::Outer { .. } => Verdict::Outer,
-        CwruFault::Inner { .. } => Verdict::Inner,
-        CwruFault::Ball { .. } => Verdict::Ball,
-    }
-}
-
-fn size_of(fault: &CwruFault) -> f64 {
-    match *fault {
-        CwruFault::None => 0.0,
-        CwruFault::Outer { size_in, .. }
-        | CwruFault::Inner { size_in }
-        | CwruFault::Ball { size_in } => size_in,
-    }
-}
-
-/// The detection-rate table: every fault of `faults` at every SNR of `snrs_db` with seeds
-/// `0..seeds` (module docs), rows in the order fault, SNR.
+/// The detection-rate table: every fault of `faults` (each with its width in inches, as
+/// the table gives it: e.g. [`crate::edm_fault`]'s `size_in`) at every SNR of `snrs_db`
+/// with seeds `0..seeds` (module docs), rows in the order fault, SNR.
 ///
 /// # Errors
 /// [`Error::Parameter`] (`seeds`) for zero seeds; the simulation's, the chain's
 /// and the diagnosis' errors.
 pub fn detection_rates(
     rig: &CwruRig,
-    faults: &[CwruFault],
+    faults: &[(Fault, f64)],
     snrs_db: &[f64],
     seeds: u64,
 ) -> Result<Vec<DetectionRow>, Error> {
@@ -90,7 +74,7 @@ pub fn detection_rates(
         .flat_map(|f| (0..slip_seeds).map(move |s| (f, s)))
         .collect();
     let responses = par_map(&runs, |&(f, seed)| -> Result<Vec<f64>, Error> {
-        let r = rig.clone().with_fault(faults[f])?.with_slip_seed(seed);
+        let r = rig.clone().with_fault(faults[f].0).with_slip_seed(seed);
         let (signal, from) = r.response()?;
         Ok(sensor_channel(&signal, from).to_vec())
     })
@@ -110,8 +94,8 @@ pub fn detection_rates(
     .collect::<Result<Vec<_>, _>>()?;
     let mut rows = Vec::new();
     let per = seeds as usize;
-    for (fi, fault) in faults.iter().enumerate() {
-        let want = expected(fault);
+    for (fi, (fault, size_in)) in faults.iter().enumerate() {
+        let want = Verdict::from(expected_kind(fault.race()));
         for (li, &snr_db) in snrs_db.iter().enumerate() {
             let start = (fi * levels.len() + li) * per;
             let v = &verdicts[start..start + per];
@@ -119,8 +103,8 @@ pub fn detection_rates(
                 v.iter().filter(|x| p(x)).count() as f64 / per as f64
             };
             rows.push(DetectionRow {
-                fault: fault.label(),
-                size_in: size_of(fault),
+                fault: fault.race().label(),
+                size_in: *size_in,
                 snr_db,
                 records: per,
                 correct: frac(&|x| *x == want),

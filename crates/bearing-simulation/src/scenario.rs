@@ -63,7 +63,7 @@ use std::sync::Arc;
 
 use bearing_kinematics::{check, units, ParameterError};
 use bearing_model::{
-    BallAxisWander, BearingModel, Defect, DefectProfile, Housing, LinearRamp, ModelBuilder,
+    BallAxisWander, BearingModel, Defect, DefectProfile, Fault, Housing, LinearRamp, ModelBuilder,
     PiecewiseLinearSpeed, Race, Resonance, RollingElements, Rotor, Roughness, SinusoidalSpeed,
     Slip, SpeedProfile, Surfaces,
 };
@@ -669,6 +669,14 @@ impl<I: Integrator> Scenario<I> {
             profile,
         });
         Ok(self)
+    }
+
+    /// Adds `fault` (the one plain-data fault: race, position in degrees, profile).
+    ///
+    /// # Errors
+    /// As [`Scenario::with_defect`].
+    pub fn with_fault(self, fault: &Fault) -> Result<Self, Error> {
+        self.with_shared_defect(fault.race(), fault.position_deg(), fault.profile().shared())
     }
 
     /// Adds the paper's Table I spall ([`bearing_model::presets::paper_spall`]) on the outer

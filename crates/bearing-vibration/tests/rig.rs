@@ -9,14 +9,15 @@
 mod common;
 use common::cwru_dir;
 
+use bearing_vibration::bearing_model::{Fault, Race};
 use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 use bearing_vibration::measurement::{Background, MeasurementChain, NoiseLevel, SensorBand};
 use bearing_vibration::rig::Error;
-use bearing_vibration::rig::{edm_pit, identify, CwruFault, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
+use bearing_vibration::rig::{edm_fault, edm_pit, identify, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
 use bearing_vibration::{io, study};
 
-fn verdict(fault: CwruFault) -> (Verdict, String) {
-    verdict_of(CwruRig::new().with_fault(fault).unwrap())
+fn verdict(fault: Option<Fault>) -> (Verdict, String) {
+    verdict_of(CwruRig::new().with_fault(fault))
 }
 
 fn verdict_of(rig: CwruRig) -> (Verdict, String) {
@@ -35,16 +36,13 @@ fn verdict_of(rig: CwruRig) -> (Verdict, String) {
 
 #[test]
 fn healthy_rig_is_diagnosed_none() {
-    let (v, why) = verdict(CwruFault::None);
+    let (v, why) = verdict(None);
     assert_eq!(v, Verdict::None, "{why}");
 }
 
 #[test]
 fn outer_race_pit_in_the_load_zone_is_diagnosed_outer() {
-    let (v, why) = verdict(CwruFault::Outer {
-        position_deg: 270.0,
-        size_in: 0.007,
-    });
+    let (v, why) = verdict(edm_fault(Race::Outer, 270.0, 0.007).ok());
     assert_eq!(v, Verdict::Outer, "{why}");
 }
 
@@ -56,12 +54,7 @@ fn outer_race_pit_in_the_load_zone_is_diagnosed_outer() {
 /// where the measured is 0.65).
 #[test]
 fn a_pit_at_3_00_is_seen_along_x_not_by_the_vertical_sensor() {
-    let at_3 = CwruRig::new()
-        .with_fault(CwruFault::Outer {
-            position_deg: 0.0,
-            size_in: 0.007,
-        })
-        .unwrap();
+    let at_3 = CwruRig::new().with_fault(edm_fault(Race::Outer, 0.0, 0.007).unwrap());
     assert_eq!(at_3.sensor_direction_deg(), 90.0);
     let (v, why) = verdict_of(at_3.clone().with_sensor_direction_deg(0.0).unwrap());
     assert_eq!(v, Verdict::Outer, "horizontal sensor: {why}");
@@ -78,25 +71,21 @@ fn a_pit_at_3_00_is_seen_along_x_not_by_the_vertical_sensor() {
 #[test]
 fn ball_pit_is_diagnosed_ball_not_a_race() {
     for size_in in [0.007, 0.014, 0.021] {
-        let (v, why) = verdict(CwruFault::Ball { size_in });
+        let (v, why) = verdict(edm_fault(Race::Ball { ball: 0 }, 0.0, size_in).ok());
         assert_eq!(v, Verdict::Ball, "{size_in} in: {why}");
     }
 }
 
 #[test]
 fn inner_race_pit_is_diagnosed_inner() {
-    let (v, why) = verdict(CwruFault::Inner { size_in: 0.007 });
+    let (v, why) = verdict(edm_fault(Race::Inner, 270.0, 0.007).ok());
     assert_eq!(v, Verdict::Inner, "{why}");
 }
 
 #[test]
 fn same_seed_same_record_other_seed_other_noise() {
     let rig = CwruRig::new()
-        .with_fault(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        })
-        .unwrap()
+        .with_fault(edm_fault(Race::Outer, 270.0, 0.007).unwrap())
         .with_duration_s(0.3)
         .unwrap();
     let a = rig.clone().with_seed(1).simulate().unwrap();
@@ -178,18 +167,13 @@ fn bad_parameters_give_typed_errors_naming_them() {
         name_of(rig.clone().with_sensor_direction_deg(f64::NAN).unwrap_err()),
         "sensor_direction_deg"
     );
-    let bad_size = CwruFault::Inner { size_in: -0.007 };
     assert_eq!(
-        name_of(rig.clone().with_fault(bad_size).unwrap_err()),
+        name_of(edm_fault(Race::Inner, 270.0, -0.007).unwrap_err()),
         "size_in"
     );
-    let bad_pos = CwruFault::Outer {
-        position_deg: f64::NAN,
-        size_in: 0.007,
-    };
     assert_eq!(
-        name_of(rig.clone().with_fault(bad_pos).unwrap_err()),
-        "position_deg"
+        name_of(edm_fault(Race::Outer, f64::NAN, 0.007).unwrap_err()),
+        "defect_deg"
     );
     // SNR of a zero signal has no reference
     let chain = MeasurementChain::new().with_noise(NoiseLevel::snr_db(10.0).unwrap());

@@ -8,6 +8,7 @@
 mod common;
 use common::cwru_dir;
 
+use bearing_vibration::bearing_model::Race;
 use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 use bearing_vibration::measurement::NoiseLevel;
 use bearing_vibration::prelude::{catalogue, io, study, EnvelopeAnalysis, Line};
@@ -17,7 +18,7 @@ use bearing_vibration::rig::fan_end::{
 };
 use bearing_vibration::rig::identify::{self, ResonanceSearch};
 use bearing_vibration::rig::{
-    CwruFault, CwruRig, Error, RigDynamics, RigEnd, RIG_RPM, RIG_SAMPLE_RATE_HZ,
+    edm_fault, CwruRig, Error, RigDynamics, RigEnd, RIG_RPM, RIG_SAMPLE_RATE_HZ,
 };
 use std::path::PathBuf;
 
@@ -245,11 +246,7 @@ fn fan_end_healthy_record_has_the_rms_of_1797_normal_fe() {
 #[test]
 fn fan_end_outer_race_record_shows_the_6203s_bpfo_in_the_identified_band() {
     let rec = CwruRig::fan_end()
-        .with_fault(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        })
-        .unwrap()
+        .with_fault(edm_fault(Race::Outer, 270.0, 0.007).unwrap())
         .with_duration_s(2.1)
         .unwrap()
         .simulate()
@@ -306,12 +303,8 @@ fn bad_fan_end_rig_settings_name_the_parameter() {
         name(fe().with_duration_s(f64::NAN).unwrap_err()).as_deref(),
         Some("duration_s")
     );
-    let bad_pit = CwruFault::Outer {
-        position_deg: 270.0,
-        size_in: -0.007,
-    };
     assert_eq!(
-        name(fe().with_fault(bad_pit).unwrap_err()).as_deref(),
+        name(edm_fault(Race::Outer, 270.0, -0.007).unwrap_err()).as_deref(),
         Some("size_in")
     );
     assert_eq!(

@@ -13,14 +13,16 @@ use super::axes::{
     AXES, DEFECT_DEG, DENSITY, DYNAMICS_START, LOAD, N_DYNAMICS, OFFSET, ROTOR_START, ROUGHNESS,
     RPM, SIZE, SLIP, SNR, WANDER,
 };
-use super::grammar::{FaultType, Spec};
+use super::grammar::Spec;
 use super::param::Param;
-use crate::fault::{Fault, Race, Shape};
-use crate::DatasetError;
+use crate::{DatasetError, RecordError};
+use bearing_model::presets::{
+    PAPER_SPALL_DEPTH_M, PAPER_SPALL_EDGE_RADIUS_M, PAPER_SPALL_LENGTH_M,
+};
 use bearing_model::seed::{record_seed, Draws};
-use bearing_model::RollingElements;
+use bearing_model::{Fault, Profile, Race, RollingElements};
 use bearing_rig::fan_end::RigEnd;
-use bearing_rig::{preset_slip_percent, RigDynamics, CWRU_DEPTH_M, INCH_M};
+use bearing_rig::{edm_fault, pit_position_deg, preset_slip_percent, RigDynamics};
 use bearing_simulation::scenario::RotorForces;
 
 impl Param {
@@ -56,16 +58,15 @@ pub struct Record {
     pub group: usize,
     /// Class label (the group's).
     pub label: String,
-    /// Fault type.
-    pub fault_type: FaultType,
     /// Bearing preset.
     pub preset: String,
     /// Shaft speed, rpm.
     pub rpm: f64,
     /// Radial load, N.
     pub load_n: f64,
-    /// The defect, if any (on `cwru_rig` the EDM pit as an `edge_radius` profile of
-    /// length `cwru_size_in · 25.4 mm`, depth 0.011 in, edge radius 0).
+    /// The defect, if any (on `cwru_rig` the EDM pit of `cwru_size_in`,
+    /// [`bearing_rig::edm_fault`]: an `edge_radius` profile of length
+    /// `cwru_size_in · 25.4 mm`, depth 0.011 in, edge radius 0).
     pub fault: Option<Fault>,
     /// Random slip, rms percent of the cage speed.
     pub slip_percent: f64,
@@ -140,7 +141,8 @@ impl Spec {
     /// Record `id` (a pure function of the spec and `id`; module docs).
     ///
     /// # Errors
-    /// [`DatasetError::Invalid`] if `id >= n_records`.
+    /// [`DatasetError::Invalid`] if `id >= n_records`; [`DatasetError::Record`] for a
+    /// drawn defect that its constructor rejects (a width ≤ 0, ...).
     pub fn record(&self, id: u64) -> Result<Record, DatasetError> {
         if id >= self.n_records() {
             return Err(DatasetError::invalid(
@@ -186,38 +188,38 @@ impl Spec {
                 std::array::from_fn(|i| value(DYNAMICS_START + i, preset[i]))
             },
         });
-        let fault = g.fault.race().map(|race| match &sensor {
-            // the rig's EDM pit (`rig::edm_pit`) and positions (`CwruRig::scenario`)
-            Some(r) => Fault::new(
-                race,
-                match race {
-                    Race::Outer => value(DEFECT_DEG, f64::NAN),
-                    Race::Inner => 270.0,
-                    Race::Ball => 0.0,
-                },
-                Shape::EdgeRadius,
-                r.cwru_size_in * INCH_M,
-                CWRU_DEPTH_M,
-                0.0,
-            ),
-            None => {
-                let paper = Fault::paper(race, 0.0);
-                Fault::new(
-                    race,
-                    value(DEFECT_DEG, f64::NAN),
-                    g.shape,
-                    value(3, paper.defect_length_m()),
-                    value(4, paper.defect_depth_m()),
-                    value(5, paper.edge_radius_m().unwrap_or(f64::NAN)),
-                )
-            }
-        });
+        let fault = g
+            .fault
+            .map(|race| -> Result<Fault, RecordError> {
+                Ok(match &sensor {
+                    // the rig's EDM pit, at its positions but for an outer-race pit's
+                    Some(r) => {
+                        let deg = match race {
+                            Race::Outer => value(DEFECT_DEG, f64::NAN),
+                            _ => pit_position_deg(race),
+                        };
+                        edm_fault(race, deg, r.cwru_size_in)?
+                    }
+                    None => {
+                        let profile = Profile::new(
+                            g.shape,
+                            value(3, PAPER_SPALL_LENGTH_M),
+                            value(4, PAPER_SPALL_DEPTH_M),
+                            value(5, PAPER_SPALL_EDGE_RADIUS_M),
+                        )
+                        .map_err(bearing_simulation::Error::from)?;
+                        Fault::new(race, value(DEFECT_DEG, f64::NAN), profile)
+                            .map_err(bearing_simulation::Error::from)?
+                    }
+                })
+            })
+            .transpose()
+            .map_err(|source| DatasetError::Record { id, source })?;
         Ok(Record {
             id,
             seed,
             group: gi,
             label: g.label.clone(),
-            fault_type: g.fault,
             preset: g.preset.clone(),
             rpm: value(RPM, rpm0),
             load_n: value(LOAD, load0),

@@ -4,15 +4,16 @@
 //! * [`SignalSpec`]: the settings shared by every record: duration and settling time
 //!   (s), sample rate (Hz), channels, element type, oversampling;
 //! * [`Group`]: label, fault, preset, repeats, and every numeric field as a [`Param`];
-//! * the names a file uses: [`Channel`], [`Dtype`], [`FaultType`].
+//! * the names a file uses: [`Channel`], [`Dtype`], and the fault's race and shape
+//!   (`bearing_model::Race`, [`Shape`]).
 //!
 //! What a field may hold is checked in `validate`.
 
 use serde::{Deserialize, Serialize};
 
 use super::param::Param;
-use crate::fault::{Race, Shape};
 use bearing_model::RollingElements;
+use bearing_model::{Race, Shape};
 use bearing_rig::fan_end::RigEnd;
 use bearing_rig::is_cwru_rig;
 #[cfg(doc)]
@@ -147,37 +148,24 @@ impl SignalSpec {
     }
 }
 
-/// The fault of a group's records.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FaultType {
-    /// A healthy bearing.
-    #[default]
-    None,
-    /// An outer-race defect.
-    Outer,
-    /// An inner-race defect (turning with the shaft).
-    Inner,
-    /// A defect on ball 0.
-    Ball,
-}
+/// A group's `fault` field: `none` (a healthy bearing) or a race's label
+/// ([`Race::LABELS`]; `ball` is ball 0).
+mod race_or_none {
+    use bearing_model::Race;
+    use serde::{de::Error as _, Deserialize, Deserializer, Serializer};
 
-impl FaultType {
-    /// The label written to the metadata table (`none`, `outer`, `inner`, `ball`).
-    pub fn name(self) -> &'static str {
-        match self.race() {
-            None => "none",
-            Some(r) => r.name(),
-        }
+    const NAMES: [&str; 4] = ["none", "outer", "inner", "ball"];
+
+    pub(super) fn serialize<S: Serializer>(race: &Option<Race>, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(race.map_or(NAMES[0], Race::label))
     }
 
-    /// The race of the defect (`None` for a healthy bearing).
-    pub fn race(self) -> Option<Race> {
-        match self {
-            FaultType::None => None,
-            FaultType::Outer => Some(Race::Outer),
-            FaultType::Inner => Some(Race::Inner),
-            FaultType::Ball => Some(Race::Ball),
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Race>, D::Error> {
+        let name = String::deserialize(d)?;
+        match Race::from_label(&name) {
+            Some(race) => Ok(Some(race)),
+            None if name == NAMES[0] => Ok(None),
+            None => Err(D::Error::unknown_variant(&name, &NAMES)),
         }
     }
 }
@@ -188,9 +176,9 @@ impl FaultType {
 pub struct Group {
     /// Class label written to the metadata table.
     pub(super) label: String,
-    /// Fault type.
-    #[serde(default)]
-    pub(super) fault: FaultType,
+    /// The race of the group's defect (`fault = "none"`, the default: healthy).
+    #[serde(default, with = "race_or_none")]
+    pub(super) fault: Option<Race>,
     /// Bearing preset (`cwru_6205`, `paper_table_i`).
     #[serde(default = "default_preset")]
     pub(super) preset: String,

@@ -30,7 +30,7 @@
 //!
 //! * `param`: one numeric parameter ([`Param`]) and its serde form;
 //! * `grammar`: the spec file's tables ([`Spec`], [`SignalSpec`], [`Group`]) and names
-//!   ([`Channel`], [`Dtype`], [`FaultType`]), with serde;
+//!   ([`Channel`], [`Dtype`]), with serde;
 //! * `axes`: the grid axes of a group in their fixed order, and the grid's size;
 //! * `validate`: parsing and the checks, each error naming `group[i].field`;
 //! * `draw`: the values of record `id`, from its grid point and its seed ([`Record`],
@@ -47,5 +47,5 @@ mod validate;
 
 pub use axes::dynamics_fields;
 pub use draw::{Record, SensorSettings};
-pub use grammar::{Channel, Dtype, FaultType, Group, SignalSpec, Spec};
+pub use grammar::{Channel, Dtype, Group, SignalSpec, Spec};
 pub use param::Param;

@@ -7,9 +7,8 @@
 
 use super::draw::{Record, SensorSettings};
 use super::grammar::{Channel, SignalSpec};
-use crate::fault::Race;
 use crate::RecordError;
-use bearing_rig::{ChannelOptions, CwruFault, CwruRig, RigDynamics};
+use bearing_rig::{ChannelOptions, CwruRig, RigDynamics};
 use bearing_simulation::{Bearing, Scenario};
 
 impl SensorSettings {
@@ -66,18 +65,6 @@ impl Record {
         let Some(sensor) = &self.sensor else {
             return Ok(None);
         };
-        let size_in = sensor.cwru_size_in;
-        let fault = match &self.fault {
-            None => CwruFault::None,
-            Some(f) => match f.race() {
-                Race::Outer => CwruFault::Outer {
-                    position_deg: f.defect_deg(),
-                    size_in,
-                },
-                Race::Inner => CwruFault::Inner { size_in },
-                Race::Ball => CwruFault::Ball { size_in },
-            },
-        };
         let chain = sensor
             .channel_options()
             .chain(&self.preset, self.seed, signal.sample_rate_hz)?
@@ -86,7 +73,7 @@ impl Record {
                 preset: self.preset.clone(),
             })?;
         let rig = CwruRig::for_end(sensor.end)
-            .with_fault(fault)?
+            .with_fault(self.fault)
             .with_duration_s(signal.settle_s + signal.duration_s)?
             .with_shaft_rpm(self.rpm)?
             .with_load_n(self.load_n)?
@@ -135,7 +122,7 @@ impl Record {
             s = s.with_oversampling(q)?;
         }
         match &self.fault {
-            Some(f) => Ok(f.add_to(s)?),
+            Some(f) => Ok(s.with_fault(f)?),
             None => Ok(s),
         }
     }

@@ -11,10 +11,10 @@ use std::path::Path;
 use super::axes::{dynamics_fields, AXES, DEFECT_DEG, DYNAMICS_START, ROTOR_START, SLIP};
 use super::grammar::{SignalSpec, Spec};
 use super::param::Param;
-use crate::fault::{Race, Shape};
 use crate::DatasetError;
 use bearing_kinematics::check;
 use bearing_model::RollingElements;
+use bearing_model::{Race, Shape};
 use bearing_rig::fan_end::RigEnd;
 use bearing_rig::measurement::Background;
 use bearing_rig::{CwruRig, RIG_SAMPLE_RATE_HZ};
@@ -213,7 +213,7 @@ impl Spec {
                 }
             }
             self.validate_sensor(gi)?;
-            match g.fault.race() {
+            match g.fault {
                 None => {
                     if let Some(name) = AXES[DEFECT_DEG..SLIP]
                         .iter()
@@ -228,7 +228,7 @@ impl Spec {
                     }
                 }
                 Some(race) => {
-                    // the rig places its inner and ball pits itself (`CwruFault`)
+                    // the rig places its inner and ball pits itself (`pit_position_deg`)
                     let positioned = !g.is_rig() || race == Race::Outer;
                     if g.defect_deg.is_some() && !positioned {
                         return Err(DatasetError::invalid(

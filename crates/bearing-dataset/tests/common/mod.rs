@@ -6,7 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use bearing_dataset::METADATA;
-use bearing_rig::{CwruFault, CwruRig};
+use bearing_model::Race;
+use bearing_rig::{edm_fault, CwruRig};
 use parquet::record::Field;
 
 /// An empty folder `name` under the test's target folder, in `group`.
@@ -48,11 +49,7 @@ pub fn bits(x: &[f64]) -> Vec<u64> {
 /// drawn values are applied.
 pub fn outer_rig(seed: u64) -> CwruRig {
     CwruRig::new()
-        .with_fault(CwruFault::Outer {
-            position_deg: 270.0,
-            size_in: 0.007,
-        })
-        .unwrap()
+        .with_fault(edm_fault(Race::Outer, 270.0, 0.007).unwrap())
         .with_duration_s(0.25)
         .unwrap()
         .with_slip_seed(seed)
