@@ -207,19 +207,19 @@ struct Setting {
 }
 
 impl Setting {
-    /// The flag if given, else the file's value, else the file name's, else an error
-    /// asking for the flag.
+    /// The flag `name` (`--fs`) if given, else the file's value, else the file name's,
+    /// else an error asking for the flag.
     fn resolve(
         flag: Option<f64>,
         file: Option<&io::FileValue>,
         from_name: Option<f64>,
         name: &'static str,
-        usage: &str,
+        path: &std::path::Path,
     ) -> Result<Self, Error> {
         match (flag, file, from_name) {
             (Some(value), _, _) => Ok(Self {
                 value,
-                source: format!("--{name}"),
+                source: name.to_owned(),
                 from_file: false,
             }),
             (None, Some(v), _) => Ok(Self {
@@ -232,10 +232,12 @@ impl Setting {
                 source: "file name".into(),
                 from_file: true,
             }),
-            (None, None, None) => Err(Error::InvalidParameter {
+            (None, None, None) => Err(Error::Combination {
                 name,
                 value: "none".into(),
-                reason: format!("the file does not state it; give it with {usage}"),
+                other: "FILE",
+                other_value: path.display().to_string(),
+                expected: "neither the file nor its name states it: give the flag",
             }),
         }
     }
@@ -268,11 +270,13 @@ fn run(args: Args) -> Result<(), Error> {
         .with_prewhitening(args.prewhitening)?
         .with_alpha(args.alpha)?;
     let files = report::record_files(&args.files)?;
-    if files.len() > 1 && args.spectrum_out.is_some() {
-        return Err(Error::InvalidParameter {
-            name: "spectrum-out",
-            value: format!("{} records", files.len()),
-            reason: "writes the spectrum of one record; give one file".into(),
+    if let (Some(out), 2..) = (&args.spectrum_out, files.len()) {
+        return Err(Error::Combination {
+            name: "--spectrum-out",
+            value: out.display().to_string(),
+            other: "FILE",
+            other_value: format!("{} records", files.len()),
+            expected: "the spectrum is of one record: give one file",
         });
     }
     // Diagnosed in parallel, printed in the order given.
@@ -354,15 +358,15 @@ fn diagnose_file(
         args.fs,
         record.sample_rate_hz(),
         named.as_ref().map(|n| n.sample_rate_hz),
-        "fs",
-        "--fs HZ",
+        "--fs",
+        file,
     )?;
     let rpm = Setting::resolve(
         args.rpm,
         record.rpm(),
         named.as_ref().map(|n| n.rpm),
-        "rpm",
-        "--rpm RPM",
+        "--rpm",
+        file,
     )?;
     let key = record.key().to_owned();
     let stem = file

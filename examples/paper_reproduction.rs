@@ -13,6 +13,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use bearing_vibration::bearing_kinematics::ParameterError;
 use bearing_vibration::study::{self, DataFormat, PaperStudyConfig};
 use bearing_vibration::Bearing;
 use clap::{Parser, ValueEnum};
@@ -80,11 +81,9 @@ fn run(args: Args) -> Result<(), bearing_vibration::Error> {
         .map(|p| Bearing::from_name(p))
         .collect::<Result<Vec<_>, _>>()?;
     if !(args.sweep_step >= 0.0 && args.sweep_step < 360.0) {
-        return Err(bearing_vibration::Error::InvalidParameter {
-            name: "sweep_step",
-            value: args.sweep_step.to_string(),
-            reason: "must be in [0, 360)".into(),
-        });
+        return Err(
+            ParameterError::new("--sweep-step", args.sweep_step, "must be in [0, 360)").into(),
+        );
     }
     let sweep_deg = if args.sweep_step > 0.0 {
         let n = (360.0 / args.sweep_step).ceil() as usize;
@@ -112,10 +111,12 @@ fn run(args: Args) -> Result<(), bearing_vibration::Error> {
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()
-            .map_err(|e| bearing_vibration::Error::InvalidParameter {
-                name: "threads",
-                value: n.to_string(),
-                reason: e.to_string(),
+            .map_err(|_| {
+                ParameterError::new(
+                    "--threads",
+                    n as f64,
+                    "must be a number of threads the system can start",
+                )
             })?
             .install(|| study::paper_study(&cfg, &progress))?,
         None => study::paper_study(&cfg, &progress)?,

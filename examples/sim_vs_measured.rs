@@ -21,6 +21,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use bearing_vibration::bearing_kinematics::ParameterError;
 use bearing_vibration::diagnostics::diagnosis::DiagnosisConfig;
 use bearing_vibration::diagnostics::frequencies::FaultKind;
 use bearing_vibration::plot::{self, Panel, SpectrumScale};
@@ -81,10 +82,8 @@ fn rig_of(a: &Args, end: RigEnd) -> Result<CwruRig, Error> {
             let chain = ChannelOptions::new()
                 .with_noise_density(Some(d))
                 .chain(end.preset(), a.seed, RIG_SAMPLE_RATE_HZ)?
-                .ok_or_else(|| Error::InvalidParameter {
-                    name: "noise-density",
-                    value: d.to_string(),
-                    reason: "needs a sensor preset".into(),
+                .ok_or_else(|| {
+                    ParameterError::new("--noise-density", d, "needs a sensor preset")
                 })?;
             rig.with_chain(chain)
         }
@@ -261,10 +260,12 @@ fn measured_key(dir: &Path, file: &str, n: usize, key: &str) -> Result<Vec<f64>,
     let q = (rec.sample_rate_hz / RIG_SAMPLE_RATE_HZ).round() as usize;
     let mut y = bearing_vibration::diagnostics::resample::decimate(&x, q)?;
     if y.len() < n {
-        return Err(Error::InvalidParameter {
-            name: "duration",
-            value: format!("{n} samples"),
-            reason: format!("{file} holds only {} samples at 12 kHz", y.len()),
+        return Err(Error::Combination {
+            name: "--duration",
+            value: format!("{n} samples at 12 kHz"),
+            other: "measured record",
+            other_value: format!("{file}, {} samples at 12 kHz", y.len()),
+            expected: "the simulated record must not be longer than the measured one",
         });
     }
     y.truncate(n);

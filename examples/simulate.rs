@@ -305,17 +305,27 @@ fn faults(a: &Args) -> Result<Vec<Fault>, Error> {
         return Ok(vec![Fault::Outer; a.defect_deg.len()]);
     }
     if a.fault.len() != a.defect_deg.len() {
-        return Err(Error::InvalidParameter {
-            name: "fault",
-            value: format!(
-                "{} × --fault, {} × --defect-deg",
-                a.fault.len(),
-                a.defect_deg.len()
-            ),
-            reason: "each --fault pairs with one --defect-deg".into(),
+        return Err(Error::Combination {
+            name: "--fault",
+            value: format!("{} given", a.fault.len()),
+            other: "--defect-deg",
+            other_value: format!("{} given", a.defect_deg.len()),
+            expected: "each --fault pairs with one --defect-deg",
         });
     }
     Ok(a.fault.clone())
+}
+
+/// The files `--out` writes, by extension.
+const OUT_EXTENSIONS: &[&str] = &["*.npy", "*.csv", "*.npz", "*.wav"];
+
+/// The error of an `--out` whose extension is none of [`OUT_EXTENSIONS`].
+fn unknown_extension(out: &std::path::Path) -> Error {
+    Error::UnknownName {
+        name: "--out",
+        value: out.display().to_string(),
+        expected: OUT_EXTENSIONS,
+    }
 }
 
 fn run(a: Args) -> Result<(), Error> {
@@ -325,12 +335,8 @@ fn run(a: Args) -> Result<(), Error> {
         .and_then(|e| e.to_str())
         .unwrap_or_default()
         .to_ascii_lowercase();
-    if !["npy", "csv", "npz", "wav"].contains(&ext.as_str()) {
-        return Err(Error::InvalidParameter {
-            name: "out",
-            value: a.out.display().to_string(),
-            reason: format!("unknown extension `{ext}` (expected npy, csv, npz or wav)"),
-        });
+    if !OUT_EXTENSIONS.contains(&format!("*.{ext}").as_str()) {
+        return Err(unknown_extension(&a.out));
     }
     let faults = faults(&a)?;
     let end = RigEnd::from_preset(&a.preset);
@@ -513,13 +519,7 @@ fn run(a: Args) -> Result<(), Error> {
             let factor = io::write_wav(&a.out, &[&sig.ax, &sig.ay], fs, norm)?;
             eprintln!("wav channels: x, y; multiply samples by {factor:.6e} for m/s²");
         }
-        other => {
-            return Err(Error::InvalidParameter {
-                name: "out",
-                value: a.out.display().to_string(),
-                reason: format!("unknown extension `{other}` (expected npy, csv, npz or wav)"),
-            })
-        }
+        _ => return Err(unknown_extension(&a.out)),
     }
     println!("{}", a.out.display());
     Ok(())

@@ -101,10 +101,10 @@ pub fn diagnose(
         .map_err(py_err)?;
     let rpm = rpm.map(check_rpm).transpose()?;
     let whiten = Prewhitening::from_name(prewhitening).ok_or_else(|| {
-        py_err(Error::InvalidParameter {
+        py_err(Error::UnknownName {
             name: "prewhitening",
             value: prewhitening.into(),
-            reason: "none, cepstrum or drs".into(),
+            expected: &["none", "cepstrum", "drs"],
         })
     })?;
     let mut config = DiagnosisConfig::default()
@@ -124,10 +124,12 @@ pub fn diagnose(
             (Some(a), _) => diagnose_in_orders(s, a, &geometry, &config)?,
             (None, Some(rpm)) => study::diagnose_signal(s, fs, rpm, &geometry, &config)?,
             (None, None) => {
-                return Err(Error::InvalidParameter {
+                return Err(Error::Combination {
                     name: "rpm",
                     value: "None".into(),
-                    reason: "give the shaft speed, or the shaft_angle of every sample".into(),
+                    other: "shaft_angle",
+                    other_value: "None".into(),
+                    expected: "give the shaft speed, or the shaft_angle of every sample",
                 })
             }
         };

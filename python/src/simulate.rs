@@ -74,12 +74,13 @@ fn parse_faults(faults_json: &str, rig: bool) -> Result<Vec<(Fault, bool)>, Erro
                 .iter()
                 .find(|k| rig && !shaped && v.get(**k).is_some())
             {
-                return Err(Error::InvalidParameter {
+                return Err(Error::Combination {
                     name: "faults",
-                    value: format!("faults[{i}].{key}"),
-                    reason: "on preset cwru_rig a size needs the fault's `shape` (without \
-                             one the fault is the EDM pit of cwru_size inches)"
-                        .into(),
+                    value: format!("faults[{i}].{key} without `shape`"),
+                    other: "preset",
+                    other_value: "cwru_rig".into(),
+                    expected: "a fault's size needs its `shape` (without one the fault is \
+                               the EDM pit of cwru_size inches)",
                 });
             }
             Ok((serde_json::from_value(v)?, shaped))
@@ -101,31 +102,39 @@ fn base_scenario(preset_name: Option<&str>, bearing: &str) -> Result<Scenario, E
                 RigEnd::FanEnd => matches!(given, Bearing::Cwru6205 | Bearing::Cwru6203),
             };
             if !fits {
-                return Err(Error::InvalidParameter {
+                return Err(Error::Combination {
                     name: "bearing",
                     value: bearing.into(),
-                    reason: match end {
+                    other: "preset",
+                    other_value: end.preset().into(),
+                    expected: match end {
                         RigEnd::DriveEnd => "preset cwru_rig is the 6205 of the CWRU drive end",
                         RigEnd::FanEnd => "preset cwru_rig_fe is the 6203 of the CWRU fan end",
-                    }
-                    .into(),
+                    },
                 });
             }
             Ok(CwruRig::for_end(end).scenario()?)
         }
-        Some((other, None)) => Err(Error::InvalidParameter {
+        Some((other, None)) => Err(Error::UnknownName {
             name: "preset",
             value: other.into(),
-            reason: "unknown preset (expected cwru_rig or cwru_rig_fe, or None with the \
-                     model preset in `bearing`)"
-                .into(),
+            expected: &[
+                "cwru_rig",
+                "cwru_rig_fe",
+                "None (the model preset in `bearing`)",
+            ],
         }),
     }
 }
 
 /// The Rust parameters that `simulate`'s keyword arguments set under another name, with
-/// the value unchanged (`rpm_end` is checked here instead: the ramp takes rad/s).
-const SIMULATE_NAMES: &[(&str, &str)] = &[("shaft_rpm", "rpm"), ("sample_rate_hz", "fs")];
+/// the value unchanged (`rpm_end` is checked here instead: the ramp takes rad/s;
+/// `size_in` is `edm_pit`'s, the pit's width in inches).
+const SIMULATE_NAMES: &[(&str, &str)] = &[
+    ("shaft_rpm", "rpm"),
+    ("sample_rate_hz", "fs"),
+    ("size_in", "cwru_size"),
+];
 
 /// Simulates `bearing` (or the `preset`, `cwru_rig`: the CWRU drive end with housing,
 /// resonances, accelerometer and noise, the `simulate` example's `--preset cwru_rig`) at
@@ -204,10 +213,10 @@ pub fn simulate<'py>(
             s = s.with_load_n(load)?;
         }
         if let Some(name) = rolling_elements {
-            let r = RollingElements::from_name(name).ok_or_else(|| Error::InvalidParameter {
+            let r = RollingElements::from_name(name).ok_or_else(|| Error::UnknownName {
                 name: "rolling_elements",
                 value: name.into(),
-                reason: "inertial or quasi_static".into(),
+                expected: &["inertial", "quasi_static"],
             })?;
             s = s.with_rolling_elements(r)?;
         }
@@ -239,13 +248,7 @@ pub fn simulate<'py>(
             s = s.with_oversampling(q)?;
         }
         let pit: Option<Arc<dyn DefectProfile>> = match rig {
-            true => Some(Arc::new(edm_pit(cwru_size).map_err(|_| {
-                Error::InvalidParameter {
-                    name: "cwru_size",
-                    value: cwru_size.to_string(),
-                    reason: "the EDM pit's width in inches must be finite and positive".into(),
-                }
-            })?)),
+            true => Some(Arc::new(edm_pit(cwru_size)?)),
             false => None,
         };
         for (f, shaped) in &faults {

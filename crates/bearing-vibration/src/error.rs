@@ -73,16 +73,32 @@ pub enum Error {
         /// The position read from the file name.
         position: String,
     },
-    /// An argument of a front end (an example's flags, a Python argument) that its own
-    /// rules reject; the library's functions return the typed errors above.
-    #[error("invalid parameter `{name}` = {value}: {reason}")]
-    InvalidParameter {
-        /// Parameter name.
+    /// An argument of a front end (an example's flag, a Python argument) that is none of
+    /// the names it accepts (`rolling_elements` = `massless`, `--out` = `run.txt`).
+    #[error("`{name}` = {value} is unknown: expected one of {}", expected.join(", "))]
+    UnknownName {
+        /// The parameter, as the front end spells it (`rolling_elements`, `--out`).
         name: &'static str,
-        /// Offending value, formatted.
+        /// The value given.
         value: String,
-        /// What is required.
-        reason: String,
+        /// The values it accepts.
+        expected: &'static [&'static str],
+    },
+    /// Two arguments of a front end (an example's flags, Python arguments) that do not go
+    /// together (`bearing` = 6203 with `preset` = cwru_rig, one `--fault` per
+    /// `--defect-deg`).
+    #[error("`{name}` = {value} with `{other}` = {other_value}: {expected}")]
+    Combination {
+        /// The rejected parameter, as the front end spells it.
+        name: &'static str,
+        /// Its value.
+        value: String,
+        /// The parameter it conflicts with (or depends on).
+        other: &'static str,
+        /// That parameter's value.
+        other_value: String,
+        /// What is required of the two, in words.
+        expected: &'static str,
     },
 }
 
@@ -92,5 +108,50 @@ impl From<bearing_io::Error> for Error {
             bearing_io::Error::Io(e) => Error::Io(e),
             bearing_io::Error::Format(e) => Error::Format(e),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Error;
+
+    #[test]
+    fn unknown_name_names_the_parameter_the_value_and_the_accepted_names() {
+        let e = Error::UnknownName {
+            name: "rolling_elements",
+            value: "massless".into(),
+            expected: &["inertial", "quasi_static"],
+        };
+        assert_eq!(
+            e.to_string(),
+            "`rolling_elements` = massless is unknown: expected one of inertial, quasi_static"
+        );
+    }
+
+    #[test]
+    fn combination_names_both_parameters_and_their_values() {
+        let e = Error::Combination {
+            name: "bearing",
+            value: "6203".into(),
+            other: "preset",
+            other_value: "cwru_rig".into(),
+            expected: "preset cwru_rig is the 6205 of the CWRU drive end",
+        };
+        assert_eq!(
+            e.to_string(),
+            "`bearing` = 6203 with `preset` = cwru_rig: preset cwru_rig is the 6205 of the \
+             CWRU drive end"
+        );
+    }
+
+    #[test]
+    fn a_parameter_error_stays_transparent() {
+        let e: Error =
+            bearing_kinematics::ParameterError::new("--sweep-step", 400.0, "must be in [0, 360)")
+                .into();
+        assert_eq!(
+            e.to_string(),
+            "`--sweep-step` = 400 is invalid: must be in [0, 360)"
+        );
     }
 }
