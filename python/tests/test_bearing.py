@@ -4,6 +4,7 @@ records against their labels, read_record against numpy.load, and simulate."""
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -218,6 +219,34 @@ def test_simulate_rejects_bad_arguments():
         bv.simulate(seed=-1, duration_s=0.05)
     with pytest.raises(TypeError):
         bv.simulate(fs="fast", duration_s=0.05)
+
+
+@pytest.mark.parametrize(
+    "call, message, rust_name",
+    [
+        (lambda: bv.simulate(rolling_elements="bogus", duration_s=0.05),
+         "`rolling_elements` = bogus is unknown: expected one of inertial, quasi_static", None),
+        (lambda: bv.simulate(preset="cwru_rug", duration_s=0.05), "`preset` = cwru_rug is unknown", None),
+        (lambda: bv.simulate(preset="cwru_rig", bearing="6203", duration_s=0.05),
+         "`bearing` = 6203 with `preset` = cwru_rig: preset cwru_rig is the 6205", None),
+        (lambda: bv.simulate(preset="cwru_rig", faults=[{"race": "outer", "defect_deg": 0.0, "defect_length_m": 1e-3}],
+                             duration_s=0.05),
+         "`faults` = faults[0].defect_length_m without `shape` with `preset` = cwru_rig", None),
+        (lambda: bv.simulate(preset="cwru_rig", cwru_size=-0.007, duration_s=0.05), "`cwru_size` = -0.007", "size_in"),
+        (lambda: bv.simulate(rpm=-5.0, duration_s=0.05), "`rpm` = -5", "shaft_rpm"),
+        (lambda: bv.diagnose(np.zeros(1000), fs=12_000.0, rpm=1797.0, prewhitening="whiten"),
+         "`prewhitening` = whiten is unknown: expected one of none, cepstrum, drs", None),
+        (lambda: bv.diagnose(np.zeros(1000), fs=12_000.0, rpm=None),
+         "`rpm` = None with `shaft_angle` = None", None),
+    ],
+)
+def test_value_errors_name_the_python_parameter_and_value(call, message, rust_name):
+    # The typed errors of the front end (unknown names, combinations, parameters) reach
+    # Python as ValueErrors naming the keyword as the caller spelled it, and its value.
+    with pytest.raises(ValueError, match=re.escape(message)) as e:
+        call()
+    if rust_name is not None:
+        assert f"`{rust_name}`" not in str(e.value)
 
 
 def test_simulate_shaft_angle_is_the_integral_of_the_speed():
