@@ -71,6 +71,7 @@ use bearing_vibration::rig::{
     RigEnd, RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Parser, ValueEnum};
 
 #[path = "common/cli.rs"]
@@ -89,15 +90,16 @@ enum Method {
 }
 
 /// `--fault`: a race by its label (`ball`: ball 0).
-fn race_flag() -> impl clap::builder::TypedValueParser<Value = Race> {
-    clap::builder::PossibleValuesParser::new(Race::LABELS)
+fn race_flag() -> impl TypedValueParser<Value = Race> {
+    PossibleValuesParser::new(Race::LABELS)
         .map(|l| Race::from_label(&l).expect("clap passes only the listed labels"))
 }
 
-/// `--shape`: a built-in profile by its name.
-fn shape_flag() -> impl clap::builder::TypedValueParser<Value = Shape> {
-    clap::builder::PossibleValuesParser::new(Shape::NAMES)
-        .map(|n| Shape::from_name(&n).expect("clap passes only the listed names"))
+/// `--shape`: a built-in profile by its name, spelt with `-` as flags are
+/// ([`Shape::NAMES`] with `_` → `-`: `edge-radius`, `rectangular`, `half-sine`).
+fn shape_flag() -> impl TypedValueParser<Value = Shape> {
+    PossibleValuesParser::new(["edge-radius", "rectangular", "half-sine"])
+        .map(|n| Shape::from_name(&n.replace('-', "_")).expect("clap passes only the listed names"))
 }
 
 /// Simulate one bearing run and write time, x and y inner-race acceleration to a file.

@@ -7,10 +7,8 @@
 //! simulated sensor signal, m/s²) and `DE` (`FE` for the fan end: the measured record in
 //! g, the `.npz`'s `DE`/`FE`; `meta["sensor_channel"]` names it).
 
-use std::sync::Arc;
-
 use bearing_vibration::bearing_kinematics::check;
-use bearing_vibration::bearing_model::{DefectProfile, RollingElements};
+use bearing_vibration::bearing_model::RollingElements;
 use bearing_vibration::dataset::Fault;
 use bearing_vibration::ode::DormandPrince54;
 use bearing_vibration::rig::{
@@ -53,7 +51,7 @@ fn label(faults: &[Fault]) -> String {
     if faults.is_empty() {
         return "none".into();
     }
-    let names: Vec<&str> = faults.iter().map(|f| f.race().name()).collect();
+    let names: Vec<&str> = faults.iter().map(|f| f.race().label()).collect();
     names.join("+")
 }
 
@@ -247,22 +245,23 @@ pub fn simulate<'py>(
         if let Some(q) = oversampling {
             s = s.with_oversampling(q)?;
         }
-        let pit: Option<Arc<dyn DefectProfile>> = match rig {
-            true => Some(Arc::new(edm_pit(cwru_size)?)),
-            false => None,
-        };
-        for (f, shaped) in &faults {
-            s = match (&pit, shaped) {
-                (Some(p), false) => f.add_with_profile(s, Arc::clone(p))?,
-                _ => f.add_to(s)?,
-            };
+        // on the rig, a fault without a `shape` is the EDM pit of `cwru_size` inches
+        let pit = if rig { Some(edm_pit(cwru_size)?) } else { None };
+        let faults: Vec<Fault> = faults
+            .into_iter()
+            .map(|(f, shaped)| match pit {
+                Some(p) if !shaped => f.with_profile(p),
+                _ => f,
+            })
+            .collect();
+        for f in &faults {
+            s = s.with_fault(f)?;
         }
         let signal = s.simulate()?;
         let de = match (&chain, &signal.sensor) {
             (Some(c), Some(sensor)) => Some(measure_g(c, sensor, fs)?.1),
             _ => None,
         };
-        let faults: Vec<Fault> = faults.into_iter().map(|(f, _)| f).collect();
         let mut meta = serde_json::json!({
             "bearing": s.bearing().name(),
             "preset": preset,

@@ -10,9 +10,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use bearing_dataset::{
-    generate, DatasetError, Options, Selection, Spec, MANIFEST, METADATA,
-};
+use bearing_dataset::{generate, DatasetError, Options, Selection, Spec, MANIFEST, METADATA};
 use bearing_model::{Race, RollingElements};
 use bearing_rig::measurement::NoiseLevel;
 use bearing_rig::{edm_fault, ChannelOptions, CwruRig};
@@ -89,7 +87,11 @@ fn records_follow_the_grid_order_and_are_pure() {
                         ("outer", Race::Outer, rpm)
                     );
                     assert_eq!(
-                        (f.position_deg(), f.profile().length_m(), f.profile().depth_m()),
+                        (
+                            f.position_deg(),
+                            f.profile().length_m(),
+                            f.profile().depth_m()
+                        ),
                         (deg, len, 2.794e-4)
                     );
                     assert!((800.0..1200.0).contains(&r.load_n));
