@@ -51,7 +51,7 @@ fn compare(
     load_n: Option<f64>,
 ) -> Result<Vec<study::AngleRow>, bearing_vibration::Error> {
     let cfg = study::PaperStudyConfig {
-        duration_s: duration,
+        run: bearing_vibration::RunSettings::new().with_duration_s(duration)?,
         load_n,
         ..Default::default()
     };

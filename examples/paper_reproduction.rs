@@ -15,7 +15,7 @@ use std::process::ExitCode;
 
 use bearing_vibration::bearing_kinematics::ParameterError;
 use bearing_vibration::study::{self, DataFormat, PaperStudyConfig};
-use bearing_vibration::Bearing;
+use bearing_vibration::{Bearing, RunSettings};
 use clap::{Parser, ValueEnum};
 
 #[path = "common/cli.rs"]
@@ -74,6 +74,18 @@ struct Args {
     threads: Option<usize>,
 }
 
+/// The runs' settings of the flags: `--duration`, `--settle`, `--fs`, `--oversample`.
+fn run_settings(args: &Args) -> Result<RunSettings, bearing_vibration::Error> {
+    let run = RunSettings::new()
+        .with_duration_s(args.duration)?
+        .with_settle_s(args.settle)?
+        .with_sample_rate_hz(args.fs)?;
+    Ok(match args.oversample {
+        Some(q) => run.with_oversampling(q)?,
+        None => run,
+    })
+}
+
 fn run(args: Args) -> Result<(), bearing_vibration::Error> {
     let presets = args
         .presets
@@ -98,10 +110,7 @@ fn run(args: Args) -> Result<(), bearing_vibration::Error> {
         presets,
         shaft_rpm: args.rpm,
         load_n: args.load,
-        duration_s: args.duration,
-        settle_s: args.settle,
-        sample_rate_hz: args.fs,
-        oversampling: args.oversample,
+        run: run_settings(&args)?,
         sweep_deg,
         ..PaperStudyConfig::default()
     };

@@ -26,7 +26,7 @@ SPEC = {
     "name": "pytest",
     "master_seed": 11,
     "records_per_shard": 3,
-    "signal": {"duration_s": 0.1, "settle_s": 0.02, "sample_rate_hz": 4000.0, "channels": ["ax", "ay"]},
+    "signal": {"record_s": 0.1, "settle_s": 0.02, "sample_rate_hz": 4000.0, "channels": ["ax", "ay"]},
     "group": [
         {"label": "normal", "fault": "none", "rpm": {"uniform": [1500, 1800]}, "repeats": 4},
         {
@@ -185,7 +185,7 @@ RIG_SPEC = {
     "name": "pytest_rig",
     "master_seed": 4,
     "records_per_shard": 2,
-    "signal": {"duration_s": 0.15, "sample_rate_hz": 12_000.0, "channels": ["DE", "sensor"], "dtype": "float64"},
+    "signal": {"record_s": 0.15, "sample_rate_hz": 12_000.0, "channels": ["DE", "sensor"], "dtype": "float64"},
     "group": [
         {"label": "outer", "fault": "outer", "preset": "cwru_rig", "defect_deg": 270.0, "cwru_size_in": 0.014},
         {"label": "normal", "fault": "none", "preset": "cwru_rig", "noise_snr_db": 3.0},

@@ -51,7 +51,7 @@ TINY = {
     "name": "sim_to_real_tiny",
     "master_seed": 3,
     "records_per_shard": 4,
-    "signal": {"duration_s": 0.5, "settle_s": 0.05, "sample_rate_hz": 12_000.0},
+    "signal": {"record_s": 0.5, "settle_s": 0.05, "sample_rate_hz": 12_000.0},
     "group": [
         {"label": "normal", "fault": "none", "rpm": [1797, 1730]},
         *[

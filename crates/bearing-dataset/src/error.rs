@@ -88,10 +88,10 @@ pub enum RecordError {
         preset: String,
     },
     /// The run gave fewer samples than the record needs.
-    #[error("`duration_s` = {duration_s}: the run gave {samples} samples, {needed} needed")]
+    #[error("`record_s` = {record_s}: the run gave {samples} samples, {needed} needed")]
     ShortRun {
-        /// The spec's duration, s.
-        duration_s: f64,
+        /// The spec's record length, s.
+        record_s: f64,
         /// Samples the run gave.
         samples: usize,
         /// Samples needed.

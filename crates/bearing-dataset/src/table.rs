@@ -16,7 +16,7 @@
 //! `housing_frequency_hz`, `housing_damping_ratio`, `resonance_frequency_scale`,
 //! `resonance_damping_scale`, `sensor_direction_deg`, `sensor_gain`: the drawn values, the
 //! preset's where the group gives none; null for the model presets), and
-//! `sample_rate_hz`, `duration_s`, `settle_s`.
+//! `sample_rate_hz`, `record_s`, `settle_s`.
 
 use std::io::Write;
 use std::sync::Arc;
@@ -209,7 +209,7 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
             opt(&|r| r.record.sensor.as_ref().and_then(|x| x.background_offset)),
         ),
         ("sample_rate_hz", float(&|_| s.sample_rate_hz())),
-        ("duration_s", float(&|_| s.duration_s())),
+        ("record_s", float(&|_| s.record_s())),
         ("settle_s", float(&|_| s.settle_s())),
     ]);
     cols

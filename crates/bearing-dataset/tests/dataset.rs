@@ -27,7 +27,7 @@ const TINY: &str = r#"
 master_seed = 5
 records_per_shard = 2
 [signal]
-duration_s = 0.1
+record_s = 0.1
 settle_s = 0.02
 sample_rate_hz = 4000.0
 channels = ["ax", "ay"]
@@ -272,7 +272,7 @@ fn spec_errors_name_the_field_and_value() {
         ("rpm = { uniform = [1500, 1800] }", "low < high"),
         ("load_n = { choice = [500, 1000] }", "log_uniform"),
         ("repeats = 2", "repeats"),
-        ("duration_s = 0.1", "signal.duration_s"),
+        ("record_s = 0.1", "signal.record_s"),
         ("records_per_shard = 2", "records_per_shard"),
     ];
     let replacement = [
@@ -282,7 +282,7 @@ fn spec_errors_name_the_field_and_value() {
         "rpm = { uniform = [1800, 1500] }",
         "load_n = { gamma = [1, 2] }",
         "repeats = 0",
-        "duration_s = -1",
+        "record_s = -1",
         "records_per_shard = 0",
     ];
     for ((from, needle), to) in cases.iter().zip(replacement) {
@@ -354,7 +354,7 @@ fn inner_and_ball_groups_simulate_the_models_defects() {
             .unwrap()
             .with_load_n(r.load_n)
             .unwrap()
-            .with_duration_s(s.settle_s() + s.duration_s())
+            .with_duration_s(s.settle_s() + s.record_s())
             .unwrap()
             .with_sample_rate_hz(s.sample_rate_hz())
             .unwrap();
@@ -384,7 +384,7 @@ const RIG: &str = r#"
 master_seed = 11
 records_per_shard = 2
 [signal]
-duration_s = 0.15
+record_s = 0.15
 sample_rate_hz = 12000.0
 channels = ["DE", "sensor", "ay"]
 dtype = "float64"
@@ -583,8 +583,8 @@ fn bad_rig_values_name_the_field_and_value() {
             "`signal.sample_rate_hz` = 20000",
         ),
         (
-            "duration_s = 0.15",
-            "duration_s = 0.15\nsettle_s = 0.2",
+            "record_s = 0.15",
+            "record_s = 0.15\nsettle_s = 0.2",
             "`signal.settle_s` = 0.2",
         ),
         (
@@ -627,5 +627,28 @@ fn bad_rig_values_name_the_field_and_value() {
     assert!(
         e.contains("`group[0].noise_snr_db`") && e.contains("cwru_rig"),
         "{e}"
+    );
+}
+
+/// `[signal] duration_s`, the record's length in 0.1, is an error that names its new key
+/// (`duration_s` is the simulated time, the settling included, everywhere else), and the
+/// spec's run settings are the settling time plus the record's length.
+#[test]
+fn the_old_duration_key_names_record_s() {
+    // TINY's `dtype_check` line is another test's deliberate error
+    let tiny = TINY.replace("dtype_check = 0\n", "");
+    let old = tiny.replace("record_s = 0.1", "duration_s = 0.1");
+    let e = Spec::from_toml_str(&old).unwrap_err().to_string();
+    assert!(
+        e.contains("`signal.duration_s`") && e.contains("record_s"),
+        "{e}"
+    );
+    let spec = Spec::from_toml_str(&tiny).unwrap();
+    let s = spec.signal();
+    let run = s.run_settings(RollingElements::Inertial).unwrap();
+    assert_eq!(run.duration_s(), s.settle_s() + s.record_s());
+    assert_eq!(
+        (run.settle_s(), run.sample_rate_hz()),
+        (s.settle_s(), s.sample_rate_hz())
     );
 }

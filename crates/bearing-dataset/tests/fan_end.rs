@@ -25,7 +25,7 @@ const FE: &str = r#"
 master_seed = 3
 records_per_shard = 2
 [signal]
-duration_s = 0.15
+record_s = 0.15
 sample_rate_hz = 12000.0
 channels = ["FE", "sensor"]
 dtype = "float64"

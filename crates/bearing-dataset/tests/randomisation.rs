@@ -22,7 +22,7 @@ fn rig_spec(group_fields: &str, repeats: u64) -> String {
 master_seed = 22
 records_per_shard = 2
 [signal]
-duration_s = 0.15
+record_s = 0.15
 sample_rate_hz = 12000.0
 channels = ["DE"]
 dtype = "float64"

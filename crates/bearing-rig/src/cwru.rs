@@ -51,7 +51,7 @@ use crate::RigDynamics;
 use crate::measurement::{Background, MeasurementChain, NoiseLevel};
 use crate::Error;
 use bearing_kinematics::units::STANDARD_GRAVITY_M_S2;
-use bearing_simulation::{Scenario, Signal};
+use bearing_simulation::{RunSettings, Scenario, Signal};
 
 /// One inch, m.
 pub const INCH_M: f64 = 0.0254;
@@ -142,8 +142,7 @@ pub fn edm_fault(race: Race, position_deg: f64, size_in: f64) -> Result<Fault, E
 pub struct CwruRig {
     end: RigEnd,
     fault: Option<Fault>,
-    duration_s: f64,
-    settle_s: f64,
+    run: RunSettings,
     shaft_rpm: f64,
     load_n: f64,
     slip_percent: f64,
@@ -153,7 +152,6 @@ pub struct CwruRig {
     rotor: bearing_model::Rotor,
     contact_patch: bool,
     dynamics: RigDynamics,
-    rolling_elements: RollingElements,
     chain: MeasurementChain,
 }
 
@@ -201,8 +199,7 @@ impl CwruRig {
         Self {
             end: RigEnd::DriveEnd,
             fault: None,
-            duration_s: 1.1,
-            settle_s: 0.1,
+            run: Self::default_run(),
             shaft_rpm: RIG_RPM,
             load_n: RIG_LOAD_N,
             slip_percent: Self::SLIP_PERCENT,
@@ -212,9 +209,18 @@ impl CwruRig {
             rotor: bearing_model::Rotor::default(),
             contact_patch: false,
             dynamics: RigDynamics::drive_end(),
-            rolling_elements: RollingElements::Inertial,
             chain: Self::default_chain(),
         }
+    }
+
+    /// The rig's run: 1.1 s at [`RIG_SAMPLE_RATE_HZ`] of which the first 0.1 s settles,
+    /// the default integrator, oversampling and rolling elements ([`RunSettings::new`]).
+    fn default_run() -> RunSettings {
+        // valid constants: the fallback is never taken (`tests::the_default_run`)
+        RunSettings::new()
+            .with_sample_rate_hz(RIG_SAMPLE_RATE_HZ)
+            .and_then(|r| r.with_duration_s(1.1))
+            .unwrap_or_default()
     }
 
     /// The fan end (`cwru_rig_fe`): as [`CwruRig::new`], with the 6203, the fan end's
@@ -267,13 +273,13 @@ impl CwruRig {
     /// by at least 0.1 s.
     pub fn with_duration_s(mut self, duration_s: f64) -> Result<Self, Error> {
         let d = bearing_kinematics::check::positive("duration_s", duration_s)?;
-        if d < self.settle_s + 0.1 {
+        if d < self.run.settle_s() + 0.1 {
             return Err(Error::DurationTooShort {
                 duration_s: d,
-                settle_s: self.settle_s,
+                settle_s: self.run.settle_s(),
             });
         }
-        self.duration_s = d;
+        self.run = self.run.with_duration_s(d)?;
         Ok(self)
     }
 
@@ -419,7 +425,7 @@ impl CwruRig {
     /// # Errors
     /// None (every variant is valid); the `Result` keeps every setter alike.
     pub fn with_rolling_elements(mut self, rolling: RollingElements) -> Result<Self, Error> {
-        self.rolling_elements = rolling;
+        self.run = self.run.with_rolling_elements(rolling);
         Ok(self)
     }
 
@@ -458,13 +464,18 @@ impl CwruRig {
     pub fn chain(&self) -> &MeasurementChain {
         &self.chain
     }
+    /// The run's settings (duration, settling time, the rig's rate, integrator, rolling
+    /// elements).
+    pub fn run_settings(&self) -> &RunSettings {
+        &self.run
+    }
     /// Simulated duration, s.
     pub fn duration_s(&self) -> f64 {
-        self.duration_s
+        self.run.duration_s()
     }
     /// Settling time discarded, s.
     pub fn settle_s(&self) -> f64 {
-        self.settle_s
+        self.run.settle_s()
     }
     /// Shaft speed, rpm.
     pub fn shaft_rpm(&self) -> f64 {
@@ -484,7 +495,7 @@ impl CwruRig {
     }
     /// How the balls are modelled.
     pub fn rolling_elements(&self) -> RollingElements {
-        self.rolling_elements
+        self.run.rolling_elements()
     }
 
     /// The deterministic part: the scenario of this rig and fault (noise-free).
@@ -497,15 +508,12 @@ impl CwruRig {
             .with_sensor_direction_deg(self.dynamics.sensor_direction_deg())?
             .with_shaft_rpm(self.shaft_rpm)?
             .with_load_n(self.load_n)?
-            .with_duration_s(self.duration_s)?
-            .with_settle_s(self.settle_s)?
-            .with_sample_rate_hz(RIG_SAMPLE_RATE_HZ)?
             .with_slip_percent(self.slip_percent)?
             .with_seed(self.slip_seed)?
             .with_ball_axis_wander_deg(self.ball_axis_wander_deg)?
             .with_roughness_um(self.roughness_um)?
             .with_rotor(self.rotor)?
-            .with_rolling_elements(self.rolling_elements)?;
+            .with_run(self.run.clone());
         Ok(match &self.fault {
             None => s,
             Some(f) => s.with_shared_defect(f.race(), f.position_deg(), self.seen_profile(f)?)?,
@@ -547,7 +555,7 @@ impl CwruRig {
     /// As [`Scenario::simulate`].
     pub fn response(&self) -> Result<(Signal, usize), Error> {
         let signal = self.scenario()?.simulate()?;
-        let from = (self.settle_s * RIG_SAMPLE_RATE_HZ).round() as usize;
+        let from = self.run.first_sample();
         Ok((signal, from))
     }
 
@@ -593,8 +601,8 @@ impl CwruRig {
         let mut meta = serde_json::json!({
             "preset": self.end.preset(),
             "fault": self.fault,
-            "duration_s": self.duration_s,
-            "settle_s": self.settle_s,
+            "duration_s": self.run.duration_s(),
+            "settle_s": self.run.settle_s(),
             "slip_percent": self.slip_percent,
             "slip_seed": self.slip_seed,
             "ball_axis_wander_deg": self.ball_axis_wander_deg,
@@ -603,7 +611,7 @@ impl CwruRig {
             "load_n": self.load_n,
             "sensor_direction_deg": self.dynamics.sensor_direction_deg(),
             "dynamics": self.dynamics,
-            "rolling_elements": self.rolling_elements.name(),
+            "rolling_elements": self.run.rolling_elements().name(),
             "shaft_rpm": self.shaft_rpm,
             "sample_rate_hz": RIG_SAMPLE_RATE_HZ,
             "measurement": self.chain.metadata(),
@@ -620,4 +628,21 @@ pub(crate) fn sensor_channel(signal: &Signal, from: usize) -> &[f64] {
         .sensor
         .as_deref()
         .map_or(&[], |s| &s[from.min(s.len())..])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_run() {
+        let r = CwruRig::new();
+        let run = r.run_settings();
+        assert_eq!(
+            (run.duration_s(), run.settle_s(), run.sample_rate_hz()),
+            (1.1, 0.1, RIG_SAMPLE_RATE_HZ)
+        );
+        assert_eq!(run.rolling_elements(), RollingElements::Inertial);
+        assert_eq!(run.integrator(), RunSettings::new().integrator());
+    }
 }

@@ -21,11 +21,13 @@
 
 pub mod analysis;
 pub mod error;
+pub mod run;
 pub mod scenario;
 pub mod sweep;
 
 pub use analysis::{EnvelopeAnalysis, EnvelopeResult};
 pub use error::Error;
+pub use run::RunSettings;
 pub use scenario::{
     Bearing, DefectPlacement, Oversampling, Scenario, ScenarioResult, Signal, AUTO_INTERNAL_RATE_HZ,
 };

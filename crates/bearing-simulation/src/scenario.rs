@@ -73,11 +73,8 @@ use ode::{DormandPrince54, Integrator};
 use crate::analysis::{EnvelopeAnalysis, EnvelopeResult};
 use crate::Error;
 
-/// Lowest internal sample rate (Hz) of the automatic oversampling factor: the default
-/// factor is the smallest integer `q` with `q · fs ≥ AUTO_INTERNAL_RATE_HZ` (see the
-/// module docs). 160 kHz resolves the `cwru_6205` contact modes (≈ 45 kHz) with a
-/// Nyquist frequency of 80 kHz.
-pub const AUTO_INTERNAL_RATE_HZ: f64 = 160_000.0;
+use crate::run::RunSettings;
+pub use crate::run::{Oversampling, AUTO_INTERNAL_RATE_HZ};
 
 /// Output periods integrated beyond the requested duration when oversampling, then
 /// discarded: the decimation filter's end transient (its slowest pole pair decays by
@@ -171,16 +168,6 @@ impl DefectPlacement {
             Arc::clone(&self.profile),
         )?)
     }
-}
-
-/// How finely the dense output is sampled before the anti-alias decimation to the output
-/// rate (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Oversampling {
-    /// The smallest integer `q` with `q · fs ≥` [`AUTO_INTERNAL_RATE_HZ`] (the default).
-    Auto,
-    /// A given factor `q ≥ 1`; `1` is point sampling at the output rate, which aliases.
-    Factor(usize),
 }
 
 /// Largest accepted slip, percent (literature: 1–2 %).
@@ -381,15 +368,10 @@ pub struct Scenario<I = DormandPrince54> {
     seed: u64,
     load_n: f64,
     defects: Vec<DefectPlacement>,
-    duration_s: f64,
-    sample_rate_hz: f64,
-    oversampling: Oversampling,
-    settle_s: f64,
-    integrator: I,
+    run: RunSettings<I>,
     analysis: EnvelopeAnalysis,
     housing: Option<Housing>,
     sensor_direction_deg: Option<f64>,
-    rolling_elements: RollingElements,
 }
 
 /// A simulated signal: time, inner-race acceleration and, with a moving housing, the
@@ -452,19 +434,6 @@ pub struct ScenarioResult {
     pub analysis: EnvelopeResult,
 }
 
-fn check_oversampling(q: usize) -> Result<usize, Error> {
-    if q >= 1 {
-        Ok(q)
-    } else {
-        Err(ParameterError::new(
-            "oversampling",
-            q as f64,
-            "must be an integer >= 1 (1 = point sampling)",
-        )
-        .into())
-    }
-}
-
 impl Scenario {
     /// A scenario for `bearing` at the preset's speed and load, no defect, 1 s at
     /// 20 kHz (automatic oversampling: simulated at 160 kHz, decimated) with 0.1 s
@@ -486,15 +455,12 @@ impl Scenario {
             load_n: m.load_n(),
             bearing,
             defects: Vec::new(),
-            duration_s: 1.0,
-            sample_rate_hz: 20_000.0,
-            oversampling: Oversampling::Auto,
-            settle_s: 0.1,
-            integrator: DormandPrince54::new().with_rtol(1e-6)?.with_atol(1e-12)?,
+            run: RunSettings::new()
+                .with_duration_s(1.0)?
+                .with_rolling_elements(m.rolling_elements()),
             analysis: EnvelopeAnalysis::default(),
             housing: m.housing().cloned(),
             sensor_direction_deg: None,
-            rolling_elements: m.rolling_elements(),
         })
     }
 }
@@ -707,54 +673,17 @@ impl<I: Integrator> Scenario<I> {
         self
     }
 
-    /// Sets the simulated duration (s, > 0; it includes the settling time).
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] if not finite and positive.
-    pub fn with_duration_s(mut self, duration_s: f64) -> Result<Self, Error> {
-        self.duration_s = check::positive("duration_s", duration_s)?;
-        Ok(self)
+    /// The run's settings ([`RunSettings`]: duration, settling time, output rate,
+    /// oversampling, integrator, rolling elements), replacing every one of them.
+    pub fn with_run<J: Integrator>(self, run: RunSettings<J>) -> Scenario<J> {
+        self.map_run(|_| run)
     }
 
-    /// Sets the settling time discarded before the analysis (s, ≥ 0).
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] if negative or not finite.
-    pub fn with_settle_s(mut self, settle_s: f64) -> Result<Self, Error> {
-        self.settle_s = check::non_negative("settle_s", settle_s)?;
-        Ok(self)
-    }
-
-    /// Sets the output sample rate (Hz, > 0).
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] if not finite and positive.
-    pub fn with_sample_rate_hz(mut self, sample_rate_hz: f64) -> Result<Self, Error> {
-        self.sample_rate_hz = check::positive("sample_rate_hz", sample_rate_hz)?;
-        Ok(self)
-    }
-
-    /// Sets the oversampling factor `q ≥ 1`: the model is sampled at `q · fs` and
-    /// decimated to `fs` through a zero-phase anti-alias low-pass (module docs).
-    /// `q = 1` is point sampling at `fs`, which aliases content above `fs/2`.
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] for `factor = 0`.
-    pub fn with_oversampling(mut self, factor: usize) -> Result<Self, Error> {
-        self.oversampling = Oversampling::Factor(check_oversampling(factor)?);
-        Ok(self)
-    }
-
-    /// Uses the automatic oversampling factor (the default; see
-    /// [`Scenario::oversampling_factor`]).
-    pub fn with_auto_oversampling(mut self) -> Self {
-        self.oversampling = Oversampling::Auto;
-        self
-    }
-
-    /// Sets the integrator: any [`ode::Integrator`], e.g. `ode::Rk4::new(1e-6)?` or
-    /// `ode::AdaptiveRk::new(&MY_TABLEAU)?.with_rtol(1e-6)?` for a tableau of one's own.
-    pub fn with_integrator<J: Integrator>(self, integrator: J) -> Scenario<J> {
+    /// This scenario with its run settings mapped by `f`.
+    fn map_run<J: Integrator>(
+        self,
+        f: impl FnOnce(RunSettings<I>) -> RunSettings<J>,
+    ) -> Scenario<J> {
         Scenario {
             bearing: self.bearing,
             shaft_rpm: self.shaft_rpm,
@@ -766,16 +695,63 @@ impl<I: Integrator> Scenario<I> {
             seed: self.seed,
             load_n: self.load_n,
             defects: self.defects,
-            duration_s: self.duration_s,
-            sample_rate_hz: self.sample_rate_hz,
-            oversampling: self.oversampling,
-            settle_s: self.settle_s,
-            integrator,
+            run: f(self.run),
             analysis: self.analysis,
             housing: self.housing,
             sensor_direction_deg: self.sensor_direction_deg,
-            rolling_elements: self.rolling_elements,
         }
+    }
+
+    /// Sets the simulated duration (s, > 0; it includes the settling time;
+    /// [`RunSettings::with_duration_s`]).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] if not finite and positive.
+    pub fn with_duration_s(mut self, duration_s: f64) -> Result<Self, Error> {
+        self.run = self.run.with_duration_s(duration_s)?;
+        Ok(self)
+    }
+
+    /// Sets the settling time discarded before the analysis (s, ≥ 0).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] if negative or not finite.
+    pub fn with_settle_s(mut self, settle_s: f64) -> Result<Self, Error> {
+        self.run = self.run.with_settle_s(settle_s)?;
+        Ok(self)
+    }
+
+    /// Sets the output sample rate (Hz, > 0).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] if not finite and positive.
+    pub fn with_sample_rate_hz(mut self, sample_rate_hz: f64) -> Result<Self, Error> {
+        self.run = self.run.with_sample_rate_hz(sample_rate_hz)?;
+        Ok(self)
+    }
+
+    /// Sets the oversampling factor `q ≥ 1`: the model is sampled at `q · fs` and
+    /// decimated to `fs` through a zero-phase anti-alias low-pass (module docs).
+    /// `q = 1` is point sampling at `fs`, which aliases content above `fs/2`.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] for `factor = 0`.
+    pub fn with_oversampling(mut self, factor: usize) -> Result<Self, Error> {
+        self.run = self.run.with_oversampling(factor)?;
+        Ok(self)
+    }
+
+    /// Uses the automatic oversampling factor (the default; see
+    /// [`Scenario::oversampling_factor`]).
+    pub fn with_auto_oversampling(mut self) -> Self {
+        self.run = self.run.with_auto_oversampling();
+        self
+    }
+
+    /// Sets the integrator: any [`ode::Integrator`], e.g. `ode::Rk4::new(1e-6)?` or
+    /// `ode::AdaptiveRk::new(&MY_TABLEAU)?.with_rtol(1e-6)?` for a tableau of one's own.
+    pub fn with_integrator<J: Integrator>(self, integrator: J) -> Scenario<J> {
+        self.map_run(|run| run.with_integrator(integrator))
     }
 
     /// Puts the outer race in a moving housing ([`bearing_model::housing`]: mass,
@@ -811,13 +787,13 @@ impl<I: Integrator> Scenario<I> {
     /// # Errors
     /// None (every variant is valid); the `Result` keeps every setter alike.
     pub fn with_rolling_elements(mut self, rolling: RollingElements) -> Result<Self, Error> {
-        self.rolling_elements = rolling;
+        self.run = self.run.with_rolling_elements(rolling);
         Ok(self)
     }
 
     /// How the balls are modelled.
     pub fn rolling_elements(&self) -> RollingElements {
-        self.rolling_elements
+        self.run.rolling_elements()
     }
 
     /// A rigid housing (outer race fixed, no sensor channel): the presets' default.
@@ -876,7 +852,7 @@ impl<I: Integrator> Scenario<I> {
             return self.shaft_rpm;
         };
         let n = 1024;
-        let dt = self.duration_s / n as f64;
+        let dt = self.run.duration_s() / n as f64;
         let sum: f64 = (0..=n)
             .map(|k| {
                 let w = p.speed_rad_s(k as f64 * dt);
@@ -922,25 +898,29 @@ impl<I: Integrator> Scenario<I> {
     pub fn defects(&self) -> &[DefectPlacement] {
         &self.defects
     }
+    /// The run's settings.
+    pub fn run_settings(&self) -> &RunSettings<I> {
+        &self.run
+    }
     /// Simulated duration, s.
     pub fn duration_s(&self) -> f64 {
-        self.duration_s
+        self.run.duration_s()
     }
     /// Output sample rate, Hz.
     pub fn sample_rate_hz(&self) -> f64 {
-        self.sample_rate_hz
+        self.run.sample_rate_hz()
     }
     /// Settling time discarded before the analysis, s.
     pub fn settle_s(&self) -> f64 {
-        self.settle_s
+        self.run.settle_s()
     }
     /// The oversampling setting.
     pub fn oversampling(&self) -> Oversampling {
-        self.oversampling
+        self.run.oversampling()
     }
     /// The integrator.
     pub fn integrator(&self) -> &I {
-        &self.integrator
+        self.run.integrator()
     }
     /// The envelope analysis settings.
     pub fn analysis(&self) -> &EnvelopeAnalysis {
@@ -985,19 +965,19 @@ impl<I: Integrator> Scenario<I> {
             "seed": self.seed,
             "faults": self.defects.iter().map(|d| d.race.label()).collect::<Vec<_>>(),
             "defects": defects,
-            "duration_s": self.duration_s,
-            "sample_rate_hz": self.sample_rate_hz,
+            "duration_s": self.duration_s(),
+            "sample_rate_hz": self.sample_rate_hz(),
             "oversampling": self.oversampling_factor(),
-            "settle_s": self.settle_s,
-            "integrator": format!("{:?}", self.integrator),
+            "settle_s": self.settle_s(),
+            "integrator": format!("{:?}", self.integrator()),
         });
         // massless balls only (the default's metadata stays what it always was)
         if let (RollingElements::QuasiStatic, serde_json::Value::Object(map)) =
-            (self.rolling_elements, &mut meta)
+            (self.rolling_elements(), &mut meta)
         {
             map.insert(
                 "rolling_elements".into(),
-                self.rolling_elements.name().into(),
+                self.rolling_elements().name().into(),
             );
         }
         RotorForces::add_to_metadata(&self.rotor, &mut meta);
@@ -1031,12 +1011,7 @@ impl<I: Integrator> Scenario<I> {
     /// The oversampling factor a run uses: the one set, or the smallest integer `q`
     /// with `q · fs ≥` [`AUTO_INTERNAL_RATE_HZ`].
     pub fn oversampling_factor(&self) -> usize {
-        match self.oversampling {
-            Oversampling::Factor(q) => q,
-            Oversampling::Auto => {
-                ((AUTO_INTERNAL_RATE_HZ / self.sample_rate_hz).ceil() as usize).max(1)
-            }
-        }
+        self.run.oversampling_factor()
     }
 
     /// Builds the bearing model for this scenario: the bearing's builder at the scenario's
@@ -1070,7 +1045,7 @@ impl<I: Integrator> Scenario<I> {
             let surfaces = Surfaces::new()
                 .with_all(r)
                 .with_seed(self.seed)
-                .with_bandwidth_hz(0.5 * self.sample_rate_hz)?;
+                .with_bandwidth_hz(0.5 * self.run.sample_rate_hz())?;
             b = b.with_surfaces(surfaces)?;
         }
         if !self.rotor.is_none() {
@@ -1083,7 +1058,8 @@ impl<I: Integrator> Scenario<I> {
             Some(h) => b.with_housing(h)?,
             None => b.with_rigid_housing(),
         };
-        Ok(b.with_rolling_elements(self.rolling_elements)?.build()?)
+        Ok(b.with_rolling_elements(self.run.rolling_elements())?
+            .build()?)
     }
 
     /// Kinematic fault frequencies (Hz) of the bearing at the scenario's speed
@@ -1115,20 +1091,20 @@ impl<I: Integrator> Scenario<I> {
 
     fn simulate_model(&self, model: &BearingModel) -> Result<Signal, Error> {
         let q = self.oversampling_factor();
-        let fs = self.sample_rate_hz;
+        let fs = self.run.sample_rate_hz();
         let sim = |duration_s: f64, rate_hz: f64| {
-            bearing_model::simulate_with(model, &self.integrator, duration_s, rate_hz, false)
+            bearing_model::simulate_with(model, self.run.integrator(), duration_s, rate_hz, false)
         };
         // Output grid t_k = k / fs <= duration (the integrator's own grid rule).
-        let n_out = (self.duration_s * fs + 1e-9).floor() as usize + 1;
+        let n_out = (self.run.duration_s() * fs + 1e-9).floor() as usize + 1;
         let (ax, ay, sensor, shaft_angle, stats) = if q == 1 {
-            let r = sim(self.duration_s, fs)?;
+            let r = sim(self.run.duration_s(), fs)?;
             (r.ax, r.ay, r.sensor, r.shaft_angle, r.stats)
         } else {
             // A zero-phase filter cannot remove what lies at the very end of a record
             // (the odd extension reflects the last sample), so integrate
             // END_MARGIN_SAMPLES output periods further and drop them.
-            let end = self.duration_s + END_MARGIN_SAMPLES as f64 / fs;
+            let end = self.run.duration_s() + END_MARGIN_SAMPLES as f64 / fs;
             let r = sim(end, fs * q as f64)?;
             let mut ax = diagnostics::resample::decimate(&r.ax, q)?;
             let mut ay = diagnostics::resample::decimate(&r.ay, q)?;
@@ -1153,7 +1129,7 @@ impl<I: Integrator> Scenario<I> {
             (ax, ay, sensor, shaft_angle, r.stats)
         };
         let t = (0..ay.len())
-            .map(|k| (k as f64 / fs).min(self.duration_s))
+            .map(|k| (k as f64 / fs).min(self.run.duration_s()))
             .collect();
         Ok(Signal {
             t,
@@ -1177,18 +1153,18 @@ impl<I: Integrator> Scenario<I> {
         let model = self.model()?;
         let signal = self.simulate_model(&model)?;
         let frequencies = self.frequencies_of(&model)?;
-        let from = (self.settle_s * self.sample_rate_hz).round() as usize;
+        let from = self.run.first_sample();
         if from + 64 > signal.ay.len() {
             return Err(ParameterError::new(
                 "settle_s",
-                self.settle_s,
+                self.run.settle_s(),
                 "must leave at least 64 samples of the run (duration_s) to analyse",
             )
             .into());
         }
-        let analysis = self
-            .analysis
-            .run(&signal.ay[from..], self.sample_rate_hz, &frequencies)?;
+        let analysis =
+            self.analysis
+                .run(&signal.ay[from..], self.run.sample_rate_hz(), &frequencies)?;
         Ok(ScenarioResult {
             bearing: self.bearing.name(),
             shaft_rpm: self.shaft_rpm(),

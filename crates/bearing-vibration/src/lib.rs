@@ -85,7 +85,7 @@ pub use bearing_io as io;
 pub use bearing_report::plot;
 pub use bearing_report::table as batch;
 pub use bearing_rig::measurement;
-pub use bearing_simulation::{analysis, scenario, sweep};
+pub use bearing_simulation::{analysis, run, scenario, sweep};
 
 pub mod error;
 pub mod study;
@@ -105,6 +105,7 @@ pub mod rig {
 
 pub use analysis::{EnvelopeAnalysis, EnvelopeResult};
 pub use error::Error;
+pub use run::RunSettings;
 pub use scenario::{
     Bearing, DefectPlacement, Oversampling, Scenario, ScenarioResult, Signal, AUTO_INTERNAL_RATE_HZ,
 };
@@ -120,6 +121,7 @@ pub mod prelude {
     pub use crate::study;
     pub use crate::sweep::{par_map, sweep, Axis};
     pub use crate::Error;
+    pub use crate::RunSettings;
     pub use bearing_kinematics::{catalogue, Geometry};
     pub use bearing_model::{
         presets, DefectProfile, EdgeRadius, HalfSine, Housing, Race, Rectangular, Resonance,

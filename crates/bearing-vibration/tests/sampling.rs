@@ -12,7 +12,7 @@
 
 use bearing_vibration::diagnostics::frequencies::Line;
 use bearing_vibration::study::{self, PaperStudyConfig};
-use bearing_vibration::{Bearing, Scenario};
+use bearing_vibration::{Bearing, RunSettings, Scenario};
 
 /// Largest envelope-spectrum amplitude within ±1 bin of `f_hz`.
 fn amplitude_near(spec: &bearing_vibration::diagnostics::spectrum::Spectrum, f_hz: f64) -> f64 {
@@ -24,15 +24,20 @@ fn amplitude_near(spec: &bearing_vibration::diagnostics::spectrum::Spectrum, f_h
 
 /// Envelope line at (fs mod BPFO) relative to the BPFO line, `cwru_6205`, defect at 0°.
 fn alias_line_ratio(oversampling: Option<usize>) -> f64 {
+    // 0.1 s settling + 0.5 s analysed: 2 Hz bins
+    let run = RunSettings::new().with_duration_s(0.6).unwrap();
+    let run = match oversampling {
+        Some(q) => run.with_oversampling(q).unwrap(),
+        None => run,
+    };
     let cfg = PaperStudyConfig {
-        duration_s: 0.6, // 0.1 s settling + 0.5 s analysed: 2 Hz bins
-        oversampling,
+        run,
         ..PaperStudyConfig::default()
     };
     let s = study::paper_scenario(&Bearing::Cwru6205, &cfg, 0.0).unwrap();
     let r = s.run().unwrap();
     let bpfo = r.frequencies.bpfo;
-    let f_alias = cfg.sample_rate_hz % bpfo;
+    let f_alias = cfg.run.sample_rate_hz() % bpfo;
     assert!((f_alias - 30.24).abs() < 0.05, "fs mod BPFO = {f_alias}");
     let a_bpfo = r.analysis.line(Line::Bpfo).unwrap().amplitude;
     amplitude_near(&r.analysis.spectrum, f_alias) / a_bpfo

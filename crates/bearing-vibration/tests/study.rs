@@ -11,7 +11,7 @@ mod common;
 use bearing_vibration::diagnostics::diagnosis::Verdict;
 use bearing_vibration::study::{self, PaperStudyConfig};
 use bearing_vibration::sweep::{sweep, Axis};
-use bearing_vibration::{Bearing, Scenario};
+use bearing_vibration::{Bearing, RunSettings, Scenario};
 use common::cwru_dir;
 
 /// 10 dB: the detection threshold of `diagnostics::diagnosis` (false-alarm rate 0.1 % per
@@ -20,7 +20,8 @@ const ABOVE_BACKGROUND: f64 = 3.162_277_660_168_379_5;
 
 fn short_config() -> PaperStudyConfig {
     PaperStudyConfig {
-        duration_s: 0.6, // 0.1 s settling + 0.5 s analysed: 2 Hz bins, ≤ 0.93 % of BPFO
+        // 0.1 s settling + 0.5 s analysed: 2 Hz bins, ≤ 0.93 % of BPFO
+        run: RunSettings::new().with_duration_s(0.6).unwrap(),
         sweep_deg: vec![],
         ..PaperStudyConfig::default()
     }

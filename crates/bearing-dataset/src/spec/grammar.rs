@@ -18,6 +18,7 @@ use bearing_rig::fan_end::RigEnd;
 use bearing_rig::is_cwru_rig;
 #[cfg(doc)]
 use bearing_rig::CwruRig;
+use bearing_simulation::RunSettings;
 
 /// A channel written for every record.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -79,8 +80,14 @@ pub enum Dtype {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SignalSpec {
-    /// Length of each record, s (after the settling time).
-    pub(super) duration_s: f64,
+    /// Length of each record, s (after the settling time; required).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) record_s: Option<f64>,
+    /// The key of 0.1 for the record's length, now `record_s` (`duration_s` is the
+    /// simulated time, the settling included, everywhere else): an error naming the new
+    /// key when given.
+    #[serde(default, skip_serializing)]
+    pub(super) duration_s: Option<f64>,
     /// Output sample rate, Hz.
     pub(super) sample_rate_hz: f64,
     /// Simulated first and dropped (start-up transient from the static state), s.
@@ -114,9 +121,33 @@ fn one() -> u64 {
 }
 
 impl SignalSpec {
-    /// Record length, s.
+    /// Record length after the settling time, s.
+    pub fn record_s(&self) -> f64 {
+        self.record_s.unwrap_or(f64::NAN)
+    }
+    /// Simulated duration, s: the settling time plus the record's length.
     pub fn duration_s(&self) -> f64 {
-        self.duration_s
+        self.settle_s + self.record_s()
+    }
+    /// The records' run settings ([`RunSettings`]): the spec's duration (settling plus
+    /// record), settling time, sample rate and oversampling, the default integrator, and
+    /// the rolling elements `rolling`.
+    ///
+    /// # Errors
+    /// The setters' [`bearing_simulation::Error::Parameter`] (validated specs pass).
+    pub fn run_settings(
+        &self,
+        rolling: RollingElements,
+    ) -> Result<RunSettings, bearing_simulation::Error> {
+        let run = RunSettings::new()
+            .with_settle_s(self.settle_s)?
+            .with_duration_s(self.duration_s())?
+            .with_sample_rate_hz(self.sample_rate_hz)?
+            .with_rolling_elements(rolling);
+        match self.oversampling {
+            Some(q) => run.with_oversampling(q),
+            None => Ok(run),
+        }
     }
     /// Sample rate, Hz.
     pub fn sample_rate_hz(&self) -> f64 {
@@ -138,9 +169,9 @@ impl SignalSpec {
     pub fn oversampling(&self) -> Option<usize> {
         self.oversampling
     }
-    /// Samples per record: `round(duration_s · fs)`.
+    /// Samples per record: `round(record_s · fs)`.
     pub fn samples(&self) -> usize {
-        (self.duration_s * self.sample_rate_hz).round() as usize
+        (self.record_s() * self.sample_rate_hz).round() as usize
     }
     /// Index of the first kept sample: `round(settle_s · fs)`.
     pub fn first_sample(&self) -> usize {

@@ -74,7 +74,7 @@ impl Record {
             })?;
         let rig = CwruRig::for_end(sensor.end)
             .with_fault(self.fault)
-            .with_duration_s(signal.settle_s + signal.duration_s)?
+            .with_duration_s(signal.duration_s())?
             .with_shaft_rpm(self.rpm)?
             .with_load_n(self.load_n)?
             .with_slip_percent(self.slip_percent)?
@@ -103,7 +103,7 @@ impl Record {
         if let Some(rig) = self.cwru_rig(signal)? {
             return Ok(rig.scenario()?);
         }
-        let mut s = Scenario::new(Bearing::from_name(&self.preset)?)?
+        let s = Scenario::new(Bearing::from_name(&self.preset)?)?
             .with_shaft_rpm(self.rpm)?
             .with_load_n(self.load_n)?
             .with_slip_percent(self.slip_percent)?
@@ -115,12 +115,7 @@ impl Record {
                     .rotor()
                     .map_err(bearing_simulation::Error::from)?,
             )?
-            .with_duration_s(signal.settle_s + signal.duration_s)?
-            .with_sample_rate_hz(signal.sample_rate_hz)?
-            .with_rolling_elements(self.rolling_elements)?;
-        if let Some(q) = signal.oversampling {
-            s = s.with_oversampling(q)?;
-        }
+            .with_run(signal.run_settings(self.rolling_elements)?);
         match &self.fault {
             Some(f) => Ok(s.with_fault(f)?),
             None => Ok(s),
@@ -146,7 +141,7 @@ impl Record {
             v.get(from..from + n)
                 .map(<[f64]>::to_vec)
                 .ok_or_else(|| RecordError::ShortRun {
-                    duration_s: signal.duration_s,
+                    record_s: signal.record_s(),
                     samples: v.len(),
                     needed: from + n,
                 })

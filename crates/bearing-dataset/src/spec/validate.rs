@@ -68,13 +68,24 @@ impl Param {
 
 impl SignalSpec {
     fn validate(&self) -> Result<(), DatasetError> {
-        check::positive("signal.duration_s", self.duration_s)?;
+        if let Some(d) = self.duration_s {
+            return Err(DatasetError::invalid(
+                "signal.duration_s",
+                d,
+                "renamed `record_s` (the record's length after settle_s); `duration_s` means \
+                 the simulated time, the settling included, everywhere else",
+            ));
+        }
+        let record_s = self.record_s.ok_or_else(|| {
+            DatasetError::invalid("signal.record_s", "missing", "the record's length, s")
+        })?;
+        check::positive("signal.record_s", record_s)?;
         check::positive("signal.sample_rate_hz", self.sample_rate_hz)?;
         check::non_negative("signal.settle_s", self.settle_s)?;
         if self.samples() == 0 {
             return Err(DatasetError::invalid(
-                "signal.duration_s",
-                self.duration_s,
+                "signal.record_s",
+                record_s,
                 "gives no sample at this sample rate",
             ));
         }

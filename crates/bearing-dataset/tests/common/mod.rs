@@ -59,7 +59,7 @@ pub fn outer_rig(seed: u64) -> CwruRig {
 /// `field`: for the errors of a rig field given to a preset without a sensor.
 pub fn model_spec(field: &str) -> String {
     format!(
-        "master_seed = 1\n[signal]\nduration_s = 0.1\nsample_rate_hz = 12000.0\n\
+        "master_seed = 1\n[signal]\nrecord_s = 0.1\nsample_rate_hz = 12000.0\n\
          [[group]]\nlabel = \"normal\"\n{field}\n"
     )
 }

@@ -7,6 +7,7 @@ use crate::analysis::EnvelopeAnalysis;
 use crate::scenario::{Bearing, Scenario, ScenarioResult};
 use crate::sweep::par_map;
 use crate::Error;
+use crate::RunSettings;
 
 /// Settings of [`paper_study`].
 #[derive(Debug, Clone)]
@@ -17,15 +18,10 @@ pub struct PaperStudyConfig {
     pub shaft_rpm: f64,
     /// Radial load in N (`None`, the default: each preset's own load).
     pub load_n: Option<f64>,
-    /// Simulated time per run, s (default 1.1: 0.1 s settling + 1 s analysed, 1 Hz bins).
-    pub duration_s: f64,
-    /// Start-up part discarded before the analysis, s (default 0.1).
-    pub settle_s: f64,
-    /// Output sample rate, Hz (default 20 000).
-    pub sample_rate_hz: f64,
-    /// Oversampling factor of the simulation (`None`, the default: automatic, 8 at
-    /// 20 kHz; see `Scenario::with_oversampling`; `Some(1)` = point sampling, aliases).
-    pub oversampling: Option<usize>,
+    /// The runs' settings ([`RunSettings::new`], the default: 1.1 s simulated, of which
+    /// 0.1 s settles and 1 s is analysed, 1 Hz bins, at 20 kHz with the automatic
+    /// oversampling, 8; `with_oversampling(1)` = point sampling, which aliases).
+    pub run: RunSettings,
     /// The angles of the table and of Fig. 4/5 (default 0, 90, 180, 270).
     pub table_deg: Vec<f64>,
     /// The angles of the sweep (default 0..=350 step 10).
@@ -38,10 +34,7 @@ impl Default for PaperStudyConfig {
             presets: vec![Bearing::PaperTableI, Bearing::Cwru6205],
             shaft_rpm: 1797.0,
             load_n: None,
-            duration_s: 1.1,
-            settle_s: 0.1,
-            sample_rate_hz: 20_000.0,
-            oversampling: None,
+            run: RunSettings::new(),
             table_deg: vec![0.0, 90.0, 180.0, 270.0],
             sweep_deg: (0..36).map(|k| f64::from(k) * 10.0).collect(),
         }
@@ -165,18 +158,13 @@ pub fn paper_scenario(
     if let Some(w) = cfg.load_n {
         s = s.with_load_n(w)?;
     }
-    if let Some(q) = cfg.oversampling {
-        s = s.with_oversampling(q)?;
-    }
     let s = s
         .with_shaft_rpm(cfg.shaft_rpm)?
         .with_paper_defect_deg(deg)?
-        .with_duration_s(cfg.duration_s)?
-        .with_settle_s(cfg.settle_s)?
-        .with_sample_rate_hz(cfg.sample_rate_hz)?;
+        .with_run(cfg.run.clone());
     let bpfo = s.frequencies()?.bpfo;
     let analysis = EnvelopeAnalysis::new()
-        .with_band(4.0 * bpfo, 0.45 * cfg.sample_rate_hz)?
+        .with_band(4.0 * bpfo, 0.45 * cfg.run.sample_rate_hz())?
         .with_harmonics(3)?;
     Ok(s.with_analysis(analysis))
 }
