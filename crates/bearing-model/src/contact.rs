@@ -8,8 +8,8 @@
 //! (the paper's linear springs), `n = 3/2` (Hertz point contact, balls), `n = 10/9`
 //! (Palmgren's line contact, rollers) or any other `n >= 1`. The common exponents are
 //! evaluated without `powf` (`δ^1.5 = δ·√δ`, `δ^(1/9) = ∛∛δ`). The contact damper and its
-//! clamp, `N = max(0, E + c δ̇)`, are applied with the contact kinematics in
-//! [`crate::kernel`].
+//! clamp, `N = max(0, E + c δ̇)`, are applied with the contact kinematics of one ball
+//! (`crate::model::ball`).
 //!
 //! # Hertz stiffness of a ball on a race
 //!

@@ -10,7 +10,7 @@
 //! at an angle `φ_d` (rad, from +x counter-clockwise: 90° top, 270° bottom, where the load
 //! points; its meaning per race is on [`Defect::new`]).
 //!
-//! Where the drop enters (`crate::kernel`), per race (angles of any size work, differences
+//! Where the drop enters (`crate::model::ball`), per race (angles of any size work, differences
 //! are taken within `(−π, π]`):
 //!
 //! * **outer race** (fixed): ball `i` at `θ_i = θ_c + 2πi/z` is `s = R_o (θ_i − φ_d)` from

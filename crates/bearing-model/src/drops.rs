@@ -503,8 +503,8 @@ mod tests {
         let (mut hits_fixed, mut hits_wandering) = (0, 0);
         for k in 0..400_000 {
             let cage = 1e-4 * k as f64;
-            fixed.drops.outer_drops(cage, &mut h0, &mut d0);
-            wandering.drops.outer_drops(cage, &mut h1, &mut d1);
+            fixed.defect_drops().outer_drops(cage, &mut h0, &mut d0);
+            wandering.defect_drops().outer_drops(cage, &mut h1, &mut d1);
             assert!(h1[0] <= h0[0] + 1e-18, "cage {cage}: {} > {}", h1[0], h0[0]);
             for i in 1..z {
                 assert_eq!(
@@ -518,8 +518,12 @@ mod tests {
             if k % 997 == 0 && h1[0] > 0.0 {
                 let e = 1e-9;
                 let (mut hp, mut hm, mut dd) = (vec![0.0; z], vec![0.0; z], vec![0.0; z]);
-                wandering.drops.outer_drops(cage + e, &mut hp, &mut dd);
-                wandering.drops.outer_drops(cage - e, &mut hm, &mut dd);
+                wandering
+                    .defect_drops()
+                    .outer_drops(cage + e, &mut hp, &mut dd);
+                wandering
+                    .defect_drops()
+                    .outer_drops(cage - e, &mut hm, &mut dd);
                 let fd = (hp[0] - hm[0]) / (2.0 * e);
                 assert!(
                     (d1[0] - fd).abs() < 1e-3 * (1e-6 + fd.abs()),
@@ -559,9 +563,9 @@ mod tests {
         for k in 0..3000 {
             let cage = -30.0 + 0.1173 * k as f64;
             let shaft = cage / g.cage_ratio() + 0.37 * (k as f64).sin();
-            m.drops
+            m.defect_drops()
                 .inner_drops([cage, shaft], [wc, ws], &mut h, &mut rate);
-            m.drops.outer_drops(cage, &mut ho, &mut dho);
+            m.defect_drops().outer_drops(cage, &mut ho, &mut dho);
             for i in 0..z {
                 let theta = cage + 2.0 * PI * i as f64 / z as f64;
                 // inner race: the deeper of the two defects, at θ_i − θ_s − φ

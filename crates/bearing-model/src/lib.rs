@@ -45,10 +45,11 @@
 //!
 //! # Modules
 //!
-//! [`builder`] (validation, derived constants), [`model`] (the model and its accessors),
-//! [`state`] (state layout), [`kernel`] (the one contact function and the right-hand
-//! side), [`energies`] (energies, generalised forces, residual, contact outputs),
-//! [`equilibrium`], [`quasi_static`] (massless balls), [`housing`] (the housing, its resonances, the sensor), [`defect`] (profiles, races, placed defects), `drops` (the balls on
+//! [`model`] (the model and its accessors) with, below it and re-exported here, the
+//! modules that read its private fields: [`builder`] (validation, derived constants),
+//! [`kernel`] (the right-hand side), [`energies`] (energies, generalised forces, residual,
+//! contact outputs), [`equilibrium`], [`outputs`] (switching functions, the ring's and the
+//! sensor's acceleration), [`quasi_static`] (massless balls); [`state`] (state layout), [`housing`] (the housing, its resonances, the sensor), [`defect`] (profiles, races, placed defects), `drops` (the balls on
 //! the defects and their drops), [`speed`] (speed profiles, the drive), [`slip`], [`axis_wander`] (the balls' wandering spin axis), [`seed`] (SplitMix64 streams),
 //! [`contact`] (laws, Hertz stiffness, the contact ellipse), [`contact_patch`] (a pit seen through the finite contact), [`presets`], [`simulate`](mod@simulate),
 //! [`error`].
@@ -66,21 +67,15 @@
 //! ```
 
 pub mod axis_wander;
-pub mod builder;
 pub mod contact;
 pub mod contact_patch;
 pub mod defect;
 mod drops;
-pub mod energies;
-pub mod equilibrium;
 pub mod error;
 pub mod fault;
 pub mod housing;
-pub mod kernel;
 pub mod model;
-pub mod outputs;
 pub mod presets;
-pub mod quasi_static;
 pub mod rotor;
 pub mod seed;
 pub mod simulate;
@@ -88,6 +83,9 @@ pub mod slip;
 pub mod speed;
 pub mod state;
 pub mod surface;
+
+#[doc(inline)]
+pub use model::{builder, energies, equilibrium, kernel, outputs, quasi_static};
 
 pub use axis_wander::BallAxisWander;
 pub use bearing_kinematics::{Geometry, ParameterError};

@@ -1,7 +1,8 @@
 //! The contact function's and the fast right-hand side's own tests (`super`).
 
-use super::{Ball, ContactLaw, Contacts, Drops, Dynamic, Ring, Static, WithGap};
+use crate::contact::ContactLaw;
 use crate::defect::{wrap_angle, Defect, HalfSine};
+use crate::model::ball::{Ball, Contacts, Drops, Dynamic, Ring, Static, WithGap};
 use crate::presets;
 use proptest::prelude::*;
 use std::f64::consts::PI;

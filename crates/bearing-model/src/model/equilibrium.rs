@@ -7,7 +7,7 @@
 //! * inner race: `R(x, y) = −K_s r − W ŷ − Σ E_i,i u_i = 0`,
 //!
 //! with the elastic contact forces `E = K δ_+^n` (N) of the model's one contact function
-//! (`crate::kernel`, without velocities and dampers) and the defects' drops `h` (m) into
+//! (`crate::model::ball`, without velocities and dampers) and the defects' drops `h` (m) into
 //! each ball's outer and inner contact from the one defect search (`crate::drops`), at the
 //! given cage angle and shaft angle 0 (where runs start). The centrifugal force uses the
 //! cage speed at `t = 0`. For a given inner-race
@@ -29,10 +29,10 @@
 //! assert!(eq.state[1] < 0.0); // the load pushes the inner race down
 //! ```
 
+use super::ball::{ball_direction, Ball, BallContact, Drops, Ring, Static};
+use super::quasi_static::RollingElements;
+use super::BearingModel;
 use crate::error::ModelError;
-use crate::kernel::{ball_direction, Ball, BallContact, Drops, Ring, Static};
-use crate::model::BearingModel;
-use crate::quasi_static::RollingElements;
 use crate::state::StateLayout;
 use bearing_kinematics::check;
 use nalgebra::{Matrix2, Vector2};

@@ -32,6 +32,9 @@
 //! # Ok::<(), bearing_model::ModelError>(())
 //! ```
 
+use super::ball::Contacts;
+use super::quasi_static::{RollingElements, SeriesContact};
+use super::BearingModel;
 use crate::axis_wander::BallAxisWander;
 use crate::contact::{
     hertz_point_contact, hertz_semi_axes, inner_curvature, outer_curvature, series_damping,
@@ -41,9 +44,6 @@ use crate::defect::Defect;
 use crate::drops::DefectDrops;
 use crate::error::ModelError;
 use crate::housing::{Housing, HousingModel};
-use crate::kernel::Contacts;
-use crate::model::BearingModel;
-use crate::quasi_static::{RollingElements, SeriesContact};
 use crate::rotor::Rotor;
 use crate::slip::Slip;
 use crate::speed::{ConstantSpeed, Drive, SpeedProfile};
@@ -456,6 +456,11 @@ impl ModelBuilder {
 }
 
 impl BearingModel {
+    /// A builder with nothing set (see [`ModelBuilder`]).
+    pub fn builder() -> ModelBuilder {
+        ModelBuilder::default()
+    }
+
     /// A builder holding this model's parameters, to derive a variant (the contact as
     /// the explicit stiffnesses the model uses).
     pub fn to_builder(&self) -> ModelBuilder {

@@ -34,13 +34,14 @@
 //! ∂V/∂s`; the Jacobi integral `h = T + U` obeys `dh/dt = ∂U/∂t − P − W ẏ` with
 //! `∂U/∂t = Σ E_i (ω_c s·n_i − ḣ_i)` and `P = C_s |ṙ|² + Σ (N_i − E_i) ṡ·e_i` (+ the
 //! housing's links), [`crate::Energies`].
+//!
+//! This module holds the one definition of a quasi-static ball (`SeriesContact::ball`);
+//! the right-hand side built on it is in [`crate::kernel`] (next to the inertial one),
+//! its energies and generalised forces in [`crate::energies`], its switching functions
+//! in [`crate::outputs`].
 
+use super::ball::Ring;
 use crate::contact::ContactLaw;
-use crate::energies::Energies;
-use crate::kernel::{ball_buffers, ball_direction, Ring, INLINE_BALLS};
-use crate::model::BearingModel;
-use crate::speed::Speeds;
-use crate::state::StateLayout;
 
 /// How the rolling elements are modelled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -129,151 +130,6 @@ impl SeriesContact {
             b.force = (b.elastic + self.damping * (b.rate_rel + b.rate_explicit)).max(0.0);
         }
         b
-    }
-}
-
-impl BearingModel {
-    /// The total drops `h_i = h_i,in + h_i,out` (m) and their rates (m/s) of state `y` at
-    /// speeds `sp` into `h`, `rate` (length `z`).
-    fn series_drops(&self, sp: Speeds, y: &[f64], h: &mut [f64], rate: &mut [f64]) {
-        let l = &self.layout;
-        let cage = y[l.cage_angle_index()];
-        let angles = [cage, y[l.shaft_angle_index()]];
-        if self.drops.has_outer() {
-            self.drops.outer_drops(cage, h, rate);
-            for r in rate.iter_mut() {
-                *r *= sp.cage;
-            }
-        } else {
-            h.fill(0.0);
-            rate.fill(0.0);
-        }
-        if self.drops.has_inner() && self.drops.inner_may_act(angles) {
-            // the inner drops' own buffers, only where some inner contact may have one
-            let z = h.len();
-            let mut inline = [[0.0f64; INLINE_BALLS]; 2];
-            let mut heap = Vec::new();
-            let (hi, ri) = ball_buffers(&mut inline, &mut heap, z);
-            self.drops.inner_drops(angles, [sp.cage, sp.shaft], hi, ri);
-            for i in 0..z {
-                h[i] += hi[i];
-                rate[i] += ri[i];
-            }
-        }
-    }
-
-    /// Calls `f(i, e_i, ball)` for every quasi-static ball of state `y` at speeds `sp`;
-    /// returns the cage direction `(cos, sin)` of the cage angle.
-    pub(crate) fn for_each_series_ball(
-        &self,
-        sp: Speeds,
-        y: &[f64],
-        mut f: impl FnMut(usize, (f64, f64), &SeriesBall),
-    ) -> [f64; 2] {
-        let z = self.layout.n_balls();
-        let mut inline = [[0.0f64; INLINE_BALLS]; 2];
-        let mut heap = Vec::new();
-        let (h, rate) = ball_buffers(&mut inline, &mut heap, z);
-        self.series_drops(sp, y, h, rate);
-        let ring = self.contact_ring(y);
-        let (sc, cc) = y[self.layout.cage_angle_index()].sin_cos();
-        let law = self.contacts.law;
-        let pitch = &self.pitch[..z];
-        let (h, rate) = (&h[..z], &rate[..z]);
-        for i in 0..z {
-            let e = ball_direction(pitch[i], cc, sc);
-            let b = self.series.ball(law, ring, e, sp.cage, (h[i], rate[i]));
-            f(i, e, &b);
-        }
-        [cc, sc]
-    }
-
-    /// Net force on the inner race (N) and, if `RHS`, the whole right-hand side into
-    /// `dydt` for quasi-static balls (module docs). Out of line: inlined into
-    /// [`BearingModel::derivatives`] it changes how the inertial path next to it is
-    /// compiled (±1.5 % instructions per default run).
-    #[inline(never)]
-    pub(crate) fn series_forces<const RHS: bool>(
-        &self,
-        t: f64,
-        sp: Speeds,
-        y: &[f64],
-        dydt: &mut [f64],
-    ) -> (f64, f64) {
-        let l = &self.layout;
-        let y = &y[..l.state_dim()];
-        let ring = Ring::of_state(l, y);
-        // Σ N_i e_i: on the housing, and reversed on the ring
-        let (mut gx, mut gy) = (0.0, 0.0);
-        let cage_direction = self.for_each_series_ball(sp, y, |_, (c, s), b| {
-            gx += b.force * c;
-            gy += b.force * s;
-        });
-        let mut fx = -self.support_stiffness * ring.x - self.support_damping * ring.xd - gx;
-        let mut fy =
-            -self.support_stiffness * ring.y - self.support_damping * ring.yd - self.load - gy;
-        if let Some(f) = self.rotor_force(t, y[l.shaft_angle_index()], sp.shaft) {
-            fx += f[0];
-            fy += f[1];
-        }
-        if RHS {
-            let dydt = &mut dydt[..l.state_dim()];
-            self.ring_and_angle_rates(ring, [fx, fy], sp, dydt);
-            if let Some(h) = &self.housing {
-                self.bodies_rhs(h, [gx, gy], cage_direction, y, dydt);
-            }
-        }
-        (fx, fy)
-    }
-
-    /// The switching functions of quasi-static balls: `g[i] = δ_i` (m), `z` of them.
-    pub(crate) fn series_switches(&self, t: f64, y: &[f64], g: &mut [f64]) {
-        let sp = self.speeds(t, y[self.layout.shaft_angle_index()]);
-        let g = &mut g[..self.layout.n_balls()];
-        self.for_each_series_ball(sp, y, |i, _, b| g[i] = b.delta);
-    }
-
-    /// The balls' terms of [`Energies`] for quasi-static balls: no kinetic energy, the
-    /// potential `Σ K/(n+1) δ_+^(n+1)`, the dampers' Rayleigh function `Σ ½ c δ̇²` and
-    /// dissipated power `Σ (N − E) ṡ·e`, and `∂U/∂t = Σ E ∂δ/∂t`.
-    pub(crate) fn add_series_energies(&self, e: &mut Energies, sp: Speeds, y: &[f64]) {
-        let (law, k, c) = (self.contacts.law, self.series.k, self.series.damping);
-        self.for_each_series_ball(sp, y, |_, _, b| {
-            e.potential += law.energy(k, b.delta);
-            if b.delta > 0.0 {
-                let rate = b.rate_rel + b.rate_explicit;
-                e.rayleigh += 0.5 * c * rate * rate;
-            }
-            e.dissipated_power += (b.force - b.elastic) * b.rate_rel;
-            e.potential_explicit_rate += b.elastic * b.rate_explicit;
-        });
-    }
-
-    /// The balls' generalised forces for quasi-static balls: `−E_i e_i` (elastic) and
-    /// `−(N_i − E_i) e_i` (dampers) on the ring, into `conservative`, `dissipative`
-    /// (their `x`, `y` entries); returns their reaction on the housing
-    /// `[Σ E e, Σ (N − E) e]` (x, y each).
-    pub(crate) fn series_generalized_forces(
-        &self,
-        sp: Speeds,
-        y: &[f64],
-        conservative: &mut [f64],
-        dissipative: &mut [f64],
-    ) -> [f64; 4] {
-        let (rx, ry) = (StateLayout::RING_X, StateLayout::RING_Y);
-        let mut on_housing = [0.0; 4];
-        self.for_each_series_ball(sp, y, |_, (c, s), b| {
-            let d = b.force - b.elastic;
-            conservative[rx] -= b.elastic * c;
-            conservative[ry] -= b.elastic * s;
-            dissipative[rx] -= d * c;
-            dissipative[ry] -= d * s;
-            on_housing[0] += b.elastic * c;
-            on_housing[1] += b.elastic * s;
-            on_housing[2] += d * c;
-            on_housing[3] += d * s;
-        });
-        on_housing
     }
 }
 

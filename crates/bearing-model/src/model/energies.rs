@@ -1,6 +1,7 @@
 //! Energies, generalised forces, the Lagrangian residual and the per-ball contact outputs:
 //! the reference path, built on the same contact function as the right-hand side
-//! ([`crate::kernel`]).
+//! (`Contacts::ball` of `crate::model::ball`, the quasi-static balls' of
+//! [`crate::quasi_static`]).
 //!
 //! # Energies (J) and power terms (W)
 //!
@@ -41,10 +42,11 @@
 //! `½ k |Δr|²`, `½ c |Δṙ|²`, and the contacts see `r − r_h` (equations in
 //! `docs/model.md` §14).
 
+use super::ball::{ball_direction, BallContact, Dynamic, Needs, WithGap};
+use super::quasi_static::{RollingElements, SeriesBall};
+use super::BearingModel;
 use crate::error::ModelError;
-use crate::kernel::{ball_direction, BallContact, Dynamic, Needs, WithGap};
-use crate::model::BearingModel;
-use crate::quasi_static::{RollingElements, SeriesBall};
+use crate::speed::Speeds;
 use crate::state::{check_len, StateLayout};
 
 /// Every energy-like quantity of a state (J and W).
@@ -414,5 +416,48 @@ impl BearingModel {
             out[j] = inertia[j] - out[j] - diss[j] - load;
         }
         Ok(())
+    }
+
+    /// The balls' terms of [`Energies`] for quasi-static balls: no kinetic energy, the
+    /// potential `Σ K/(n+1) δ_+^(n+1)`, the dampers' Rayleigh function `Σ ½ c δ̇²` and
+    /// dissipated power `Σ (N − E) ṡ·e`, and `∂U/∂t = Σ E ∂δ/∂t`.
+    pub(super) fn add_series_energies(&self, e: &mut Energies, sp: Speeds, y: &[f64]) {
+        let (law, k, c) = (self.contacts.law, self.series.k, self.series.damping);
+        self.for_each_series_ball(sp, y, |_, _, b| {
+            e.potential += law.energy(k, b.delta);
+            if b.delta > 0.0 {
+                let rate = b.rate_rel + b.rate_explicit;
+                e.rayleigh += 0.5 * c * rate * rate;
+            }
+            e.dissipated_power += (b.force - b.elastic) * b.rate_rel;
+            e.potential_explicit_rate += b.elastic * b.rate_explicit;
+        });
+    }
+
+    /// The balls' generalised forces for quasi-static balls: `−E_i e_i` (elastic) and
+    /// `−(N_i − E_i) e_i` (dampers) on the ring, into `conservative`, `dissipative`
+    /// (their `x`, `y` entries); returns their reaction on the housing
+    /// `[Σ E e, Σ (N − E) e]` (x, y each).
+    pub(super) fn series_generalized_forces(
+        &self,
+        sp: Speeds,
+        y: &[f64],
+        conservative: &mut [f64],
+        dissipative: &mut [f64],
+    ) -> [f64; 4] {
+        let (rx, ry) = (StateLayout::RING_X, StateLayout::RING_Y);
+        let mut on_housing = [0.0; 4];
+        self.for_each_series_ball(sp, y, |_, (c, s), b| {
+            let d = b.force - b.elastic;
+            conservative[rx] -= b.elastic * c;
+            conservative[ry] -= b.elastic * s;
+            dissipative[rx] -= d * c;
+            dissipative[ry] -= d * s;
+            on_housing[0] += b.elastic * c;
+            on_housing[1] += b.elastic * s;
+            on_housing[2] += d * c;
+            on_housing[3] += d * s;
+        });
+        on_housing
     }
 }

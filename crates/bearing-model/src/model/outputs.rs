@@ -1,11 +1,11 @@
 //! What a state gives besides its derivatives: the switching functions of the contacts
 //! (for an integrator that locates them), the inner race's acceleration and the sensor's
-//! reading — each from the same contact function and kernels as the right-hand side
-//! ([`crate::kernel`]).
+//! reading — each from the same contact function (`crate::model::ball`) and kernels as
+//! the right-hand side ([`crate::kernel`]).
 
-use crate::kernel::{ball_direction, Ball, Deflections, Drops, INLINE_BALLS};
-use crate::model::BearingModel;
-use crate::quasi_static::RollingElements;
+use super::ball::{ball_direction, Ball, Deflections, Drops, INLINE_BALLS};
+use super::quasi_static::RollingElements;
+use super::BearingModel;
 
 impl BearingModel {
     /// The switching functions of the right-hand side (what the [`ode::System::switches`]
@@ -139,5 +139,12 @@ impl BearingModel {
             RollingElements::QuasiStatic => self.series_forces::<false>(t, speeds, y, &mut []),
         };
         [fx / self.inner_mass, fy / self.inner_mass]
+    }
+
+    /// The switching functions of quasi-static balls: `g[i] = δ_i` (m), `z` of them.
+    pub(super) fn series_switches(&self, t: f64, y: &[f64], g: &mut [f64]) {
+        let sp = self.speeds(t, y[self.layout.shaft_angle_index()]);
+        let g = &mut g[..self.layout.n_balls()];
+        self.for_each_series_ball(sp, y, |i, _, b| g[i] = b.delta);
     }
 }

@@ -23,9 +23,18 @@
 //!
 //! # Where the equations live
 //!
-//! * the contact kinematics and forces of a ball, and the right-hand side: [`crate::kernel`];
-//! * the energies, generalised forces and Lagrangian residual: [`crate::energies`];
-//! * the static equilibrium: [`crate::equilibrium`];
+//! The fields are private to this module; the modules below it, which hold the rest of
+//! `impl BearingModel`, read them (they import nothing from each other but the shared
+//! `ball` and [`quasi_static`] definitions, which know nothing of the model):
+//!
+//! * the validation and the derived constants: [`builder`] (the one constructor);
+//! * the contact kinematics and forces of one ball: `crate::model::ball`; of a
+//!   quasi-static ball: [`quasi_static`];
+//! * the right-hand side: [`kernel`]; the bodies' part with a moving housing:
+//!   `crate::model::bodies` (the housing itself: [`crate::housing`]);
+//! * the energies, generalised forces and Lagrangian residual: [`energies`];
+//! * the static equilibrium: [`equilibrium`]; the switching functions and the other
+//!   outputs of a state: [`outputs`];
 //! * the defect drops: [`crate::defect`]; the state's index arithmetic: [`crate::state`].
 //!
 //! ```
@@ -40,67 +49,72 @@
 
 use std::sync::Arc;
 
-use crate::builder::ModelBuilder;
+mod ball;
+mod bodies;
+pub mod builder;
+pub mod energies;
+pub mod equilibrium;
+pub mod kernel;
+pub mod outputs;
+pub mod quasi_static;
+
+use self::ball::Contacts;
+use self::quasi_static::{RollingElements, SeriesContact};
 use crate::contact::ContactLaw;
 use crate::defect::Defect;
 use crate::drops::DefectDrops;
 use crate::error::ModelError;
 use crate::housing::{Housing, HousingModel};
-use crate::kernel::Contacts;
-use crate::quasi_static::{RollingElements, SeriesContact};
+use crate::rotor::Rotor;
 use crate::slip::Slip;
 use crate::speed::{Drive, SpeedProfile, Speeds};
 use crate::state::StateLayout;
+use crate::surface::Surfaces;
 use bearing_kinematics::{units, Geometry};
 
 /// A validated 2-D ball-bearing model (see the module docs for the equations); built with
 /// [`BearingModel::builder`] or a [`crate::presets`] builder.
 #[derive(Debug, Clone)]
 pub struct BearingModel {
-    pub(crate) geometry: Geometry,
-    pub(crate) layout: StateLayout,
-    pub(crate) contacts: Contacts,
+    geometry: Geometry,
+    layout: StateLayout,
+    contacts: Contacts,
     /// Outer raceway radius `R_o` and the ball radius `D/2`, m.
-    pub(crate) r_out: f64,
-    pub(crate) half_ball: f64,
+    r_out: f64,
+    half_ball: f64,
     /// Reference radius `R_o − D/2` of the ball coordinate: `q_i = q_ref + ξ_i`, m.
-    pub(crate) q_ref: f64,
-    pub(crate) inner_mass: f64,
-    pub(crate) ball_mass: f64,
+    q_ref: f64,
+    inner_mass: f64,
+    ball_mass: f64,
     /// `1 / m_b`, 1/kg.
-    pub(crate) inv_ball_mass: f64,
-    pub(crate) support_stiffness: f64,
-    pub(crate) support_damping: f64,
-    pub(crate) load: f64,
+    inv_ball_mass: f64,
+    support_stiffness: f64,
+    support_damping: f64,
+    load: f64,
     /// Shaft and cage speed, rad/s: the constants of a constant drive, the values at
     /// `t = 0` of a varying one.
-    pub(crate) shaft_speed: f64,
-    pub(crate) cage_speed: f64,
+    shaft_speed: f64,
+    cage_speed: f64,
     /// The varying drive (speed profile, slip), `None` at constant speed without slip.
-    pub(crate) drive: Option<Drive>,
-    pub(crate) defects: Vec<Defect>,
+    drive: Option<Drive>,
+    defects: Vec<Defect>,
     /// The form of the rolling surfaces ([`crate::surface`]).
-    pub(crate) surfaces: crate::surface::Surfaces,
+    surfaces: Surfaces,
     /// The rotor's forces on the inner race ([`crate::rotor`]), `None` without any.
-    pub(crate) rotor: Option<crate::rotor::Rotor>,
+    rotor: Option<Rotor>,
     /// The defects, cached for the ball search by the contact they act on.
-    pub(crate) drops: DefectDrops,
+    drops: DefectDrops,
     /// `(cos, sin)` of the pitch angles `2πi/z`.
-    pub(crate) pitch: Vec<[f64; 2]>,
+    pitch: Vec<[f64; 2]>,
     /// The moving housing and its resonance chain, `None` for a rigid housing.
-    pub(crate) housing: Option<HousingModel>,
+    housing: Option<HousingModel>,
     /// How the balls are modelled.
-    pub(crate) rolling: RollingElements,
+    rolling: RollingElements,
     /// The constants of quasi-static balls (derived for either model).
-    pub(crate) series: SeriesContact,
+    series: SeriesContact,
 }
 
 impl BearingModel {
-    /// A builder with nothing set (see [`ModelBuilder`]).
-    pub fn builder() -> ModelBuilder {
-        ModelBuilder::default()
-    }
-
     /// The geometry.
     pub fn geometry(&self) -> &Geometry {
         &self.geometry
@@ -235,17 +249,17 @@ impl BearingModel {
         &self.defects
     }
     /// The form of the rolling surfaces (smooth unless set, [`crate::surface`]).
-    pub fn surfaces(&self) -> &crate::surface::Surfaces {
+    pub fn surfaces(&self) -> &Surfaces {
         &self.surfaces
     }
     /// The rotor's forces on the inner race ([`crate::rotor`]; `None` without any).
-    pub fn rotor(&self) -> Option<&crate::rotor::Rotor> {
+    pub fn rotor(&self) -> Option<&Rotor> {
         self.rotor.as_ref()
     }
     /// The external force on the inner race, N: the load `(0, −W)` and the rotor's
     /// forces at time `t` (s), shaft angle `shaft_angle` (rad) and speed `shaft_speed`
     /// (rad/s). One definition for the right-hand sides, the energies and the residual.
-    pub(crate) fn external_force(&self, t: f64, shaft_angle: f64, shaft_speed: f64) -> [f64; 2] {
+    fn external_force(&self, t: f64, shaft_angle: f64, shaft_speed: f64) -> [f64; 2] {
         match self.rotor_force(t, shaft_angle, shaft_speed) {
             None => [0.0, -self.load],
             Some(f) => [f[0], f[1] - self.load],
@@ -254,12 +268,7 @@ impl BearingModel {
     /// The rotor's part of [`Self::external_force`], N (`None` without a rotor: the
     /// right-hand sides then add nothing, and stay the rotor-free model to the bit).
     #[inline(always)]
-    pub(crate) fn rotor_force(
-        &self,
-        t: f64,
-        shaft_angle: f64,
-        shaft_speed: f64,
-    ) -> Option<[f64; 2]> {
+    fn rotor_force(&self, t: f64, shaft_angle: f64, shaft_speed: f64) -> Option<[f64; 2]> {
         self.rotor.as_ref().map(|r| {
             // the unbalance's tangential part needs the shaft's acceleration
             let accel = match &self.drive {
@@ -277,11 +286,16 @@ impl BearingModel {
     pub fn ball_reference_radius_m(&self) -> f64 {
         self.q_ref
     }
+    /// The defects as the ball search sees them (for the tests of `crate::drops`).
+    #[cfg(test)]
+    pub(crate) fn defect_drops(&self) -> &DefectDrops {
+        &self.drops
+    }
 
     /// Shaft and cage speeds at time `t` (s) and shaft angle `shaft` (rad): the model's
     /// constants at constant speed (the arithmetic of every constant-speed run).
     #[inline(always)]
-    pub(crate) fn speeds(&self, t: f64, shaft: f64) -> Speeds {
+    fn speeds(&self, t: f64, shaft: f64) -> Speeds {
         match &self.drive {
             None => Speeds {
                 shaft: self.shaft_speed,
@@ -295,7 +309,7 @@ impl BearingModel {
     /// [`Self::speeds`] with the cage's angular acceleration `ω̇_c` (rad/s²; zero at
     /// constant speed), computed together (`crate::speed::Drive::speeds_and_cage_acceleration`).
     #[inline(always)]
-    pub(crate) fn speeds_and_cage_acceleration(&self, t: f64, shaft: f64) -> Speeds {
+    fn speeds_and_cage_acceleration(&self, t: f64, shaft: f64) -> Speeds {
         match &self.drive {
             None => Speeds {
                 cage_acceleration: Some(0.0),
@@ -306,7 +320,7 @@ impl BearingModel {
     }
 
     /// The cage's angular acceleration `ω̇_c` (rad/s²) at `t` (s), shaft angle `shaft`.
-    pub(crate) fn cage_acceleration(&self, t: f64, shaft: f64) -> f64 {
+    fn cage_acceleration(&self, t: f64, shaft: f64) -> f64 {
         self.speeds_and_cage_acceleration(t, shaft)
             .cage_acceleration
             .unwrap_or(0.0)
