@@ -13,7 +13,7 @@
 //! For each preset (`paper_table_i`, `cwru_6205`) at 1797 rpm, the paper's Table I defect
 //! is placed at every angle of [`PaperStudyConfig::sweep_deg`] (default 0°, 10°, …, 350°,
 //! which contains the paper's 0°, 90°, 180° and 270°); every run is simulated and the
-//! vertical acceleration `ÿ` after [`PaperStudyConfig::settle_s`] is analysed. To make
+//! vertical acceleration `ÿ` after the settling time of [`PaperStudyConfig::run`] is analysed. To make
 //! amplitudes comparable across angles, every run of a preset is demodulated in the
 //! **same** band, `[4·BPFO, 0.45·f_s]`: its lower edge lies above the third BPFO harmonic
 //! (so the band holds the impact response, not the fault lines themselves) and its upper
