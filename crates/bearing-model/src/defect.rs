@@ -320,12 +320,9 @@ impl Race {
 
     /// The race of label `label` (one of [`Race::LABELS`]); `ball` is ball 0.
     pub fn from_label(label: &str) -> Option<Self> {
-        match label {
-            "outer" => Some(Race::Outer),
-            "inner" => Some(Race::Inner),
-            "ball" => Some(Race::Ball { ball: 0 }),
-            _ => None,
-        }
+        [Race::Outer, Race::Inner, Race::Ball { ball: 0 }]
+            .into_iter()
+            .find(|r| r.label() == label)
     }
 }
 

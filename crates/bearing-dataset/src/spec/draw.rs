@@ -200,17 +200,14 @@ impl Spec {
                         };
                         edm_fault(race, deg, r.cwru_size_in)?
                     }
-                    None => {
-                        let profile = Profile::new(
-                            g.shape,
-                            value(3, PAPER_SPALL_LENGTH_M),
-                            value(4, PAPER_SPALL_DEPTH_M),
-                            value(5, PAPER_SPALL_EDGE_RADIUS_M),
-                        )
-                        .map_err(bearing_simulation::Error::from)?;
-                        Fault::new(race, value(DEFECT_DEG, f64::NAN), profile)
-                            .map_err(bearing_simulation::Error::from)?
-                    }
+                    None => Profile::new(
+                        g.shape,
+                        value(3, PAPER_SPALL_LENGTH_M),
+                        value(4, PAPER_SPALL_DEPTH_M),
+                        value(5, PAPER_SPALL_EDGE_RADIUS_M),
+                    )
+                    .and_then(|p| Fault::new(race, value(DEFECT_DEG, f64::NAN), p))
+                    .map_err(bearing_simulation::Error::from)?,
                 })
             })
             .transpose()

@@ -185,7 +185,7 @@ mod race_or_none {
     use bearing_model::Race;
     use serde::{de::Error as _, Deserialize, Deserializer, Serializer};
 
-    const NAMES: [&str; 4] = ["none", "outer", "inner", "ball"];
+    const NAMES: [&str; 4] = ["none", Race::LABELS[0], Race::LABELS[1], Race::LABELS[2]];
 
     pub(super) fn serialize<S: Serializer>(race: &Option<Race>, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(race.map_or(NAMES[0], Race::label))
