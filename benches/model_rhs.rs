@@ -11,23 +11,17 @@
 //! defects of `crates/bearing-model/tests/faults.rs`, in `examples/common/faults.rs`).
 //!
 //! `cargo bench -p bearing-model --bench model_rhs`
-use bearing_model::{presets, simulate, simulate_with, BearingModel, SimulationSettings};
+use bearing_model::{
+    component_atol, presets, simulate_with, velocity_tolerance_integrator, BearingModel,
+    DEFAULT_ATOL, DEFAULT_RTOL, VELOCITY_ATOL_M_PER_S,
+};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
 use std::time::Duration;
 
 #[path = "../crates/bearing-model/examples/common/faults.rs"]
 mod faults;
-use faults::{cwru_with_defects, fault_types, in_housing};
-
-fn cwru_with_defect() -> BearingModel {
-    presets::cwru_6205_builder()
-        .unwrap()
-        .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
-        .unwrap()
-        .build()
-        .unwrap()
-}
+use faults::{cwru_with_defects, fault_types, in_housing, outer_spall as cwru_with_defect};
 
 /// The spalled `cwru_6205` in the housing of `faults::in_housing`.
 fn cwru_in_housing(n_resonances: usize) -> BearingModel {
@@ -87,38 +81,42 @@ fn bench_rhs(c: &mut Criterion) {
     g.finish();
 }
 
+/// One 0.1-s run of `m` at 48 kHz with `method`.
+fn run<I: ode::Integrator>(m: &BearingModel, method: &I) -> bearing_model::Response {
+    simulate_with(black_box(m), method, 0.1, 48_000.0, false).unwrap()
+}
+
+/// Dormand-Prince 5(4) at the studies' tolerances (rtol 1e-6, atol 1e-12 m / 1e-8 m/s /
+/// 1e-9 rad, `docs/numerics.md`) for `m`'s state.
+fn dp54(m: &BearingModel) -> ode::DormandPrince54 {
+    velocity_tolerance_integrator(m, DEFAULT_RTOL).unwrap()
+}
+
 fn bench_simulate(c: &mut Criterion) {
     let m = cwru_with_defect();
-    let settings = SimulationSettings::new(0.1, 48_000.0).unwrap();
+    let dp = dp54(&m);
     let mut g = c.benchmark_group("simulate_cwru_6205_1797rpm_dp54_rtol1e-6_48kHz");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
-    g.bench_function("0.1_s_simulated", |b| {
-        b.iter(|| simulate(black_box(&m), &settings).unwrap())
-    });
+    g.bench_function("0.1_s_simulated", |b| b.iter(|| run(&m, &dp)));
     let tsit5 = ode::Tsitouras54::new()
-        .with_rtol(settings.rtol())
-        .and_then(|t| t.with_atol_vec(settings.atol_vec(&m)))
+        .with_rtol(DEFAULT_RTOL)
+        .and_then(|t| t.with_atol_vec(component_atol(&m, DEFAULT_ATOL, VELOCITY_ATOL_M_PER_S)))
         .unwrap();
-    g.bench_function("0.1_s_simulated_tsit5", |b| {
-        b.iter(|| simulate_with(black_box(&m), &tsit5, 0.1, 48_000.0, false).unwrap())
-    });
+    g.bench_function("0.1_s_simulated_tsit5", |b| b.iter(|| run(&m, &tsit5)));
     // stepping onto the contact switches (`docs/numerics.md` §1.14), same tolerances
-    let dp_switch = ode::DormandPrince54::new()
-        .with_rtol(settings.rtol())
-        .and_then(|t| t.with_atol_vec(settings.atol_vec(&m)))
-        .and_then(|t| t.with_switch_location(true))
-        .unwrap();
+    let dp_switch = dp.clone().with_switch_location(true).unwrap();
     g.bench_function("0.1_s_simulated_switch_location", |b| {
-        b.iter(|| simulate_with(black_box(&m), &dp_switch, 0.1, 48_000.0, false).unwrap())
+        b.iter(|| run(&m, &dp_switch))
     });
     let tsit5_switch = tsit5.clone().with_switch_location(true).unwrap();
     g.bench_function("0.1_s_simulated_tsit5_switch_location", |b| {
-        b.iter(|| simulate_with(black_box(&m), &tsit5_switch, 0.1, 48_000.0, false).unwrap())
+        b.iter(|| run(&m, &tsit5_switch))
     });
     for n_res in [1usize, 2] {
         let mh = cwru_in_housing(n_res);
+        let dp = dp54(&mh);
         g.bench_function(format!("0.1_s_simulated_housing_{n_res}_resonances"), |b| {
-            b.iter(|| simulate(black_box(&mh), &settings).unwrap())
+            b.iter(|| run(&mh, &dp))
         });
     }
     g.finish();
@@ -127,9 +125,8 @@ fn bench_simulate(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     for (name, defects) in fault_types() {
         let m = cwru_with_defects(&defects);
-        g.bench_function(name, |b| {
-            b.iter(|| simulate(black_box(&m), &settings).unwrap())
-        });
+        let dp = dp54(&m);
+        g.bench_function(name, |b| b.iter(|| run(&m, &dp)));
     }
     g.finish();
 }

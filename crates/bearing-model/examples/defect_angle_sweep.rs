@@ -16,7 +16,9 @@
 //!
 //! `cargo run --release -p bearing-model --example defect_angle_sweep [-- paper] [duration_s]`
 
-use bearing_model::{presets, simulate, BearingModel, SimulationSettings};
+use bearing_model::{
+    presets, simulate_with, velocity_tolerance_integrator, BearingModel, DEFAULT_RTOL,
+};
 use diagnostics::indicators::{kurtosis, peak, rms};
 use diagnostics::resample::decimate;
 use diagnostics::spectrum::{SpectrumPlanner, Window};
@@ -41,8 +43,15 @@ struct Run {
 }
 
 fn run(model: &BearingModel, duration: f64) -> Run {
-    let settings = SimulationSettings::new(duration + TAIL, FS * OVERSAMPLING as f64).unwrap();
-    let out = simulate(model, &settings).unwrap();
+    let method = velocity_tolerance_integrator(model, DEFAULT_RTOL).unwrap();
+    let out = simulate_with(
+        model,
+        &method,
+        duration + TAIL,
+        FS * OVERSAMPLING as f64,
+        false,
+    )
+    .unwrap();
     let skip = (SKIP * FS).round() as usize;
     let keep = ((duration - SKIP) * FS).floor() as usize + 1;
     let window = |x: Vec<f64>| x[skip..skip + keep].to_vec();

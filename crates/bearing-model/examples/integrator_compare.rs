@@ -1,6 +1,7 @@
 //! Cost and accuracy of the adaptive integrators on the `cwru_6205` preset (1797 rpm,
-//! Table I spall at 270°), all at `SimulationSettings`' tolerances (rtol 1e-6, atol
-//! 1e-12 m / 1e-8 m/s / 1e-9 rad), output at 48 kHz: steps, rejections, evaluations, the
+//! Table I spall at 270°), all at the studies' tolerances
+//! (`bearing_model::velocity_tolerance_integrator`: rtol 1e-6, atol 1e-12 m / 1e-8 m/s /
+//! 1e-9 rad), output at 48 kHz: steps, rejections, evaluations, the
 //! best-of-3 simulated seconds per wall second, and the relative RMS difference of the
 //! `a_y` signal (after 40 ms) from a Dormand-Prince rtol 1e-10 reference, against which
 //! the default's own error is the accuracy to keep.
@@ -11,22 +12,17 @@
 //! `vern6` stops after them, `switches` after the switch-location rows and Tsit5.
 //!
 //! `cargo run --release -p bearing-model --example integrator_compare [-- duration_s] [switches|vern6]`
-use bearing_model::{presets, simulate, simulate_with, BearingModel, SimulationSettings};
+#[path = "common/faults.rs"]
+mod faults;
+#[path = "common/study.rs"]
+mod study;
+
+use bearing_model::{
+    component_atol, simulate_with, BearingModel, DEFAULT_ATOL, VELOCITY_ATOL_M_PER_S,
+};
 use ode::{Controller, DormandPrince54, Integrator, Tsitouras54, Verner65};
 use std::time::Instant;
-
-const FS: f64 = 48_000.0;
-
-/// `‖a − r‖ / ‖r‖` over the samples after the start-up transient (40 ms).
-fn rel_rms_diff(a: &[f64], r: &[f64]) -> f64 {
-    let skip = (0.04 * FS) as usize;
-    let (mut d2, mut r2) = (0.0, 0.0);
-    for (x, y) in a[skip..].iter().zip(&r[skip..]) {
-        d2 += (x - y) * (x - y);
-        r2 += y * y;
-    }
-    (d2 / r2).sqrt()
-}
+use study::{rel_rms_diff, FS};
 
 fn row<I: Integrator>(name: &str, m: &BearingModel, method: &I, duration: f64, reference: &[f64]) {
     let mut best = f64::INFINITY;
@@ -66,22 +62,15 @@ fn main() {
         .unwrap_or(0.3);
     let switches_only = std::env::args().any(|a| a == "switches");
     let vern6_only = std::env::args().any(|a| a == "vern6");
-    let m = presets::cwru_6205_builder()
-        .unwrap()
-        .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
-        .unwrap()
-        .build()
+    let m = faults::outer_spall();
+    let reference_method = DormandPrince54::new()
+        .with_rtol(1e-10)
+        .and_then(|d| d.with_atol_vec(component_atol(&m, DEFAULT_ATOL, 1e-12)))
         .unwrap();
-    let set = SimulationSettings::new(duration, FS).unwrap();
-    let reference = simulate(
-        &m,
-        &set.with_rtol(1e-10)
-            .and_then(|s| s.with_velocity_atol_m_per_s(1e-12))
-            .unwrap(),
-    )
-    .unwrap()
-    .ay;
-    let atol = set.atol_vec(&m);
+    let reference = simulate_with(&m, &reference_method, duration, FS, false)
+        .unwrap()
+        .ay;
+    let atol = component_atol(&m, DEFAULT_ATOL, VELOCITY_ATOL_M_PER_S);
     let dp = DormandPrince54::new()
         .with_rtol(1e-6)
         .and_then(|d| d.with_atol_vec(atol.clone()))
@@ -124,7 +113,7 @@ fn main() {
     }
     row("Tsit5", &m, &ts, duration, &reference);
     for va in [3e-8, 1e-7, 3e-7] {
-        let a = set.with_velocity_atol_m_per_s(va).unwrap().atol_vec(&m);
+        let a = component_atol(&m, DEFAULT_ATOL, va);
         let d = dp.clone().with_atol_vec(a.clone()).unwrap();
         row(&format!("DP54 v-atol {va}"), &m, &d, duration, &reference);
         let t = ts.clone().with_atol_vec(a).unwrap();

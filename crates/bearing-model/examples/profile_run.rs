@@ -1,5 +1,5 @@
 //! Runs the `cwru_6205` preset (Table I spall at 270°) for a given duration with
-//! Dormand-Prince rtol 1e-6 at 48 kHz (`SimulationSettings`' tolerances), five times, and
+//! Dormand-Prince rtol 1e-6 at 48 kHz (the studies' tolerances, `bearing_model::velocity_tolerance_integrator`), five times, and
 //! prints steps and the best simulated seconds per wall second (the best of five is
 //! robust on a shared machine) — also a target for `perf record` and `valgrind`.
 //! `tsit5` runs Tsitouras 5(4) at the same tolerances instead; `switch` steps onto the
@@ -16,7 +16,10 @@
 #[path = "common/faults.rs"]
 mod faults;
 
-use bearing_model::{presets, simulate, simulate_with, RollingElements, SimulationSettings};
+use bearing_model::{
+    component_atol, presets, simulate_with, velocity_tolerance_integrator, RollingElements,
+    DEFAULT_ATOL, DEFAULT_RTOL, VELOCITY_ATOL_M_PER_S,
+};
 use std::time::Instant;
 
 fn main() {
@@ -42,21 +45,23 @@ fn main() {
         Some(&r) => faults::in_housing(&rigid, r as usize),
         None => rigid,
     };
-    let settings = SimulationSettings::new(duration, 48_000.0).unwrap();
+    const FS: f64 = 48_000.0;
     let mut best = f64::INFINITY;
     let mut stats = None;
     for _ in 0..5 {
         let t0 = Instant::now();
-        // A method at the settings' tolerances (rtol, per-component atol), switch
-        // location as asked.
+        // A method at the studies' tolerances (rtol, per-component atol), switch location
+        // as asked.
         macro_rules! run {
             ($method:expr) => {{
                 let method = $method
-                    .with_rtol(settings.rtol())
-                    .and_then(|m| m.with_atol_vec(settings.atol_vec(&model)))
+                    .with_rtol(DEFAULT_RTOL)
+                    .and_then(|m| {
+                        m.with_atol_vec(component_atol(&model, DEFAULT_ATOL, VELOCITY_ATOL_M_PER_S))
+                    })
                     .and_then(|m| m.with_switch_location(switch))
                     .unwrap();
-                simulate_with(&model, &method, duration, settings.sample_rate_hz(), false).unwrap()
+                simulate_with(&model, &method, duration, FS, false).unwrap()
             }};
         }
         let out = if vern6 {
@@ -66,7 +71,8 @@ fn main() {
         } else if switch {
             run!(ode::DormandPrince54::new())
         } else {
-            simulate(&model, &settings).unwrap()
+            let method = velocity_tolerance_integrator(&model, DEFAULT_RTOL).unwrap();
+            simulate_with(&model, &method, duration, FS, false).unwrap()
         };
         best = best.min(t0.elapsed().as_secs_f64());
         stats = Some(out.stats);

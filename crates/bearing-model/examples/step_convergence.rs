@@ -17,12 +17,17 @@
 #[path = "common/envelope.rs"]
 mod envelope;
 
-use bearing_model::{presets, simulate_with, BearingModel, Response, SimulationSettings};
+#[path = "common/faults.rs"]
+mod faults;
+#[path = "common/study.rs"]
+mod study;
+
+use bearing_model::{component_atol, simulate_with, BearingModel, Response, DEFAULT_ATOL};
 use diagnostics::resample::decimate;
 use ode::{DormandPrince54, Integrator, Rk4};
 use std::time::Instant;
+use study::{rel_rms_diff, FS, SKIP};
 
-const FS: f64 = 48_000.0;
 /// Oversampling factor of the anti-aliased run.
 const OVERSAMPLING: usize = 8;
 
@@ -31,17 +36,6 @@ fn anti_aliased<I: Integrator>(model: &BearingModel, method: &I, duration: f64) 
     let fs = FS * OVERSAMPLING as f64;
     let out = simulate_with(model, method, duration, fs, false).unwrap();
     decimate(&out.ay, OVERSAMPLING).unwrap()
-}
-
-/// `‖a − r‖ / ‖r‖` over the samples after the start-up transient.
-fn rel_rms_diff(a: &[f64], r: &[f64]) -> f64 {
-    let skip = (0.04 * FS) as usize;
-    let d: Vec<f64> = a[skip..]
-        .iter()
-        .zip(&r[skip..])
-        .map(|(a, b)| a - b)
-        .collect();
-    envelope::rms(&d) / envelope::rms(&r[skip..])
 }
 
 /// Point-sampled run, its wall time, and the anti-aliased signal of the same method.
@@ -59,8 +53,7 @@ fn row(
     reference: Option<(&[f64], &[f64])>,
     duration: f64,
 ) {
-    let skip = (0.04 * FS) as usize;
-    let ay = &r.out.ay[skip..];
+    let ay = &r.out.ay[SKIP..];
     let (diff, diff_aa) = reference.map_or((0.0, 0.0), |(p, a)| {
         (rel_rms_diff(&r.out.ay, p), rel_rms_diff(r.aa, a))
     });
@@ -73,7 +66,7 @@ fn row(
         r.out.stats.rejected,
         r.wall,
         duration / r.wall,
-        envelope::peak(&r.aa[skip..]),
+        envelope::peak(&r.aa[SKIP..]),
         diff_aa
     );
 }
@@ -83,22 +76,14 @@ fn main() {
         .filter_map(|a| a.parse().ok())
         .next()
         .unwrap_or(0.3);
-    let model = presets::cwru_6205_builder()
-        .unwrap()
-        .with_defect(presets::paper_defect(270f64.to_radians()).unwrap())
-        .unwrap()
-        .build()
-        .unwrap();
-    // the tolerances of `SimulationSettings` (atol 1e-12 m, 1e-8 m/s, 1e-9 rad), with the
+    let model = faults::outer_spall();
+    // the studies' tolerances (atol 1e-12 m, 1e-8 m/s, 1e-9 rad), with the
     // velocity tolerance tightened with rtol below 1e-6 (down to 1e-12 m/s) so that it does
     // not cap the convergence
     let switch = std::env::args().any(|a| a == "switch");
     let dp = |rtol: f64, switch: bool| {
-        let atol = SimulationSettings::new(duration, FS)
-            .unwrap()
-            .with_velocity_atol_m_per_s((1e-8 * (rtol / 1e-6).min(1.0)).max(1e-12))
-            .unwrap()
-            .atol_vec(&model);
+        let velocity_atol = (1e-8 * (rtol / 1e-6).min(1.0)).max(1e-12);
+        let atol = component_atol(&model, DEFAULT_ATOL, velocity_atol);
         DormandPrince54::new()
             .with_rtol(rtol)
             .unwrap()

@@ -3,8 +3,8 @@
 //! not depend on the bearing crates): the `cwru_6205` preset at 1797 rpm
 //! with the Table I outer-race spall at 270°, output at 48 kHz, run with
 //! the adaptive pairs of `ode` at rtol = 1e-6 .. 1e-10 (the absolute
-//! tolerances of `SimulationSettings`, 1e-12 m / 1e-8 m/s / 1e-9 rad at
-//! rtol 1e-6, scaled with rtol). Columns: the relative RMS difference of the
+//! tolerances of `bearing_model::velocity_tolerance_integrator`, 1e-12 m /
+//! 1e-8 m/s / 1e-9 rad at rtol 1e-6, scaled with rtol). Columns: the relative RMS difference of the
 //! `a_y` signal after 40 ms from a DOP853 reference at rtol 1e-12, the
 //! evaluations, accepted and rejected steps, and the best-of-3 wall time and
 //! simulated seconds per wall second. The last table ranks the runs by
@@ -17,21 +17,16 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
-use bearing_model::{presets, simulate_with, BearingModel, SimulationSettings};
+#[path = "common/faults.rs"]
+mod faults;
+#[path = "common/study.rs"]
+mod study;
+
+use bearing_model::{
+    component_atol, simulate_with, BearingModel, DEFAULT_ATOL, VELOCITY_ATOL_M_PER_S,
+};
 use ode::{DormandPrince54, DormandPrince853, Integrator, Tsitouras54, Verner65};
-
-const FS: f64 = 48_000.0;
-
-/// `‖a − r‖ / ‖r‖` over the samples after the start-up transient (40 ms).
-fn rel_rms_diff(a: &[f64], r: &[f64]) -> f64 {
-    let skip = (0.04 * FS) as usize;
-    let (mut d2, mut r2) = (0.0, 0.0);
-    for (x, y) in a[skip..].iter().zip(&r[skip..]) {
-        d2 += (x - y) * (x - y);
-        r2 += y * y;
-    }
-    (d2 / r2).sqrt()
-}
+use study::{rel_rms_diff, FS};
 
 struct Row {
     method: &'static str,
@@ -64,13 +59,13 @@ fn main() {
         .filter_map(|a| a.parse().ok())
         .next()
         .unwrap_or(0.2);
-    let m = presets::cwru_6205_builder()
-        .and_then(|b| b.with_defect(presets::paper_defect(270f64.to_radians())?))
-        .and_then(|b| b.build())
-        .expect("model");
-    let set = SimulationSettings::new(duration, FS).expect("settings");
-    let atol =
-        |rtol: f64| -> Vec<f64> { set.atol_vec(&m).iter().map(|a| a * rtol / 1e-6).collect() };
+    let m = faults::outer_spall();
+    let atol = |rtol: f64| -> Vec<f64> {
+        component_atol(&m, DEFAULT_ATOL, VELOCITY_ATOL_M_PER_S)
+            .iter()
+            .map(|a| a * rtol / 1e-6)
+            .collect()
+    };
     let reference = {
         let dop = DormandPrince853::new()
             .with_rtol(1e-12)

@@ -37,9 +37,10 @@
 //!   [`BearingModel::inner_race_acceleration`], [`BearingModel::contact_forces`],
 //!   [`BearingModel::energies`], [`BearingModel::generalized_forces`],
 //!   [`BearingModel::residual`], [`BearingModel::static_equilibrium`].
-//! * Runs: [`simulate()`] (model + [`SimulationSettings`] → [`Response`] with time, shaft
-//!   angle and `x`/`y` acceleration of the inner race, starting at rest in equilibrium) and
-//!   [`simulate_with`] (any `ode` integrator).
+//! * Runs: [`simulate_with`] (model + any `ode` integrator + duration + sample rate →
+//!   [`Response`] with time, shaft angle and `x`/`y` acceleration of the inner race,
+//!   starting at rest in equilibrium) and [`simulate()`] (the same with
+//!   [`default_integrator`], the workspace's one default).
 //! * Errors: [`ModelError`], keeping a [`ParameterError`] or an [`ode::OdeError`] as its
 //!   source.
 //!
@@ -55,12 +56,11 @@
 //! [`error`].
 //!
 //! ```
-//! use bearing_model::{presets, simulate, SimulationSettings};
+//! use bearing_model::{presets, simulate};
 //! let model = presets::cwru_6205_builder()?
 //!     .with_defect(presets::paper_defect(270f64.to_radians())?)?
 //!     .build()?;
-//! let settings = SimulationSettings::new(0.02, 48_000.0)?;
-//! let out = simulate(&model, &settings)?;
+//! let out = simulate(&model, 0.02, 48_000.0)?;
 //! assert_eq!(out.t.len(), out.ay.len());
 //! assert!(out.ay.iter().all(|a| a.is_finite()));
 //! # Ok::<(), bearing_model::ModelError>(())
@@ -101,7 +101,10 @@ pub use housing::{Housing, Resonance};
 pub use model::BearingModel;
 pub use quasi_static::RollingElements;
 pub use rotor::Rotor;
-pub use simulate::{simulate, simulate_with, Response, SimulationSettings};
+pub use simulate::{
+    component_atol, default_integrator, simulate, simulate_with, velocity_tolerance_integrator,
+    Response, DEFAULT_ATOL, DEFAULT_RTOL, VELOCITY_ATOL_M_PER_S,
+};
 pub use slip::Slip;
 pub use speed::{ConstantSpeed, LinearRamp, PiecewiseLinearSpeed, SinusoidalSpeed, SpeedProfile};
 pub use state::StateLayout;

@@ -1,13 +1,25 @@
-//! High-level runs: model + integrator + duration + sample rate → acceleration signal.
+//! Runs: model + integrator + duration + sample rate → acceleration signal.
 //!
-//! [`simulate`] starts the model **at rest in static equilibrium** (cage angle 0, see
-//! [`BearingModel::static_equilibrium`]), integrates with Dormand-Prince 5(4) at the
-//! tolerances of [`SimulationSettings`] and samples the dense output on the uniform grid
-//! `t_k = k / f_s`, `k = 0..=floor(T f_s)`. At each sample it returns the inner race's
-//! acceleration `(ẍ, ÿ)` in m/s², computed from the forces of the sampled state (not by
-//! differencing), and the shaft angle (rad, for order analysis of a varying speed); with
-//! a moving housing ([`crate::Housing`]) also the sensor's reading in m/s²
-//! ([`Response::sensor`]). [`simulate_with`] does the same with any [`ode::Integrator`].
+//! [`simulate_with`] starts the model **at rest in static equilibrium** (cage angle 0, see
+//! [`BearingModel::static_equilibrium`]), integrates with the given [`ode::Integrator`]
+//! and samples the dense output on the uniform grid `t_k = k / f_s`,
+//! `k = 0..=floor(T f_s)`, `T` the duration (s). At each sample it returns the inner
+//! race's acceleration `(ẍ, ÿ)` in m/s², computed from the forces of the sampled state
+//! (not by differencing), and the shaft angle (rad, for order analysis of a varying
+//! speed); with a moving housing ([`crate::Housing`]) also the sensor's reading in m/s²
+//! ([`Response::sensor`]). [`simulate`] does the same with [`default_integrator`].
+//!
+//! This is the model's own integrate-and-sample step. The settings of a whole run
+//! (settling time, oversampling and decimation, rolling elements) are
+//! `bearing_simulation::RunSettings`, the one run-settings type of the workspace, whose
+//! default integrator is [`default_integrator`].
+//!
+//! **Tolerances.** The default is Dormand-Prince 5(4) at rtol [`DEFAULT_RTOL`] = 1e-6 and
+//! one absolute tolerance [`DEFAULT_ATOL`] = 1e-12 on every state component (m, m/s,
+//! rad). [`velocity_tolerance_integrator`] loosens the velocities' to
+//! [`VELOCITY_ATOL_M_PER_S`] = 1e-8 m/s, which saves ≈ 20 % of the steps at equal accuracy
+//! (`docs/numerics.md`, where the studies use it); it is not the default, which would
+//! change every record the workspace has written.
 //!
 //! ```
 //! use bearing_model::{presets, simulate_with};
@@ -22,103 +34,49 @@ use crate::model::BearingModel;
 use bearing_kinematics::check;
 use ode::{DormandPrince54, Integrator, IntegratorExt};
 
-/// Duration, output rate and tolerances of a [`simulate`] run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SimulationSettings {
-    duration_s: f64,
-    sample_rate_hz: f64,
-    rtol: f64,
-    atol_m: f64,
-    velocity_atol_m_per_s: f64,
-    contact_forces: bool,
+/// The default integrator's relative tolerance.
+pub const DEFAULT_RTOL: f64 = 1e-6;
+/// The default integrator's absolute tolerance, on every state component in its own unit
+/// (m on positions, m/s on velocities, rad on angles).
+pub const DEFAULT_ATOL: f64 = 1e-12;
+/// The velocities' absolute tolerance of [`velocity_tolerance_integrator`], m/s. (Still
+/// tighter than [`DEFAULT_ATOL`] times the loaded balls' radial mode, ≈ 3e5 rad/s.)
+pub const VELOCITY_ATOL_M_PER_S: f64 = 1e-8;
+
+/// The workspace's default integrator: Dormand-Prince 5(4) at rtol [`DEFAULT_RTOL`] and
+/// atol [`DEFAULT_ATOL`] (module docs); that of [`simulate`] and of every run's settings.
+pub fn default_integrator() -> DormandPrince54 {
+    // valid constants: the fallback (the method's own defaults) is never taken
+    DormandPrince54::new()
+        .with_rtol(DEFAULT_RTOL)
+        .and_then(|i| i.with_atol(DEFAULT_ATOL))
+        .unwrap_or_default()
 }
 
-impl SimulationSettings {
-    /// `duration_s` (s) sampled at `sample_rate_hz` (Hz); defaults rtol = 1e-6, absolute
-    /// tolerances 1e-12 m on positions, 1e-8 m/s on velocities and 1e-9 rad on the angles,
-    /// no contact-force output. (The velocity tolerance is still tighter than the position
-    /// tolerance times the loaded balls' radial mode, ≈ 3e5 rad/s; it saves ≈ 20 % of the
-    /// steps against 1e-12 everywhere at equal accuracy, see `docs/numerics.md`.)
-    ///
-    /// # Errors
-    /// [`ModelError::Parameter`] (`duration_s`, `sample_rate_hz`) unless both are finite
-    /// and positive.
-    pub fn new(duration_s: f64, sample_rate_hz: f64) -> Result<Self, ModelError> {
-        Ok(Self {
-            duration_s: check::positive("duration_s", duration_s)?,
-            sample_rate_hz: check::positive("sample_rate_hz", sample_rate_hz)?,
-            rtol: 1e-6,
-            atol_m: 1e-12,
-            velocity_atol_m_per_s: 1e-8,
-            contact_forces: false,
-        })
-    }
-    /// Relative tolerance of the Dormand-Prince run.
-    ///
-    /// # Errors
-    /// [`ModelError::Parameter`] (`rtol`) unless finite and positive.
-    pub fn with_rtol(mut self, rtol: f64) -> Result<Self, ModelError> {
-        self.rtol = check::positive("rtol", rtol)?;
-        Ok(self)
-    }
-    /// Absolute tolerance of the Dormand-Prince run on the positions, m (also used for
-    /// the angles, in rad, if smaller than their default 1e-9 rad).
-    ///
-    /// # Errors
-    /// [`ModelError::Parameter`] (`atol_m`) unless finite and positive.
-    pub fn with_atol_m(mut self, atol_m: f64) -> Result<Self, ModelError> {
-        self.atol_m = check::positive("atol_m", atol_m)?;
-        Ok(self)
-    }
-    /// Absolute tolerance of the Dormand-Prince run on the velocities, m/s.
-    ///
-    /// # Errors
-    /// [`ModelError::Parameter`] (`velocity_atol_m_per_s`) unless finite and positive.
-    pub fn with_velocity_atol_m_per_s(mut self, atol: f64) -> Result<Self, ModelError> {
-        self.velocity_atol_m_per_s = check::positive("velocity_atol_m_per_s", atol)?;
-        Ok(self)
-    }
-    /// Also record the normal contact forces of every ball at each sample.
-    ///
-    /// # Errors
-    /// None; the `Result` keeps every `with_*` setter alike.
-    pub fn with_contact_forces(mut self, on: bool) -> Result<Self, ModelError> {
-        self.contact_forces = on;
-        Ok(self)
-    }
-    /// Per-component absolute tolerances for `model`'s state: positions (m), velocities
-    /// (m/s), angles (rad).
-    pub fn atol_vec(&self, model: &BearingModel) -> Vec<f64> {
-        let l = model.state_layout();
-        let mut a = vec![self.atol_m; l.state_dim()];
-        a[l.velocities()].fill(self.velocity_atol_m_per_s);
-        a[l.angles()].fill(self.atol_m.min(1e-9));
-        a
-    }
-    /// Duration, s.
-    pub fn duration_s(&self) -> f64 {
-        self.duration_s
-    }
-    /// Output sample rate, Hz.
-    pub fn sample_rate_hz(&self) -> f64 {
-        self.sample_rate_hz
-    }
-    /// Relative tolerance.
-    pub fn rtol(&self) -> f64 {
-        self.rtol
-    }
-    /// Absolute tolerance on the positions, m.
-    pub fn atol_m(&self) -> f64 {
-        self.atol_m
-    }
-    /// Absolute tolerance on the velocities, m/s.
-    pub fn velocity_atol_m_per_s(&self) -> f64 {
-        self.velocity_atol_m_per_s
-    }
-    /// Whether the per-ball contact forces are recorded.
-    pub fn contact_forces(&self) -> bool {
-        self.contact_forces
-    }
+/// Per-component absolute tolerances for `model`'s state: `position_m` on the positions
+/// (m), `velocity_m_per_s` on the velocities (m/s), `min(position_m, 1e-9)` on the
+/// angles (rad).
+pub fn component_atol(model: &BearingModel, position_m: f64, velocity_m_per_s: f64) -> Vec<f64> {
+    let l = model.state_layout();
+    let mut a = vec![position_m; l.state_dim()];
+    a[l.velocities()].fill(velocity_m_per_s);
+    a[l.angles()].fill(position_m.min(1e-9));
+    a
+}
+
+/// Dormand-Prince 5(4) at rtol `rtol` with [`component_atol`]`(model, `[`DEFAULT_ATOL`]`,
+/// `[`VELOCITY_ATOL_M_PER_S`]`)`: the per-component tolerances of the numerical studies
+/// (module docs).
+///
+/// # Errors
+/// [`ModelError::Integration`] (`rtol`) unless `rtol` is finite and non-negative.
+pub fn velocity_tolerance_integrator(
+    model: &BearingModel,
+    rtol: f64,
+) -> Result<DormandPrince54, ModelError> {
+    Ok(DormandPrince54::new()
+        .with_rtol(rtol)?
+        .with_atol_vec(component_atol(model, DEFAULT_ATOL, VELOCITY_ATOL_M_PER_S))?)
 }
 
 /// Output of a run.
@@ -146,25 +104,22 @@ pub struct Response {
     pub stats: ode::Stats,
 }
 
-/// Runs `model` from static equilibrium with Dormand-Prince 5(4) (see the module docs).
+/// Runs `model` from static equilibrium with [`default_integrator`] for `duration_s` (s),
+/// sampled at `sample_rate_hz` (Hz) (module docs).
 ///
 /// # Errors
-/// [`ModelError::EquilibriumNotConverged`] if the start state cannot be found,
-/// [`ModelError::Integration`] (with the integrator's error as its source) if the
-/// integrator rejects the tolerances or fails.
+/// As [`simulate_with`].
 pub fn simulate(
     model: &BearingModel,
-    settings: &SimulationSettings,
+    duration_s: f64,
+    sample_rate_hz: f64,
 ) -> Result<Response, ModelError> {
-    let dp = DormandPrince54::new()
-        .with_rtol(settings.rtol)?
-        .with_atol_vec(settings.atol_vec(model))?;
     simulate_with(
         model,
-        &dp,
-        settings.duration_s,
-        settings.sample_rate_hz,
-        settings.contact_forces,
+        &default_integrator(),
+        duration_s,
+        sample_rate_hz,
+        false,
     )
 }
 
@@ -172,8 +127,10 @@ pub fn simulate(
 /// (Hz) for `duration_s` (s); `contact_forces` also records the per-ball contact forces.
 ///
 /// # Errors
-/// As [`simulate`], plus [`ModelError::Parameter`] (`duration_s`, `sample_rate_hz`) for a
-/// non-positive duration or sample rate.
+/// [`ModelError::Parameter`] (`duration_s`, `sample_rate_hz`) unless both are finite and
+/// positive, [`ModelError::EquilibriumNotConverged`] if the start state cannot be found,
+/// [`ModelError::Integration`] (with the integrator's error as its source) if the
+/// integrator fails.
 pub fn simulate_with<I: Integrator>(
     model: &BearingModel,
     integrator: &I,
@@ -220,4 +177,41 @@ pub fn simulate_with<I: Integrator>(
         })?;
     out.stats = stats;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    #[test]
+    fn component_tolerances_follow_the_state_layout() {
+        let m = presets::paper_table_i().unwrap();
+        let l = m.state_layout();
+        let a = component_atol(&m, 1e-12, 1e-8);
+        assert_eq!(a.len(), l.state_dim());
+        assert!(a[l.velocities()].iter().all(|&v| v == 1e-8));
+        assert!(a[l.angles()].iter().all(|&v| v == 1e-12));
+        assert!(component_atol(&m, 1e-6, 1e-8)[l.angles()]
+            .iter()
+            .all(|&v| v == 1e-9));
+        let positions = a.iter().filter(|&&v| v == 1e-12).count();
+        assert_eq!(positions, l.state_dim() - l.velocities().len());
+    }
+
+    #[test]
+    fn the_integrators_hold_the_stated_tolerances() {
+        use ode::Tolerance;
+        let m = presets::paper_table_i().unwrap();
+        let d = default_integrator();
+        assert_eq!(d.settings().rtol, Tolerance::Scalar(1e-6));
+        assert_eq!(d.settings().atol, Tolerance::Scalar(1e-12));
+        let v = velocity_tolerance_integrator(&m, 1e-7).unwrap();
+        assert_eq!(v.settings().rtol, Tolerance::Scalar(1e-7));
+        assert_eq!(
+            v.settings().atol,
+            Tolerance::PerComponent(component_atol(&m, 1e-12, 1e-8))
+        );
+        assert!(velocity_tolerance_integrator(&m, f64::NAN).is_err());
+    }
 }

@@ -6,8 +6,8 @@
 //! `x(t) = x₀ e^(−ζωt) (cos ω_d t + ζ/√(1−ζ²) sin ω_d t)`, `ω_d = ω √(1−ζ²)`.
 use bearing_kinematics::units;
 use bearing_model::{
-    presets, simulate, BearingModel, Housing, LinearRamp, ModelBuilder, Resonance,
-    SimulationSettings,
+    presets, simulate_with, velocity_tolerance_integrator, BearingModel, Housing, LinearRamp,
+    ModelBuilder, Resonance,
 };
 use std::f64::consts::PI;
 
@@ -202,12 +202,12 @@ fn a_heavy_stiff_housing_is_the_rigid_housing() {
     let rigid = rigid.build().unwrap();
     // at rtol 1e-8: the integration error of the ring's acceleration is then ≈ 3e-5 of
     // its rms (at the default 1e-6 it is 6e-4: rigid runs at 1e-6 and 1e-8 differ by that)
-    let s = SimulationSettings::new(0.02, 50_000.0)
-        .unwrap()
-        .with_rtol(1e-8)
-        .unwrap();
-    let a = simulate(&rigid, &s).unwrap();
-    let b = simulate(&heavy, &s).unwrap();
+    let run = |m: &BearingModel| {
+        let method = velocity_tolerance_integrator(m, 1e-8).unwrap();
+        simulate_with(m, &method, 0.02, 50_000.0, false).unwrap()
+    };
+    let a = run(&rigid);
+    let b = run(&heavy);
     assert!(a.sensor.is_none());
     assert_eq!(b.sensor.as_ref().map(Vec::len), Some(b.t.len()));
     let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();

@@ -16,7 +16,7 @@
 //! * the BPFO line in the envelope spectrum of an outer-race spall (CWRU's published
 //!   multiple 3.5848).
 use bearing_model::{
-    presets, simulate, BearingModel, Defect, ModelBuilder, RollingElements, SimulationSettings,
+    default_integrator, presets, simulate_with, BearingModel, Defect, ModelBuilder, RollingElements,
 };
 use std::f64::consts::PI;
 
@@ -317,11 +317,7 @@ fn every_output_works_without_ball_coordinates() {
     let mut g = vec![0.0; 9];
     m.contact_switches(0.0, &y, &mut g);
     assert!(g.iter().any(|d| *d > 0.0) && g.iter().any(|d| *d < 0.0));
-    let s = SimulationSettings::new(0.02, 48_000.0)
-        .unwrap()
-        .with_contact_forces(true)
-        .unwrap();
-    let out = simulate(&m, &s).unwrap();
+    let out = simulate_with(&m, &default_integrator(), 0.02, 48_000.0, true).unwrap();
     assert_eq!(out.inner_forces.len(), 9 * out.t.len());
     assert_eq!(out.inner_forces, out.outer_forces);
     let sensor = out.sensor.as_ref().unwrap();

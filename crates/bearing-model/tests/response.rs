@@ -5,7 +5,7 @@
 //! the load zone (270°, 6:00) gives the strongest response. The envelope spectrum is a
 //! plain FFT (Hilbert envelope via rustfft, `examples/common/envelope.rs`), not the
 //! diagnostics crate.
-use bearing_model::{presets, simulate, BearingModel, SimulationSettings};
+use bearing_model::{presets, simulate, BearingModel};
 
 // the examples' signal helpers (one copy for both); not every helper is used here
 #[allow(dead_code)]
@@ -25,7 +25,7 @@ fn with_defect(angle_deg: f64) -> BearingModel {
 }
 
 fn vertical_acceleration(m: &BearingModel, duration: f64) -> Vec<f64> {
-    let out = simulate(m, &SimulationSettings::new(duration, FS).unwrap()).unwrap();
+    let out = simulate(m, duration, FS).unwrap();
     out.ay[(SKIP * FS) as usize..].to_vec()
 }
 
@@ -123,7 +123,7 @@ fn a_run_starts_at_rest_in_equilibrium() {
         .unwrap()
         .build()
         .unwrap();
-    let out = simulate(&m, &SimulationSettings::new(0.02, FS).unwrap()).unwrap();
+    let out = simulate(&m, 0.02, FS).unwrap();
     let worst = out
         .ax
         .iter()

@@ -9,7 +9,7 @@
 //! of one ball pitch (the stiffness varies with the balls' positions, the "varying
 //! compliance"; a slow force sees its mean compliance).
 use bearing_kinematics::units;
-use bearing_model::{presets, simulate, BearingModel, Rotor, SimulationSettings};
+use bearing_model::{presets, simulate, BearingModel, Rotor};
 use std::f64::consts::PI;
 
 /// The mean vertical compliance `⟨1/K_yy⟩` of `model` at its load `W` (m/N), from the
@@ -73,8 +73,7 @@ fn unbalance_misalignment_and_the_pull_give_the_forced_response() {
     let model = base.clone().with_rotor(rotor).unwrap().build().unwrap();
     let compliance = mean_vertical_compliance(&model);
     let fs = 20_000.0;
-    let settings = SimulationSettings::new(1.2, fs).unwrap();
-    let run = simulate(&model, &settings).unwrap();
+    let run = simulate(&model, 1.2, fs).unwrap();
     // the start transient (the forces switched on at t = 0) rings down in the first 0.2 s
     let ay = &run.ay[(0.2 * fs) as usize..(1.2 * fs) as usize];
     let m = model.inner_mass_kg();
@@ -95,7 +94,7 @@ fn unbalance_misalignment_and_the_pull_give_the_forced_response() {
     }
     // and the model without a rotor has next to nothing there (its varying compliance's
     // lines leak a little): each line is the rotor's
-    let quiet = simulate(&base.build().unwrap(), &settings).unwrap();
+    let quiet = simulate(&base.build().unwrap(), 1.2, fs).unwrap();
     let ay0 = &quiet.ay[(0.2 * fs) as usize..(1.2 * fs) as usize];
     for (f_hz, want) in lines {
         let floor = line_amplitude(ay0, fs, f_hz);
@@ -109,11 +108,10 @@ fn a_rotor_without_forces_is_the_model_without_a_rotor_to_the_bit() {
         .unwrap()
         .with_defect(presets::paper_defect(1.5 * PI).unwrap())
         .unwrap();
-    let settings = SimulationSettings::new(0.02, 20_000.0).unwrap();
-    let a = simulate(&base.clone().build().unwrap(), &settings).unwrap();
+    let a = simulate(&base.clone().build().unwrap(), 0.02, 20_000.0).unwrap();
     let none = Rotor::default().with_mains_pull(60.0, 0.0).unwrap();
     let model = base.with_rotor(none).unwrap().build().unwrap();
     assert!(model.rotor().is_none());
-    let b = simulate(&model, &settings).unwrap();
+    let b = simulate(&model, 0.02, 20_000.0).unwrap();
     assert_eq!(a.ay, b.ay);
 }

@@ -11,7 +11,7 @@
 //!   sampled at `q f_s` and decimated to `f_s`; [`Oversampling::Auto`] is the smallest
 //!   `q` with `q f_s ≥` [`AUTO_INTERNAL_RATE_HZ`]; see [`crate::scenario`]);
 //! * the **integrator** (any [`ode::Integrator`]: method and tolerances; default
-//!   Dormand-Prince 5(4) at rtol 1e-6, atol 1e-12);
+//!   [`bearing_model::default_integrator`], Dormand-Prince 5(4) at rtol 1e-6, atol 1e-12);
 //! * how the **rolling elements** are modelled ([`RollingElements`]).
 //!
 //! `duration_s` means `T` everywhere: in [`crate::Scenario`], the rig presets, the paper
@@ -70,11 +70,7 @@ impl RunSettings {
             settle_s: 0.1,
             sample_rate_hz: 20_000.0,
             oversampling: Oversampling::Auto,
-            // valid constants: the fallback (the method's own defaults) is never taken
-            integrator: DormandPrince54::new()
-                .with_rtol(DEFAULT_RTOL)
-                .and_then(|i| i.with_atol(DEFAULT_ATOL))
-                .unwrap_or_default(),
+            integrator: bearing_model::default_integrator(),
             rolling_elements: RollingElements::Inertial,
         }
     }
@@ -85,12 +81,6 @@ impl Default for RunSettings {
         Self::new()
     }
 }
-
-/// The default integrator's relative tolerance.
-const DEFAULT_RTOL: f64 = 1e-6;
-/// The default integrator's absolute tolerance (m on positions, m/s on velocities, rad
-/// on angles: the state's units).
-const DEFAULT_ATOL: f64 = 1e-12;
 
 impl<I: Integrator> RunSettings<I> {
     /// Sets the simulated duration `T` (s, > 0; the settling time included).

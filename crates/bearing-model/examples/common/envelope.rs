@@ -34,8 +34,3 @@ pub fn envelope_line(x: &[f64], fs: f64, f: f64) -> f64 {
 pub fn peak(x: &[f64]) -> f64 {
     x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
-
-/// Root mean square.
-pub fn rms(x: &[f64]) -> f64 {
-    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
-}

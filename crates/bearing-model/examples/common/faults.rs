@@ -32,6 +32,12 @@ pub fn cwru_with_defects(defects: &[Defect]) -> BearingModel {
     b.build().unwrap()
 }
 
+/// `cwru_6205` with the Table I spall at 270° (the outer fault type, the studied model of
+/// the integrator comparisons).
+pub fn outer_spall() -> BearingModel {
+    cwru_with_defects(&[presets::paper_defect(270f64.to_radians()).unwrap()])
+}
+
 /// `m` in the housing of [`presets::example_housing`] with `n_resonances` resonances.
 pub fn in_housing(m: &BearingModel, n_resonances: usize) -> BearingModel {
     let h = presets::example_housing(n_resonances).unwrap();

@@ -4,7 +4,8 @@
 #![allow(dead_code)] // each test file uses some of them
 
 use bearing_model::{
-    presets, simulate, BearingModel, Defect, ModelBuilder, Response, SimulationSettings,
+    presets, simulate_with, velocity_tolerance_integrator, BearingModel, Defect, ModelBuilder,
+    Response, DEFAULT_RTOL,
 };
 use diagnostics::background::BackgroundWindow;
 use diagnostics::envelope::EnvelopePlanner;
@@ -30,13 +31,11 @@ pub fn builder_with(defects: &[Defect]) -> ModelBuilder {
     b
 }
 
-/// A run of `duration_s` at `fs` Hz (Dormand-Prince, the default tolerances).
+/// A run of `duration_s` at `fs` Hz (Dormand-Prince at the studies' per-component
+/// tolerances, `velocity_tolerance_integrator`).
 pub fn run(m: &BearingModel, duration_s: f64, fs: f64, contact_forces: bool) -> Response {
-    let s = SimulationSettings::new(duration_s, fs)
-        .unwrap()
-        .with_contact_forces(contact_forces)
-        .unwrap();
-    simulate(m, &s).unwrap()
+    let method = velocity_tolerance_integrator(m, DEFAULT_RTOL).unwrap();
+    simulate_with(m, &method, duration_s, fs, contact_forces).unwrap()
 }
 
 /// The Hilbert envelope of `x` band-passed to `[lo, hi]` Hz (order-4 zero-phase Butterworth).
