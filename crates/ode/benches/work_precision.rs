@@ -35,8 +35,13 @@ use ode_solvers::dop_shared::OutputType;
 use ode_solvers::SVector; // ode_solvers' own nalgebra
 use plotters::prelude::*;
 
-/// A right-hand side on slices (shared by `ode` and `ode_solvers`).
-type Rhs = fn(f64, &[f64], &mut [f64]);
+/// The test problems, shared with the tests.
+#[path = "../tests/common/nonstiff.rs"]
+mod nonstiff;
+
+use nonstiff::{
+    arenstorf, lorenz, pleiades, system, vdp, Rhs, T_ARENSTORF, Y0_ARENSTORF, Y0_PLEIADES,
+};
 
 /// A test problem with `N` equations.
 struct Problem<const N: usize> {
@@ -46,61 +51,6 @@ struct Problem<const N: usize> {
     t_end: f64,
     /// A published or exact end state, if any (else DOP853 at 1e-14).
     exact: Option<[f64; N]>,
-}
-
-const MU: f64 = 0.012277471;
-/// One period (HNW I eq. II.0.1: 17.0652165601579625588917206249, rounded to f64).
-const T_ARENSTORF: f64 = 17.065_216_560_157_964;
-const Y0_ARENSTORF: [f64; 4] = [0.994, 0.0, 0.0, -2.001_585_106_379_082_4];
-
-fn arenstorf(_t: f64, y: &[f64], d: &mut [f64]) {
-    let mup = 1.0 - MU;
-    let (x, yy, vx, vy) = (y[0], y[1], y[2], y[3]);
-    let d1 = ((x + MU).powi(2) + yy * yy).powf(1.5);
-    let d2 = ((x - mup).powi(2) + yy * yy).powf(1.5);
-    d[0] = vx;
-    d[1] = vy;
-    d[2] = x + 2.0 * vy - mup * (x + MU) / d1 - MU * (x - mup) / d2;
-    d[3] = yy - 2.0 * vx - mup * yy / d1 - MU * yy / d2;
-}
-
-/// Pleiades: `x_i'' = Σ_{j≠i} m_j (x_j - x_i) / r_ij^3`, `m_i = i`; state
-/// `(x_1..7, y_1..7, x'_1..7, y'_1..7)`.
-fn pleiades(_t: f64, y: &[f64], d: &mut [f64]) {
-    let (x, yy) = (&y[0..7], &y[7..14]);
-    d[..14].copy_from_slice(&y[14..28]);
-    for i in 0..7 {
-        let (mut ax, mut ay) = (0.0, 0.0);
-        for j in 0..7 {
-            if j != i {
-                let (dx, dy) = (x[j] - x[i], yy[j] - yy[i]);
-                let r2 = dx * dx + dy * dy;
-                let w = (j + 1) as f64 / (r2 * r2.sqrt());
-                ax += w * dx;
-                ay += w * dy;
-            }
-        }
-        d[14 + i] = ax;
-        d[21 + i] = ay;
-    }
-}
-
-const Y0_PLEIADES: [f64; 28] = [
-    3.0, 3.0, -1.0, -3.0, 2.0, -2.0, 2.0, // x
-    3.0, -3.0, 2.0, 0.0, 0.0, -4.0, 4.0, // y
-    0.0, 0.0, 0.0, 0.0, 0.0, 1.75, -1.5, // x'
-    0.0, 0.0, 0.0, -1.25, 1.0, 0.0, 0.0, // y'
-];
-
-fn lorenz(_t: f64, y: &[f64], d: &mut [f64]) {
-    d[0] = 10.0 * (y[1] - y[0]);
-    d[1] = y[0] * (28.0 - y[2]) - y[1];
-    d[2] = y[0] * y[1] - 8.0 / 3.0 * y[2];
-}
-
-fn vdp(_t: f64, y: &[f64], d: &mut [f64]) {
-    d[0] = y[1];
-    d[1] = (1.0 - y[0] * y[0]) * y[1] - y[0];
 }
 
 /// One measured run.
@@ -138,8 +88,7 @@ fn best_of<T>(quick: bool, mut run: impl FnMut() -> T) -> (f64, T) {
 
 /// `y(t_end)` and the statistics of an `ode` run.
 fn run_ode<const N: usize, I: Integrator>(m: &I, p: &Problem<N>) -> ([f64; N], Stats) {
-    let f = p.f;
-    let sys = move |t: f64, y: &[f64; N], d: &mut [f64; N]| f(t, y, d);
+    let sys = system::<[f64; N]>(p.f);
     let mut end = p.y0;
     let stats = m
         .integrate(&sys, 0.0, &p.y0, p.t_end, &mut |s: &DenseStep<
@@ -168,50 +117,37 @@ impl<const N: usize> ode_solvers::System<f64, SVector<f64, N>> for Peer {
 /// output (the step ends; no dense-output stages).
 fn run_peer<const N: usize>(dop853: bool, p: &Problem<N>, tol: f64) -> ([f64; N], Stats) {
     let y0 = SVector::<f64, N>::from(p.y0);
+    // the two solvers share `from_param` (but no trait); their step-size
+    // controls differ in `beta`, `fac_min` and `fac_max`
+    macro_rules! peer_run {
+        ($solver:ident, $beta:expr, $fac_min:expr, $fac_max:expr) => {{
+            let mut s = ode_solvers::$solver::from_param(
+                Peer(p.f),
+                0.0,
+                p.t_end,
+                p.t_end,
+                y0,
+                tol,
+                tol,
+                0.9,
+                $beta,
+                $fac_min,
+                $fac_max,
+                p.t_end,
+                0.0,
+                u32::MAX,
+                1000,
+                OutputType::Sparse,
+            );
+            let st = s.integrate().expect(concat!(stringify!($solver), " run"));
+            let end = *s.y_out().last().expect("output");
+            (st.num_eval, st.accepted_steps, st.rejected_steps, end)
+        }};
+    }
     let (evals, acc, rej, end) = if dop853 {
-        let mut s = ode_solvers::Dop853::from_param(
-            Peer(p.f),
-            0.0,
-            p.t_end,
-            p.t_end,
-            y0,
-            tol,
-            tol,
-            0.9,
-            0.0,
-            0.333,
-            6.0,
-            p.t_end,
-            0.0,
-            u32::MAX,
-            1000,
-            OutputType::Sparse,
-        );
-        let st = s.integrate().expect("Dop853 run");
-        let end = *s.y_out().last().expect("output");
-        (st.num_eval, st.accepted_steps, st.rejected_steps, end)
+        peer_run!(Dop853, 0.0, 0.333, 6.0)
     } else {
-        let mut s = ode_solvers::Dopri5::from_param(
-            Peer(p.f),
-            0.0,
-            p.t_end,
-            p.t_end,
-            y0,
-            tol,
-            tol,
-            0.9,
-            0.04,
-            0.2,
-            10.0,
-            p.t_end,
-            0.0,
-            u32::MAX,
-            1000,
-            OutputType::Sparse,
-        );
-        let st = s.integrate().expect("Dopri5 run");
-        let end = *s.y_out().last().expect("output");
-        (st.num_eval, st.accepted_steps, st.rejected_steps, end)
+        peer_run!(Dopri5, 0.04, 0.2, 10.0)
     };
     let mut out = [0.0; N];
     out.copy_from_slice(end.as_slice());

@@ -81,32 +81,47 @@ impl Rk4 {
     }
 }
 
-impl Integrator for Rk4 {
-    fn integrate<S: State, Sys: System<S>, O: Observer<S>>(
-        &self,
-        system: &Sys,
-        t0: f64,
-        y0: &S,
-        t_end: f64,
-        observer: &mut O,
-    ) -> Result<Stats, OdeError> {
-        integrate_fixed::<{ RK4.stages() }, S, Sys, O>(
-            &RK4, self.h, system, t0, y0, t_end, observer,
-        )
-    }
+/// `impl Integrator for $ty` by one of the two drivers:
+/// `$driver::<UNROLL>` called with the two arguments that describe the
+/// method, written with `$m` for it: `(tableau, h)` for `integrate_fixed`,
+/// `(scheme, settings)` for `integrate_adaptive`. `UNROLL` is the stage
+/// count of a compile-time tableau (only its stages are unrolled), 0 for
+/// one read at run time.
+macro_rules! integrate_with {
+    ($ty:ident, $driver:ident::<$unroll:tt>(|$m:ident| $method:expr, $config:expr)) => {
+        impl Integrator for $ty {
+            fn integrate<S: State, Sys: System<S>, O: Observer<S>>(
+                &self,
+                system: &Sys,
+                t0: f64,
+                y0: &S,
+                t_end: f64,
+                observer: &mut O,
+            ) -> Result<Stats, OdeError> {
+                let $m = self;
+                $driver::<$unroll, S, Sys, O>($method, $config, system, t0, y0, t_end, observer)
+            }
+        }
+    };
 }
 
-macro_rules! adaptive_method {
-    ($(#[$doc:meta])* $ty:ident, $scheme:expr) => {
-        adaptive_method!(
-            $(#[$doc])* $ty,
+integrate_with!(Rk4, integrate_fixed::<{ RK4.stages() }>(|m| &RK4, m.h));
+
+/// The named adaptive methods, one entry each: `Name => scheme;`, or with
+/// settings other than the default `Name => scheme, settings, "what they
+/// are";`. Each is a struct holding its settings, with `Default`, `new`,
+/// the `with_*` builders and an `Integrator` running its constant scheme.
+macro_rules! adaptive_methods {
+    (@method $(#[$doc:meta])* $ty:ident, $scheme:expr) => {
+        adaptive_methods!(
+            @method $(#[$doc])* $ty,
             $scheme,
             AdaptiveSettings::default(),
             "rtol 1e-6, atol 1e-9, automatic first step, Hairer's PI controller \
              ([`Controller::HAIRER_DEFAULT`]), no `h_max`, 10^7 steps at most"
         );
     };
-    ($(#[$doc:meta])* $ty:ident, $scheme:expr, $settings:expr, $defaults:literal) => {
+    (@method $(#[$doc:meta])* $ty:ident, $scheme:expr, $settings:expr, $defaults:literal) => {
         $(#[$doc])*
         #[derive(Debug, Clone, PartialEq)]
         pub struct $ty {
@@ -128,57 +143,33 @@ macro_rules! adaptive_method {
 
         adaptive_builders!($ty);
 
-        impl Integrator for $ty {
-            fn integrate<S: State, Sys: System<S>, O: Observer<S>>(
-                &self,
-                system: &Sys,
-                t0: f64,
-                y0: &S,
-                t_end: f64,
-                observer: &mut O,
-            ) -> Result<Stats, OdeError> {
-                // the scheme's stage count is a constant: only its stages
-                // are unrolled
-                integrate_adaptive::<{ $scheme.unroll() }, S, Sys, O>(
-                    &$scheme,
-                    &self.settings,
-                    system,
-                    t0,
-                    y0,
-                    t_end,
-                    observer,
-                )
-            }
-        }
+        integrate_with!(
+            $ty,
+            integrate_adaptive::<{ $scheme.unroll() }>(|m| &$scheme, &m.settings)
+        );
+    };
+    ($($(#[$doc:meta])* $ty:ident => $scheme:expr $(, $settings:expr, $defaults:literal)?;)*) => {
+        $(adaptive_methods!(@method $(#[$doc])* $ty, $scheme $(, $settings, $defaults)?);)*
     };
 }
 
-adaptive_method!(
+adaptive_methods! {
     /// Dormand-Prince 5(4) ([`DOPRI5`]): the method of
     /// MATLAB's `ode45` and SciPy's `RK45`. FSAL, 5th-order solution,
     /// 4th-order dense output.
-    DormandPrince54,
-    Scheme::Embedded(&DOPRI5)
-);
-adaptive_method!(
+    DormandPrince54 => Scheme::Embedded(&DOPRI5);
     /// Tsitouras 5(4) ([`TSIT5`]): the cost of Dormand-Prince (FSAL, 6
     /// evaluations per step, 5th-order solution, 4th-order dense output)
     /// with smaller 5th-order error coefficients; OrdinaryDiffEq.jl's
     /// `Tsit5`.
-    Tsitouras54,
-    Scheme::Embedded(&TSIT5)
-);
-adaptive_method!(
+    Tsitouras54 => Scheme::Embedded(&TSIT5);
     /// Verner's "most efficient" 6(5) pair ([`VERN6`]; OrdinaryDiffEq.jl's
     /// `Vern6`): FSAL, 8 evaluations per step, 6th-order solution with a
     /// 5th-order embedded estimate; cubic Hermite dense output (Verner's
     /// own interpolants need extra stages, which the engine does not
     /// evaluate). Fewer steps than the 5(4) pairs where the step is set by
     /// accuracy at tight tolerances.
-    Verner65,
-    Scheme::Embedded(&VERN6)
-);
-adaptive_method!(
+    Verner65 => Scheme::Embedded(&VERN6);
     /// Hairer's DOP853 ([`DOP853`]): the Dormand-Prince 8(5,3) pair
     /// (SciPy's `DOP853`, `ode_solvers`' `Dop853`). FSAL, 12 evaluations per
     /// step, 8th-order solution; the error estimate combines the 5th- and
@@ -189,36 +180,26 @@ adaptive_method!(
     /// Default controller: that of `dop853.f`
     /// ([`Controller::HAIRER_DOP853`]: safety 0.9, step ratio in [1/3, 6],
     /// no PI term). For tight tolerances and smooth problems.
-    DormandPrince853,
-    Scheme::Combined(&DOP853, &DOP853_ESTIMATE),
-    AdaptiveSettings {
-        controller: Controller::HAIRER_DOP853,
-        ..AdaptiveSettings::default()
-    },
-    "rtol 1e-6, atol 1e-9, automatic first step, the controller of `dop853.f` \
-     ([`Controller::HAIRER_DOP853`]), no `h_max`, 10^7 steps at most"
-);
-adaptive_method!(
+    DormandPrince853 => Scheme::Combined(&DOP853, &DOP853_ESTIMATE),
+        AdaptiveSettings {
+            controller: Controller::HAIRER_DOP853,
+            ..AdaptiveSettings::default()
+        },
+        "rtol 1e-6, atol 1e-9, automatic first step, the controller of `dop853.f` \
+         ([`Controller::HAIRER_DOP853`]), no `h_max`, 10^7 steps at most";
     /// Bogacki-Shampine 3(2) ([`BS32`]): MATLAB's
     /// `ode23`, SciPy's `RK23`. Cheap for loose tolerances.
-    BogackiShampine32,
-    Scheme::Embedded(&BS32)
-);
-adaptive_method!(
+    BogackiShampine32 => Scheme::Embedded(&BS32);
     /// Cash-Karp 5(4) ([`CASH_KARP`]), 5th-order
     /// solution, Hermite dense output.
-    CashKarp54,
-    Scheme::Embedded(&CASH_KARP)
-);
-adaptive_method!(
+    CashKarp54 => Scheme::Embedded(&CASH_KARP);
     /// Adaptive RK4 by step doubling: each step is taken once with `h` and
     /// twice with `h/2`; the difference gives the Richardson error estimate
     /// `(y_{h/2} - y_h)/15` of the two-half-step result, which is then
     /// locally extrapolated (`y_{h/2} + (y_{h/2} - y_h)/15`, order 5;
     /// HNW I Sec. II.4). 11 evaluations per step; Hermite dense output.
-    Rk4StepDoubling,
-    Scheme::StepDoubling
-);
+    Rk4StepDoubling => Scheme::StepDoubling;
+}
 
 /// Fixed-step explicit Runge-Kutta with any valid [`ButcherTableau`], e.g.
 /// one of your own: the driver of [`Rk4`] with the tableau read at run time.
@@ -277,18 +258,7 @@ impl FixedRk {
     }
 }
 
-impl Integrator for FixedRk {
-    fn integrate<S: State, Sys: System<S>, O: Observer<S>>(
-        &self,
-        system: &Sys,
-        t0: f64,
-        y0: &S,
-        t_end: f64,
-        observer: &mut O,
-    ) -> Result<Stats, OdeError> {
-        integrate_fixed::<0, S, Sys, O>(self.tableau, self.h, system, t0, y0, t_end, observer)
-    }
-}
+integrate_with!(FixedRk, integrate_fixed::<0>(|m| m.tableau, m.h));
 
 /// Adaptive explicit Runge-Kutta with any valid embedded pair, e.g. one of
 /// your own: the driver of [`DormandPrince54`] with the tableau read at run
@@ -354,16 +324,7 @@ impl AdaptiveRk {
 
 adaptive_builders!(AdaptiveRk);
 
-impl Integrator for AdaptiveRk {
-    fn integrate<S: State, Sys: System<S>, O: Observer<S>>(
-        &self,
-        system: &Sys,
-        t0: f64,
-        y0: &S,
-        t_end: f64,
-        observer: &mut O,
-    ) -> Result<Stats, OdeError> {
-        let scheme = Scheme::Embedded(self.tableau);
-        integrate_adaptive::<0, S, Sys, O>(&scheme, &self.settings, system, t0, y0, t_end, observer)
-    }
-}
+integrate_with!(
+    AdaptiveRk,
+    integrate_adaptive::<0>(|m| &Scheme::Embedded(m.tableau), &m.settings)
+);

@@ -177,6 +177,17 @@ pub const RK4: ButcherTableau = ButcherTableau {
     interpolant: Interpolant::Hermite,
 };
 
+/// [`DOPRI5`]'s 5th-order weights, also its last row of `a` (FSAL).
+const DOPRI5_B: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+
 /// Dormand-Prince 5(4), FSAL, propagating the 5th-order solution, with its
 /// 4th-order continuous extension.
 ///
@@ -208,24 +219,9 @@ pub const DOPRI5: ButcherTableau = ButcherTableau {
             49.0 / 176.0,
             -5103.0 / 18656.0,
         ],
-        &[
-            35.0 / 384.0,
-            0.0,
-            500.0 / 1113.0,
-            125.0 / 192.0,
-            -2187.0 / 6784.0,
-            11.0 / 84.0,
-        ],
+        DOPRI5_B.split_at(6).0,
     ],
-    b: &[
-        35.0 / 384.0,
-        0.0,
-        500.0 / 1113.0,
-        125.0 / 192.0,
-        -2187.0 / 6784.0,
-        11.0 / 84.0,
-        0.0,
-    ],
+    b: &DOPRI5_B,
     // SciPy's E (= b̂ - b; the sign does not matter for the norm)
     e: Some(&[
         -71.0 / 57600.0,
@@ -280,6 +276,17 @@ pub const DOPRI5: ButcherTableau = ButcherTableau {
     ]),
 };
 
+/// [`TSIT5`]'s 5th-order weights, also its last row of `a` (FSAL).
+const TSIT5_B: [f64; 7] = [
+    0.096_460_766_818_065_23,
+    0.01,
+    0.479_889_650_414_499_6,
+    1.379_008_574_103_742,
+    -3.290_069_515_436_081,
+    2.324_710_524_099_774,
+    0.0,
+];
+
 /// Tsitouras 5(4), FSAL, propagating the 5th-order solution, with its
 /// 4th-order continuous extension. The pair satisfies only the first-column
 /// simplifying assumption, which leaves the freedom to make the 5th-order
@@ -317,24 +324,9 @@ pub const TSIT5: ButcherTableau = ButcherTableau {
             -0.071_584_973_281_401,
             -0.028_269_050_394_068_383,
         ],
-        &[
-            0.096_460_766_818_065_23,
-            0.01,
-            0.479_889_650_414_499_6,
-            1.379_008_574_103_742,
-            -3.290_069_515_436_081,
-            2.324_710_524_099_774,
-        ],
+        TSIT5_B.split_at(6).0,
     ],
-    b: &[
-        0.096_460_766_818_065_23,
-        0.01,
-        0.479_889_650_414_499_6,
-        1.379_008_574_103_742,
-        -3.290_069_515_436_081,
-        2.324_710_524_099_774,
-        0.0,
-    ],
+    b: &TSIT5_B,
     // b̂ - b (b̂ the 4th-order weights of Table 1; the sign does not matter)
     e: Some(&[
         -0.001_780_011_052_225_771_4,
@@ -487,6 +479,9 @@ pub const VERN6: ButcherTableau = ButcherTableau {
     interpolant: Interpolant::Hermite,
 };
 
+/// [`BS32`]'s 3rd-order weights, also its last row of `a` (FSAL).
+const BS32_B: [f64; 4] = [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0];
+
 /// Bogacki-Shampine 3(2), FSAL, propagating the 3rd-order solution, with its
 /// cubic Hermite continuous extension written as stage weights.
 ///
@@ -497,13 +492,8 @@ pub const BS32: ButcherTableau = ButcherTableau {
     name: "Bogacki-Shampine 3(2)",
     source: "Bogacki & Shampine 1989; E and P as in SciPy RK23",
     c: &[0.0, 0.5, 0.75, 1.0],
-    a: &[
-        &[],
-        &[0.5],
-        &[0.0, 0.75],
-        &[2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0],
-    ],
-    b: &[2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
+    a: &[&[], &[0.5], &[0.0, 0.75], BS32_B.split_at(3).0],
+    b: &BS32_B,
     e: Some(&[5.0 / 72.0, -1.0 / 12.0, -1.0 / 9.0, 1.0 / 8.0]),
     order: 3,
     error_order: 2,

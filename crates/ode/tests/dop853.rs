@@ -13,6 +13,7 @@
 
 mod common;
 
+use common::nonstiff::{arenstorf, system, T_ARENSTORF, Y0_ARENSTORF};
 use common::{kepler_orbit, local_errors, max_err, problems, run_errors};
 use ode::tableau::{ButcherTableau, ExtraStages, Interpolant, DOP853, DOP853_DENSE, MAX_STAGES};
 use ode::{
@@ -158,23 +159,6 @@ fn references() -> Vec<Reference> {
         .collect()
 }
 
-/// One period (HNW I eq. II.0.1: 17.0652165601579625588917206249, rounded to f64).
-const T_ARENSTORF: f64 = 17.065_216_560_157_964;
-const Y0_ARENSTORF: [f64; 4] = [0.994, 0.0, 0.0, -2.001_585_106_379_082_4];
-
-/// Arenstorf orbit (HNW I Sec. II.0, eq. 0.1).
-fn arenstorf(_t: f64, y: &[f64; 4], d: &mut [f64; 4]) {
-    const MU: f64 = 0.012277471;
-    const MUP: f64 = 1.0 - MU;
-    let (x, yy, vx, vy) = (y[0], y[1], y[2], y[3]);
-    let d1 = ((x + MU).powi(2) + yy * yy).powf(1.5);
-    let d2 = ((x - MUP).powi(2) + yy * yy).powf(1.5);
-    d[0] = vx;
-    d[1] = vy;
-    d[2] = x + 2.0 * vy - MUP * (x + MU) / d1 - MU * (x - MUP) / d2;
-    d[3] = yy - 2.0 * vx - MUP * yy / d1 - MU * yy / d2;
-}
-
 fn arenstorf_run(tol: f64, controller: Controller) -> ([f64; 4], Stats) {
     let m = DormandPrince853::new()
         .with_rtol(tol)
@@ -184,7 +168,7 @@ fn arenstorf_run(tol: f64, controller: Controller) -> ([f64; 4], Stats) {
     let mut end = Y0_ARENSTORF;
     let stats = m
         .integrate(
-            &arenstorf,
+            &system(arenstorf),
             0.0,
             &Y0_ARENSTORF,
             T_ARENSTORF,
@@ -339,7 +323,7 @@ fn bad_settings_and_tableaux_are_typed_errors() {
     // per-component tolerances of the wrong length, a backward span
     let short = m().with_rtol_vec(vec![1e-6; 3]).unwrap();
     assert!(matches!(
-        short.solve_steps(&arenstorf, 0.0, &Y0_ARENSTORF, 1.0),
+        short.solve_steps(&system(arenstorf), 0.0, &Y0_ARENSTORF, 1.0),
         Err(OdeError::DimensionMismatch {
             name: "rtol",
             expected: 4,
@@ -347,7 +331,7 @@ fn bad_settings_and_tableaux_are_typed_errors() {
         })
     ));
     assert!(matches!(
-        m().solve_steps(&arenstorf, 1.0, &Y0_ARENSTORF, 0.0),
+        m().solve_steps(&system(arenstorf), 1.0, &Y0_ARENSTORF, 0.0),
         Err(OdeError::InvalidSpan { .. })
     ));
     // defects of an extended interpolant

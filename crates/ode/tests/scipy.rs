@@ -6,6 +6,9 @@
 // `System<Vec<f64>>` fixes the argument types to `&Vec<f64>`/`&mut Vec<f64>`
 #![allow(clippy::ptr_arg)]
 
+mod common;
+
+use common::nonstiff::{arenstorf, system, vdp};
 use ode::{BogackiShampine32, Control, Controller, DenseStep, DormandPrince54, Integrator, Stats};
 
 struct Case {
@@ -53,24 +56,6 @@ fn cases() -> Vec<Case> {
         .collect()
 }
 
-fn vdp(_t: f64, y: &Vec<f64>, d: &mut Vec<f64>) {
-    d[0] = y[1];
-    d[1] = (1.0 - y[0] * y[0]) * y[1] - y[0];
-}
-
-/// Arenstorf orbit (HNW I, Sec. II.0, eq. 0.1).
-fn arenstorf(_t: f64, y: &Vec<f64>, d: &mut Vec<f64>) {
-    const MU: f64 = 0.012277471;
-    const MUP: f64 = 1.0 - MU;
-    let (x, yy, vx, vy) = (y[0], y[1], y[2], y[3]);
-    let d1 = ((x + MU).powi(2) + yy * yy).powf(1.5);
-    let d2 = ((x - MUP).powi(2) + yy * yy).powf(1.5);
-    d[0] = vx;
-    d[1] = vy;
-    d[2] = x + 2.0 * vy - MUP * (x + MU) / d1 - MU * (x - MUP) / d2;
-    d[3] = yy - 2.0 * vx - MUP * yy / d1 - MU * yy / d2;
-}
-
 /// Same tolerances, controller, and the first step where SciPy was given one.
 macro_rules! configure {
     ($method:expr, $case:expr, $controller:expr) => {{
@@ -94,8 +79,8 @@ fn run<I: Integrator>(case: &Case, solver: &I) -> (Vec<f64>, Stats) {
         Control::Continue
     };
     let stats = match case.problem.as_str() {
-        "vdp" => solver.integrate(&vdp, 0.0, &case.y0, case.t_end, &mut obs),
-        _ => solver.integrate(&arenstorf, 0.0, &case.y0, case.t_end, &mut obs),
+        "vdp" => solver.integrate(&system(vdp), 0.0, &case.y0, case.t_end, &mut obs),
+        _ => solver.integrate(&system(arenstorf), 0.0, &case.y0, case.t_end, &mut obs),
     }
     .unwrap();
     (end, stats)
@@ -124,8 +109,8 @@ fn rel_dist(a: &[f64], b: &[f64]) -> f64 {
 
 /// With SciPy's controller and the same tolerances (and first step where
 /// SciPy was given one; else both choose it by the same algorithm), the
-/// accepted-step count is within 10 % of SciPy's and the final state agrees
-/// with SciPy's to a small multiple of the tolerance.
+/// accepted-step and evaluation counts are within 10 % of SciPy's and the
+/// final state agrees with SciPy's to a small multiple of the tolerance.
 #[test]
 fn scipy_controller_reproduces_solve_ivp_rk45_and_rk23() {
     for case in cases() {
@@ -140,23 +125,17 @@ fn scipy_controller_reproduces_solve_ivp_rk45_and_rk23() {
             stats.rhs_evals,
             case.nfev
         );
-        let dev = (stats.accepted as f64 - case.accepted as f64).abs() / case.accepted as f64;
-        assert!(
-            dev <= 0.10,
-            "{} rtol {}: {} accepted steps vs SciPy's {}",
-            case.problem,
-            case.rtol,
-            stats.accepted,
-            case.accepted
-        );
-        let evals_dev = (stats.rhs_evals as f64 - case.nfev as f64).abs() / case.nfev as f64;
-        assert!(
-            evals_dev <= 0.10,
-            "{}: {} evals vs {}",
-            case.problem,
-            stats.rhs_evals,
-            case.nfev
-        );
+        let within_10_percent = |what: &str, ours: usize, scipy: usize| {
+            let dev = (ours as f64 - scipy as f64).abs() / scipy as f64;
+            assert!(
+                dev <= 0.10,
+                "{} rtol {}: {ours} {what} vs SciPy's {scipy}",
+                case.problem,
+                case.rtol
+            );
+        };
+        within_10_percent("accepted steps", stats.accepted, case.accepted);
+        within_10_percent("evals", stats.rhs_evals, case.nfev);
         let d = rel_dist(&y, &case.scipy);
         assert!(
             d < 10.0 * case.rtol,

@@ -122,47 +122,78 @@ fn advance<S: State>(y: &mut S, y_new: &mut S, k: &mut [S], f_idx: usize) {
     }
 }
 
-/// The end of an accepted step `(t, t_new, h)`: `f(t_new, y_new)` into
-/// `k[f_idx]` (evaluated unless FSAL, checked for NaN/inf if the layout
-/// says so), the step counted and handed to the observer (with the extra
-/// stages of an extended interpolant, if any, marked as not yet
-/// evaluated), then [`advance`]. Returns the observer's answer.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn finish_step<S: State, Sys: System<S>, O: Observer<S>>(
+/// A run's state `y`, the next one `y_new` and the derivatives `k` in the
+/// step's [`Layout`]: `k[..stages]` the stages, one more buffer for
+/// `f(t_new, y_new)` unless FSAL.
+struct Buffers<S> {
     lay: Layout,
-    sys: &Sys,
-    extra: Option<&ExtraWork<'_, S>>,
-    observer: &mut O,
-    stats: &mut Stats,
-    (t, t_new, h): (f64, f64, f64),
-    y: &mut S,
-    y_new: &mut S,
-    k: &mut [S],
-) -> Result<Control, OdeError> {
-    if !lay.fsal {
-        sys.rhs(t_new, y_new, &mut k[lay.f_idx]);
+    y: S,
+    y_new: S,
+    k: Vec<S>,
+}
+
+impl<S: State> Buffers<S> {
+    /// The buffers of a run from `(t0, y0)`, with `k[0] = f(t0, y0)`
+    /// evaluated (counted in `stats`) and checked for NaN/inf.
+    #[inline(always)]
+    fn start<Sys: System<S>>(
+        lay: Layout,
+        sys: &Sys,
+        t0: f64,
+        y0: &S,
+        stats: &mut Stats,
+    ) -> Result<Self, OdeError> {
+        let mut k: Vec<S> = vec![y0.clone(); lay.stages + 1];
+        sys.rhs(t0, y0, &mut k[0]);
         stats.rhs_evals += 1;
+        check_finite(&k[0], t0)?;
+        Ok(Buffers {
+            lay,
+            y: y0.clone(),
+            y_new: y0.clone(),
+            k,
+        })
     }
-    if lay.check_f_new {
-        check_finite(&k[lay.f_idx], t_new)?;
+
+    /// The end of an accepted step `(t, t_new, h)`: `f(t_new, y_new)` into
+    /// `k[f_idx]` (evaluated unless FSAL, checked for NaN/inf if the layout
+    /// says so), the step counted and handed to the observer (with the extra
+    /// stages of an extended interpolant, if any, marked as not yet
+    /// evaluated), then [`advance`]. Returns the observer's answer.
+    #[inline(always)]
+    fn finish_step<Sys: System<S>, O: Observer<S>>(
+        &mut self,
+        sys: &Sys,
+        extra: Option<&ExtraWork<'_, S>>,
+        observer: &mut O,
+        stats: &mut Stats,
+        (t, t_new, h): (f64, f64, f64),
+    ) -> Result<Control, OdeError> {
+        let Buffers { lay, y, y_new, k } = self;
+        if !lay.fsal {
+            sys.rhs(t_new, y_new, &mut k[lay.f_idx]);
+            stats.rhs_evals += 1;
+        }
+        if lay.check_f_new {
+            check_finite(&k[lay.f_idx], t_new)?;
+        }
+        stats.record_step(h, t_new);
+        if let Some(x) = extra {
+            x.begin_step();
+        }
+        let control = observer.observe(&DenseStep {
+            t_prev: t,
+            t_new,
+            y_prev: y,
+            y_new,
+            k: &k[..lay.stages],
+            f_new: &k[lay.f_idx],
+            interpolant: lay.interpolant,
+            extra,
+        });
+        advance(y, y_new, k, lay.f_idx);
+        Ok(control)
     }
-    stats.record_step(h, t_new);
-    if let Some(x) = extra {
-        x.begin_step();
-    }
-    let control = observer.observe(&DenseStep {
-        t_prev: t,
-        t_new,
-        y_prev: y,
-        y_new,
-        k: &k[..lay.stages],
-        f_new: &k[lay.f_idx],
-        interpolant: lay.interpolant,
-        extra,
-    });
-    advance(y, y_new, k, lay.f_idx);
-    Ok(control)
 }
 
 /// The adaptive driver shared by every embedded pair and step doubling.
@@ -187,15 +218,10 @@ pub(crate) fn integrate_adaptive<const UNROLL: usize, S: State, Sys: System<S>, 
     check_finite(y0, t0)?;
 
     let lay = scheme.layout();
-    let mut k: Vec<S> = vec![y0.clone(); lay.stages + 1];
-    let mut y = y0.clone();
-    let mut y_new = y0.clone();
     let mut aux = [y0.clone(), y0.clone(), y0.clone()];
     let rhs = |t: f64, y: &S, d: &mut S| sys.rhs(t, y, d);
     let extra = ExtraWork::new(lay.interpolant, &rhs, y0);
-    sys.rhs(t0, &y, &mut k[0]);
-    stats.rhs_evals += 1;
-    check_finite(&k[0], t0)?;
+    let mut buf = Buffers::start(lay, sys, t0, y0, &mut stats)?;
 
     let q = scheme.error_order();
     let mut h = match set.h_init {
@@ -203,13 +229,14 @@ pub(crate) fn integrate_adaptive<const UNROLL: usize, S: State, Sys: System<S>, 
         None => {
             stats.rhs_evals += 1;
             let [y1, f1, _] = &mut aux;
-            initial_step(sys, t0, &y, &k[0], t_end - t0, set.h_max, q, &tol, y1, f1)
+            let (y, f0) = (&buf.y, &buf.k[0]);
+            initial_step(sys, t0, y, f0, t_end - t0, set.h_max, q, &tol, y1, f1)
         }
     };
     h = h.min(set.h_max);
     let mut ctl = StepControl::new(set.controller, q);
     let mut switches = if set.locate_switches {
-        Switches::new(sys, &y)
+        Switches::new(sys, &buf.y)
     } else {
         None
     };
@@ -234,10 +261,10 @@ pub(crate) fn integrate_adaptive<const UNROLL: usize, S: State, Sys: System<S>, 
             scheme,
             sys,
             t,
-            &y,
+            &buf.y,
             h_step,
-            &mut k,
-            &mut y_new,
+            &mut buf.k,
+            &mut buf.y_new,
             &mut aux,
             &tol,
             &mut stats.rhs_evals,
@@ -247,16 +274,16 @@ pub(crate) fn integrate_adaptive<const UNROLL: usize, S: State, Sys: System<S>, 
         let (mut looked, mut crossed) = (false, false);
         if let (Some(sw), Some(e)) = (switches.as_mut(), err) {
             looked = sw.wanted(!ctl.accepts(e));
-            crossed = looked && sw.trial(sys, (t, &y), (t_new, &y_new));
+            crossed = looked && sw.trial(sys, (t, &buf.y), (t_new, &buf.y_new));
             if crossed && e > CROSSING_ACCEPT && sw.locations < MAX_LOCATIONS {
                 if !lay.fsal {
-                    sys.rhs(t_new, &y_new, &mut k[lay.f_idx]);
+                    sys.rhs(t_new, &buf.y_new, &mut buf.k[lay.f_idx]);
                     stats.rhs_evals += 1;
                 }
                 let trial = trial_dense(
                     (t, t_new),
-                    (&y, &y_new),
-                    &k,
+                    (&buf.y, &buf.y_new),
+                    &buf.k,
                     (lay.stages, lay.f_idx),
                     lay.interpolant,
                     extra.as_ref(),
@@ -275,17 +302,7 @@ pub(crate) fn integrate_adaptive<const UNROLL: usize, S: State, Sys: System<S>, 
                     h = sw.accepted(looked, crossed, h).min(set.h_max);
                 }
                 let step = (t, t_new, h_step);
-                let control = finish_step(
-                    lay,
-                    sys,
-                    extra.as_ref(),
-                    observer,
-                    &mut stats,
-                    step,
-                    &mut y,
-                    &mut y_new,
-                    &mut k,
-                )?;
+                let control = buf.finish_step(sys, extra.as_ref(), observer, &mut stats, step)?;
                 t = t_new;
                 last_non_finite = false;
                 if t >= t_end || control == Control::Stop {
@@ -331,15 +348,10 @@ pub(crate) fn integrate_fixed<const UNROLL: usize, S: State, Sys: System<S>, O: 
     // a span within 1e-12 relative of a multiple of h takes that many steps
     let n = ((t_end - t0) / h * (1.0 - 1e-12)).ceil().max(1.0);
     let lay = Layout::of(tab);
-    let mut k: Vec<S> = vec![y0.clone(); lay.stages + 1];
-    let mut y = y0.clone();
-    let mut y_new = y0.clone();
     let mut y_stage = y0.clone();
     let rhs = |t: f64, y: &S, d: &mut S| sys.rhs(t, y, d);
     let extra = ExtraWork::new(lay.interpolant, &rhs, y0);
-    sys.rhs(t0, &y, &mut k[0]);
-    stats.rhs_evals += 1;
-    check_finite(&k[0], t0)?;
+    let mut buf = Buffers::start(lay, sys, t0, y0, &mut stats)?;
     let mut t = t0;
     let mut i = 1.0;
     while i <= n {
@@ -348,21 +360,12 @@ pub(crate) fn integrate_fixed<const UNROLL: usize, S: State, Sys: System<S>, O: 
         if h_step <= 0.0 {
             return Err(OdeError::StepSizeUnderflow { t, h });
         }
+        let (y, k, y_new) = (&buf.y, &mut buf.k, &mut buf.y_new);
         stats.rhs_evals +=
-            rk_stages::<UNROLL, S, Sys>(tab, sys, t, &y, h_step, &mut k, &mut y_new, &mut y_stage);
-        check_finite(&y_new, t_new)?;
+            rk_stages::<UNROLL, S, Sys>(tab, sys, t, y, h_step, k, y_new, &mut y_stage);
+        check_finite(&buf.y_new, t_new)?;
         let step = (t, t_new, h_step);
-        let control = finish_step(
-            lay,
-            sys,
-            extra.as_ref(),
-            observer,
-            &mut stats,
-            step,
-            &mut y,
-            &mut y_new,
-            &mut k,
-        )?;
+        let control = buf.finish_step(sys, extra.as_ref(), observer, &mut stats, step)?;
         t = t_new;
         if control == Control::Stop {
             break;

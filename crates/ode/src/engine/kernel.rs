@@ -231,34 +231,36 @@ fn combine_n<const M: usize>(out: &mut [f64], base: &[f64], terms: &Terms<'_>) {
     }
 }
 
-/// One stage `i` of `tab` (see [`rk_stages`]); nothing for `i >= s`. `K`:
-/// the bound of [`combine`] on the row's terms (`i` for a constant tableau,
-/// 0 for a run-time one).
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn rk_stage<const K: usize, S: State, Sys: System<S>>(
-    i: usize,
-    tab: &ButcherTableau,
-    sys: &Sys,
+/// The inputs of one step of [`rk_stages`]: the tableau, the system and
+/// the step from `(t, y)` by `h`.
+struct Step<'a, S, Sys> {
+    tab: &'a ButcherTableau,
+    sys: &'a Sys,
     t: f64,
-    y: &S,
+    y: &'a S,
     h: f64,
-    k: &mut [S],
-    y_out: &mut S,
-    y_stage: &mut S,
-) {
-    let s = tab.stages();
-    if i >= s {
-        return;
+}
+
+impl<S: State, Sys: System<S>> Step<'_, S, Sys> {
+    /// Stage `i` of the step; nothing for `i >= s`. `K`: the bound of
+    /// [`combine`] on the row's terms (`i` for a constant tableau, 0 for a
+    /// run-time one).
+    #[inline(always)]
+    fn stage<const K: usize>(&self, i: usize, k: &mut [S], y_out: &mut S, y_stage: &mut S) {
+        let Step { tab, sys, t, y, h } = *self;
+        let s = tab.stages();
+        if i >= s {
+            return;
+        }
+        let (done, rest) = k.split_at_mut(i);
+        let arg: &mut S = if tab.fsal && i == s - 1 {
+            y_out
+        } else {
+            y_stage
+        };
+        combine::<K, S>(arg.as_mut_slice(), y.as_slice(), h, tab.a[i], done);
+        sys.rhs(t + tab.c[i] * h, arg, &mut rest[0]);
     }
-    let (done, rest) = k.split_at_mut(i);
-    let arg: &mut S = if tab.fsal && i == s - 1 {
-        y_out
-    } else {
-        y_stage
-    };
-    combine::<K, S>(arg.as_mut_slice(), y.as_slice(), h, tab.a[i], done);
-    sys.rhs(t + tab.c[i] * h, arg, &mut rest[0]);
 }
 
 /// Stages `1..s` of one step of `tab` from `(t, y)` with `k[0] = f(t, y)`
@@ -286,60 +288,26 @@ pub(crate) fn rk_stages<const UNROLL: usize, S: State, Sys: System<S>>(
 ) -> usize {
     let s = tab.stages();
     debug_assert!(s <= MAX_STAGES);
+    let step = Step { tab, sys, t, y, h };
     if const { UNROLL > 0 } {
         debug_assert!(
             s <= UNROLL,
             "{} has {s} stages, unrolled {UNROLL}",
             tab.name
         );
-        if const { 1 < UNROLL } {
-            rk_stage::<1, S, Sys>(1, tab, sys, t, y, h, k, y_out, y_stage);
+        // stage `i` with the literal index `i` (bounding its combination
+        // by `i` terms), compiled for `i < UNROLL` only
+        macro_rules! unrolled {
+            ($($i:literal)*) => {
+                $(if const { $i < UNROLL } {
+                    step.stage::<$i>($i, k, y_out, y_stage);
+                })*
+            };
         }
-        if const { 2 < UNROLL } {
-            rk_stage::<2, S, Sys>(2, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 3 < UNROLL } {
-            rk_stage::<3, S, Sys>(3, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 4 < UNROLL } {
-            rk_stage::<4, S, Sys>(4, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 5 < UNROLL } {
-            rk_stage::<5, S, Sys>(5, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 6 < UNROLL } {
-            rk_stage::<6, S, Sys>(6, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 7 < UNROLL } {
-            rk_stage::<7, S, Sys>(7, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 8 < UNROLL } {
-            rk_stage::<8, S, Sys>(8, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 9 < UNROLL } {
-            rk_stage::<9, S, Sys>(9, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 10 < UNROLL } {
-            rk_stage::<10, S, Sys>(10, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 11 < UNROLL } {
-            rk_stage::<11, S, Sys>(11, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 12 < UNROLL } {
-            rk_stage::<12, S, Sys>(12, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 13 < UNROLL } {
-            rk_stage::<13, S, Sys>(13, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 14 < UNROLL } {
-            rk_stage::<14, S, Sys>(14, tab, sys, t, y, h, k, y_out, y_stage);
-        }
-        if const { 15 < UNROLL } {
-            rk_stage::<15, S, Sys>(15, tab, sys, t, y, h, k, y_out, y_stage);
-        }
+        unrolled!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
     } else {
         for i in 1..s.min(MAX_STAGES) {
-            rk_stage::<0, S, Sys>(i, tab, sys, t, y, h, k, y_out, y_stage);
+            step.stage::<0>(i, k, y_out, y_stage);
         }
     }
     if !tab.fsal {

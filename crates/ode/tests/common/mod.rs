@@ -4,6 +4,8 @@
 #![allow(clippy::ptr_arg)]
 #![allow(dead_code)]
 
+pub mod nonstiff;
+
 use ode::{Control, DenseStep, Integrator};
 
 /// A problem `y' = f(t, y)`, `y(t0) = y0`, with its closed-form solution.
