@@ -4,12 +4,11 @@
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// Operating-system I/O error (file not found, permission denied, disk full, ...).
-    #[error("I/O error: {0}")]
-    Io(#[from] std::io::Error),
-    /// A record file could not be read (I/O or a malformed file).
+    /// A file could not be read or written: the operating system's error
+    /// (`Io(bearing_io::Error::Io(..))`: not found, permission denied, disk full, ...) or
+    /// a record's content (`Io(bearing_io::Error::Format(..))`: malformed or unsupported).
     #[error(transparent)]
-    Read(#[from] bearing_io::Error),
+    Io(#[from] bearing_io::Error),
     /// The signal processing rejected its input.
     #[error("diagnostics error: {0}")]
     Diagnostics(#[from] diagnostics::DiagnosticsError),
@@ -87,6 +86,8 @@ pub enum Error {
         rule: &'static str,
     },
 }
+
+bearing_simulation::nest_errors!(Error::Io(bearing_io::Error): std::io::Error);
 
 /// The error of drawing on an SVG canvas ([`plotters`]' drawing-area error over the SVG
 /// backend's I/O error).

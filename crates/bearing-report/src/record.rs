@@ -94,7 +94,7 @@ impl Recording {
     /// with the fault its name states, at its name's sample rate and speed.
     ///
     /// # Errors
-    /// [`Error::Read`] if the file cannot be read; as [`Recording::new`].
+    /// [`Error::Io`] if the file cannot be read; as [`Recording::new`].
     pub fn from_cwru(record: &CwruRecord) -> Result<Self, Error> {
         let name = record.name.strip_suffix(".npz").unwrap_or(&record.name);
         Ok(Self::new(

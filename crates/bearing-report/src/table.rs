@@ -252,7 +252,7 @@ impl BatchTable {
 }
 
 fn csv_err(e: csv::Error) -> Error {
-    Error::Io(std::io::Error::other(e.to_string()))
+    Error::from(std::io::Error::other(e.to_string()))
 }
 
 #[cfg(test)]

@@ -349,7 +349,7 @@ impl CwruRig {
     /// only.
     ///
     /// # Errors
-    /// [`Error::Model`] naming `ball_axis_wander_deg` unless finite and in
+    /// [`Error::Simulation`] (the model's error) naming `ball_axis_wander_deg` unless finite and in
     /// `[0, 180]`.
     pub fn with_ball_axis_wander_deg(mut self, rms_deg: f64) -> Result<Self, Error> {
         bearing_model::BallAxisWander::new(rms_deg, 0)?;
@@ -501,7 +501,7 @@ impl CwruRig {
     /// The deterministic part: the scenario of this rig and fault (noise-free).
     ///
     /// # Errors
-    /// [`Error::Model`] if the model cannot be built.
+    /// [`Error::Simulation`] (the model's error) if the model cannot be built.
     pub fn scenario(&self) -> Result<Scenario, Error> {
         let s = Scenario::new(self.end.bearing())?
             .with_housing(self.dynamics.housing()?)?

@@ -219,7 +219,7 @@ impl RigDynamics {
     /// direction (its gain is applied to the sensor signal, [`RigDynamics::sensor_gain`]).
     ///
     /// # Errors
-    /// [`Error::Model`] if the model rejects a value (validated here, so not in
+    /// [`Error::Simulation`] (the model's error) if the model rejects a value (validated here, so not in
     /// practice).
     pub fn housing(&self) -> Result<Housing, Error> {
         let w = 2.0 * std::f64::consts::PI * self.housing_frequency_hz;

@@ -1,4 +1,6 @@
-//! The rigs' error type: the lower crates' errors nested, plus the rigs' own.
+//! The rigs' error type: the lower crates' errors nested, plus the rigs' own. The model's
+//! and the signal processing's errors are nested inside the simulation's
+//! ([`Error::Simulation`], `bearing_simulation::nest_errors!`).
 
 /// An error of building a rig, measuring a simulated record, identifying or comparing.
 #[derive(Debug, thiserror::Error)]
@@ -7,16 +9,11 @@ pub enum Error {
     /// A record file could not be read (I/O or a malformed file).
     #[error(transparent)]
     Read(#[from] bearing_io::Error),
-    /// The bearing model rejected its parameters or its run failed.
-    #[error("model error: {0}")]
-    Model(#[from] bearing_model::ModelError),
-    /// The signal processing rejected its input.
-    #[error("diagnostics error: {0}")]
-    Diagnostics(#[from] diagnostics::DiagnosticsError),
     /// A parameter is out of range (the message names it and its value).
     #[error(transparent)]
     Parameter(#[from] bearing_kinematics::ParameterError),
-    /// Building or running the simulation failed.
+    /// Building or running the simulation failed, or the model or the signal processing
+    /// rejected its input (`Simulation(bearing_simulation::Error::Model(..))`, `..::Diagnostics(..)`).
     #[error(transparent)]
     Simulation(#[from] bearing_simulation::Error),
     /// Reading a record's name or diagnosing it failed.
@@ -142,13 +139,20 @@ pub enum Error {
     },
 }
 
+bearing_simulation::nest_errors!(
+    Error::Simulation(bearing_simulation::Error): bearing_model::ModelError,
+    diagnostics::DiagnosticsError,
+);
+
 impl Error {
     /// The parameter or option the error is about, when it is about one (the name the
     /// message shows in backticks).
     pub fn parameter_name(&self) -> Option<&'static str> {
         Some(match self {
             Error::Parameter(p) => p.name,
-            Error::Model(bearing_model::ModelError::Parameter(p)) => p.name,
+            Error::Simulation(bearing_simulation::Error::Model(
+                bearing_model::ModelError::Parameter(p),
+            )) => p.name,
             Error::Simulation(bearing_simulation::Error::Parameter(p)) => p.name,
             Error::NeedsSensor { option, .. } | Error::ConflictingOptions { option, .. } => option,
             Error::BadSignal { .. } => "signal",

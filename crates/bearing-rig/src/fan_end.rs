@@ -78,7 +78,7 @@ pub const FE_SENSOR_DIRECTION_DEG: f64 = 90.0;
 /// this at [`FE_HOUSING_MASS_KG`]; other masses serve the level identification.
 ///
 /// # Errors
-/// [`Error::Model`] (`housing_mass_kg`) unless `mass_kg` is finite and positive.
+/// [`Error::Simulation`] (the model's error, naming `housing_mass_kg`) unless `mass_kg` is finite and positive.
 pub fn fan_end_housing_of_mass(mass_kg: f64) -> Result<Housing, Error> {
     let w = 2.0 * std::f64::consts::PI * FE_HOUSING_FREQUENCY_HZ;
     let k = mass_kg * w * w;

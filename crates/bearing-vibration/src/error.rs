@@ -1,5 +1,8 @@
 //! The facade's error type: every crate's error nested, with `From` for each, so that `?`
-//! works on any call of the workspace.
+//! works on any call of the workspace. The integrator's, the model's and the signal
+//! processing's errors are nested inside the simulation's ([`Error::Simulation`]), as
+//! the scenario returns them; the operating system's and the file formats' errors inside
+//! the file formats' ([`Error::Io`]).
 
 pub use bearing_io::FormatError;
 
@@ -8,21 +11,11 @@ pub use bearing_io::FormatError;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// Operating-system I/O error (file not found, permission denied, disk full, ...).
-    #[error("I/O error: {0}")]
-    Io(#[from] std::io::Error),
-    /// The content of a file is malformed or unsupported.
+    /// A file could not be read or written: the operating system's error
+    /// (`Io(bearing_io::Error::Io(..))`: not found, permission denied, disk full, ...) or
+    /// its content (`Io(bearing_io::Error::Format(..))`: malformed or unsupported).
     #[error(transparent)]
-    Format(#[from] FormatError),
-    /// The integrator rejected its settings or failed.
-    #[error("integrator error: {0}")]
-    Ode(#[from] ode::OdeError),
-    /// The bearing model rejected its parameters or its run failed.
-    #[error("model error: {0}")]
-    Model(#[from] bearing_model::ModelError),
-    /// The signal processing rejected its input.
-    #[error("diagnostics error: {0}")]
-    Diagnostics(#[from] diagnostics::DiagnosticsError),
+    Io(#[from] bearing_io::Error),
     /// A parameter is out of range (the message names it and its value).
     #[error(transparent)]
     Parameter(#[from] bearing_kinematics::ParameterError),
@@ -32,7 +25,9 @@ pub enum Error {
     /// JSON serialisation failed.
     #[error("JSON error: {0}")]
     Json(#[from] serde_json::Error),
-    /// A scenario could not be built, run or analysed ([`bearing_simulation`]).
+    /// A scenario could not be built, run or analysed ([`bearing_simulation`]); also the
+    /// integrator's, the model's and the signal processing's errors, nested in the
+    /// simulation's (`Simulation(bearing_simulation::Error::Model(..))`).
     #[error(transparent)]
     Simulation(#[from] bearing_simulation::Error),
     /// A figure, table or report could not be made ([`bearing_report`]).
@@ -102,14 +97,13 @@ pub enum Error {
     },
 }
 
-impl From<bearing_io::Error> for Error {
-    fn from(e: bearing_io::Error) -> Self {
-        match e {
-            bearing_io::Error::Io(e) => Error::Io(e),
-            bearing_io::Error::Format(e) => Error::Format(e),
-        }
-    }
-}
+bearing_simulation::nest_errors!(
+    Error::Simulation(bearing_simulation::Error): ode::OdeError,
+    bearing_model::ModelError,
+    diagnostics::DiagnosticsError,
+);
+
+bearing_simulation::nest_errors!(Error::Io(bearing_io::Error): std::io::Error, FormatError);
 
 #[cfg(test)]
 mod tests {

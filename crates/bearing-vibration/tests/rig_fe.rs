@@ -9,6 +9,7 @@ mod common;
 use common::cwru_dir;
 
 use bearing_vibration::bearing_model::Race;
+use bearing_vibration::bearing_simulation::Error as SimulationError;
 use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 use bearing_vibration::measurement::NoiseLevel;
 use bearing_vibration::prelude::{catalogue, io, study, EnvelopeAnalysis, Line};
@@ -180,7 +181,8 @@ fn bad_fan_end_housing_mass_names_the_parameter() {
     for m in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let e = fan_end_housing_of_mass(m).unwrap_err();
         assert!(
-            matches!(&e, Error::Model(_)) && e.to_string().contains("housing_mass_kg"),
+            matches!(&e, Error::Simulation(SimulationError::Model(_)))
+                && e.to_string().contains("housing_mass_kg"),
             "{m}: {e}"
         );
     }
