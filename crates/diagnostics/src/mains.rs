@@ -350,49 +350,34 @@ impl MainsRemover {
 mod tests {
     use super::*;
 
-    fn flat(n: usize) -> Vec<f64> {
-        vec![1.0; n]
+    /// A flat spectrum of 60 000 bins of 0.1 Hz at 1, with lines of `height` at `bins`.
+    fn lines(bins: &[usize], height: f64) -> Spectrum {
+        let mut values = vec![1.0; 60_000];
+        for &b in bins {
+            values[b] = height;
+        }
+        Spectrum {
+            frequency_step_hz: 0.1,
+            values,
+            noise_bandwidth_bins: 1.0,
+        }
     }
 
     /// A 50 Hz series is told from a 60 Hz one; two lines, or lines on the shaft
     /// harmonics, are no mains.
     #[test]
     fn finds_the_series() {
-        let df = 0.1;
-        let mut v = flat(60_000);
-        for m in [1, 2, 3, 7] {
-            v[500 * m] = 20.0;
-        }
-        let s = Spectrum {
-            frequency_step_hz: df,
-            values: v,
-            noise_bandwidth_bins: 1.0,
-        };
+        let s = lines(&[500, 1000, 1500, 3500], 20.0);
         let d = detect_mains(&s, 29.0, 0.002, 1e-3).unwrap().unwrap();
         assert_eq!(d.mains_hz, 50.0);
         assert_eq!(
             d.lines.iter().map(|l| l.harmonic).collect::<Vec<_>>(),
             [1, 2, 3, 7]
         );
-        let mut one = flat(60_000);
-        one[600] = 50.0;
-        one[1800] = 50.0;
-        let s1 = Spectrum {
-            frequency_step_hz: df,
-            values: one,
-            noise_bandwidth_bins: 1.0,
-        };
+        let s1 = lines(&[600, 1800], 50.0);
         assert!(detect_mains(&s1, 29.0, 0.002, 1e-3).unwrap().is_none());
         // lines at 60, 120 and 180 Hz, but the shaft turns at 30 Hz: not counted
-        let mut sh = flat(60_000);
-        sh[600] = 50.0;
-        sh[1200] = 50.0;
-        sh[1800] = 50.0;
-        let s2 = Spectrum {
-            frequency_step_hz: df,
-            values: sh,
-            noise_bandwidth_bins: 1.0,
-        };
+        let s2 = lines(&[600, 1200, 1800], 50.0);
         assert!(detect_mains(&s2, 30.0, 0.002, 1e-3).unwrap().is_none());
         assert!(detect_mains(&s2, 29.0, 0.002, 1e-3).unwrap().is_some());
         assert!(detect_mains(&s2, 29.0, 0.002, 0.0).is_err());
