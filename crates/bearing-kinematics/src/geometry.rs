@@ -36,11 +36,16 @@ pub const METRES_PER_INCH: f64 = 0.0254;
 /// Kotzalas, *Rolling Bearing Analysis*, ch. 2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(try_from = "RawGeometry", into = "RawGeometry")
-)]
+#[cfg_attr(feature = "serde", serde(try_from = "Dimensions", into = "Dimensions"))]
 pub struct Geometry {
+    d: Dimensions,
+}
+
+/// The fields of a [`Geometry`] as plain data: what it stores once validated, and what
+/// it (de)serialises as, through the validating constructors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+struct Dimensions {
     n_balls: usize,
     ball_diameter_m: f64,
     pitch_diameter_m: f64,
@@ -86,13 +91,15 @@ impl Geometry {
             ));
         }
         Ok(Self {
-            n_balls,
-            ball_diameter_m: d,
-            pitch_diameter_m: dm,
-            contact_angle_rad: 0.0,
-            diametral_clearance_m: 0.0,
-            inner_groove_factor: Self::DEFAULT_GROOVE_FACTOR,
-            outer_groove_factor: Self::DEFAULT_GROOVE_FACTOR,
+            d: Dimensions {
+                n_balls,
+                ball_diameter_m: d,
+                pitch_diameter_m: dm,
+                contact_angle_rad: 0.0,
+                diametral_clearance_m: 0.0,
+                inner_groove_factor: Self::DEFAULT_GROOVE_FACTOR,
+                outer_groove_factor: Self::DEFAULT_GROOVE_FACTOR,
+            },
         })
     }
 
@@ -136,7 +143,7 @@ impl Geometry {
         mut self,
         contact_angle_rad: f64,
     ) -> Result<Self, ParameterError> {
-        self.contact_angle_rad = check::in_range(
+        self.d.contact_angle_rad = check::in_range(
             "contact_angle_rad",
             contact_angle_rad,
             0.0..PI / 2.0,
@@ -169,14 +176,14 @@ impl Geometry {
         diametral_clearance_m: f64,
     ) -> Result<Self, ParameterError> {
         let pd = check::finite("diametral_clearance_m", diametral_clearance_m)?;
-        if pd < -Self::MAX_PRELOAD_FRACTION * self.ball_diameter_m {
+        if pd < -Self::MAX_PRELOAD_FRACTION * self.d.ball_diameter_m {
             return Err(ParameterError::new(
                 "diametral_clearance_m",
                 pd,
                 "interference (negative clearance) beyond the preload limit 0.001 D",
             ));
         }
-        self.diametral_clearance_m = pd;
+        self.d.diametral_clearance_m = pd;
         Ok(self)
     }
 
@@ -198,58 +205,60 @@ impl Geometry {
                 ));
             }
         }
-        self.inner_groove_factor = inner;
-        self.outer_groove_factor = outer;
+        self.d.inner_groove_factor = inner;
+        self.d.outer_groove_factor = outer;
         Ok(self)
     }
 
     /// Number of balls `z`.
     pub fn n_balls(&self) -> usize {
-        self.n_balls
+        self.d.n_balls
     }
     /// Ball diameter `D`, m.
     pub fn ball_diameter_m(&self) -> f64 {
-        self.ball_diameter_m
+        self.d.ball_diameter_m
     }
     /// Ball radius `D/2`, m.
     pub fn ball_radius_m(&self) -> f64 {
-        0.5 * self.ball_diameter_m
+        0.5 * self.d.ball_diameter_m
     }
     /// Pitch diameter `d_m`, m.
     pub fn pitch_diameter_m(&self) -> f64 {
-        self.pitch_diameter_m
+        self.d.pitch_diameter_m
     }
     /// Contact angle `α`, rad.
     pub fn contact_angle_rad(&self) -> f64 {
-        self.contact_angle_rad
+        self.d.contact_angle_rad
     }
     /// Diametral clearance `P_d`, m.
     pub fn diametral_clearance_m(&self) -> f64 {
-        self.diametral_clearance_m
+        self.d.diametral_clearance_m
     }
     /// Inner groove curvature factor `f_i`.
     pub fn inner_groove_factor(&self) -> f64 {
-        self.inner_groove_factor
+        self.d.inner_groove_factor
     }
     /// Outer groove curvature factor `f_o`.
     pub fn outer_groove_factor(&self) -> f64 {
-        self.outer_groove_factor
+        self.d.outer_groove_factor
     }
     /// `γ = D cos α / d_m`.
     pub fn gamma(&self) -> f64 {
-        self.ball_diameter_m * self.contact_angle_rad.cos() / self.pitch_diameter_m
+        self.d.ball_diameter_m * self.d.contact_angle_rad.cos() / self.d.pitch_diameter_m
     }
     /// Inner raceway (groove-bottom) radius `R_i = (d_m − D)/2 − P_d/4`, m.
     pub fn inner_raceway_radius_m(&self) -> f64 {
-        0.5 * (self.pitch_diameter_m - self.ball_diameter_m) - 0.25 * self.diametral_clearance_m
+        0.5 * (self.d.pitch_diameter_m - self.d.ball_diameter_m)
+            - 0.25 * self.d.diametral_clearance_m
     }
     /// Outer raceway (groove-bottom) radius `R_o = (d_m + D)/2 + P_d/4`, m.
     pub fn outer_raceway_radius_m(&self) -> f64 {
-        0.5 * (self.pitch_diameter_m + self.ball_diameter_m) + 0.25 * self.diametral_clearance_m
+        0.5 * (self.d.pitch_diameter_m + self.d.ball_diameter_m)
+            + 0.25 * self.d.diametral_clearance_m
     }
     /// Mass of one solid ball of density `density_kg_m3`: `ρ π D³/6`, kg.
     pub fn ball_mass_kg(&self, density_kg_m3: f64) -> f64 {
-        density_kg_m3 * PI * self.ball_diameter_m.powi(3) / 6.0
+        density_kg_m3 * PI * self.d.ball_diameter_m.powi(3) / 6.0
     }
 
     /// The kinematic frequencies as multiples of the shaft frequency (`shaft = 1`), outer
@@ -257,9 +266,9 @@ impl Geometry {
     /// workspace (formulas in [`crate::frequencies`]).
     pub fn fault_multiples(&self) -> FaultFrequencies {
         FaultFrequencies::multiples(
-            self.n_balls,
+            self.d.n_balls,
             self.gamma(),
-            self.pitch_diameter_m / self.ball_diameter_m,
+            self.d.pitch_diameter_m / self.d.ball_diameter_m,
         )
     }
 
@@ -278,24 +287,10 @@ impl Geometry {
     }
 }
 
-/// The geometry's fields as plain data, for (de)serialisation through the validating
-/// constructors.
 #[cfg(feature = "serde")]
-#[derive(serde::Serialize, serde::Deserialize)]
-struct RawGeometry {
-    n_balls: usize,
-    ball_diameter_m: f64,
-    pitch_diameter_m: f64,
-    contact_angle_rad: f64,
-    diametral_clearance_m: f64,
-    inner_groove_factor: f64,
-    outer_groove_factor: f64,
-}
-
-#[cfg(feature = "serde")]
-impl TryFrom<RawGeometry> for Geometry {
+impl TryFrom<Dimensions> for Geometry {
     type Error = ParameterError;
-    fn try_from(r: RawGeometry) -> Result<Self, ParameterError> {
+    fn try_from(r: Dimensions) -> Result<Self, ParameterError> {
         Geometry::new(r.n_balls, r.ball_diameter_m, r.pitch_diameter_m)?
             .with_contact_angle_rad(r.contact_angle_rad)?
             .with_diametral_clearance_m(r.diametral_clearance_m)?
@@ -304,17 +299,9 @@ impl TryFrom<RawGeometry> for Geometry {
 }
 
 #[cfg(feature = "serde")]
-impl From<Geometry> for RawGeometry {
+impl From<Geometry> for Dimensions {
     fn from(g: Geometry) -> Self {
-        Self {
-            n_balls: g.n_balls,
-            ball_diameter_m: g.ball_diameter_m,
-            pitch_diameter_m: g.pitch_diameter_m,
-            contact_angle_rad: g.contact_angle_rad,
-            diametral_clearance_m: g.diametral_clearance_m,
-            inner_groove_factor: g.inner_groove_factor,
-            outer_groove_factor: g.outer_groove_factor,
-        }
+        g.d
     }
 }
 
