@@ -149,6 +149,20 @@ fn normalised(name: &str) -> String {
 /// The catalogue's diametral clearance, m (module docs).
 const P_D: f64 = 10e-6;
 
+/// The UOS N204, and the NJ204's dimensions (the same rollers, the same source).
+const N204: Entry = Entry {
+    designation: "N204",
+    aliases: &["uos_n204"],
+    rolling_element: RollingElement::CylindricalRoller,
+    n_balls: 11,
+    ball_diameter_m: 7.50e-3,
+    pitch_diameter_m: 34.0e-3,
+    contact_angle_deg: 0.0,
+    diametral_clearance_m: P_D,
+    source: "Lee, Kim & Kim, Data in Brief 57 (2024) 110940 (UOS), Table 2: \
+             11 rollers, 7.50 mm, pitch 34.0 mm, 0 deg",
+};
+
 /// Every entry, in this order: 6205-2RS JEM, 6203-2RS JEM, NSK 6205 DDU, FAG 6203, 6204,
 /// LDK UER204, N204, NJ204.
 pub const ENTRIES: [Entry; 8] = [
@@ -223,29 +237,12 @@ pub const ENTRIES: [Entry; 8] = [
         source: "Wang et al., IEEE Trans. Reliability 69 (2020) (XJTU-SY), and the \
                  XJTU-SY dataset page: 8 balls, 7.92 mm, pitch 34.55 mm, 0 deg",
     },
-    Entry {
-        designation: "N204",
-        aliases: &["uos_n204"],
-        rolling_element: RollingElement::CylindricalRoller,
-        n_balls: 11,
-        ball_diameter_m: 7.50e-3,
-        pitch_diameter_m: 34.0e-3,
-        contact_angle_deg: 0.0,
-        diametral_clearance_m: P_D,
-        source: "Lee, Kim & Kim, Data in Brief 57 (2024) 110940 (UOS), Table 2: \
-                 11 rollers, 7.50 mm, pitch 34.0 mm, 0 deg",
-    },
+    N204,
+    // the same rollers on the same pitch as the N204 (the source's one row for both)
     Entry {
         designation: "NJ204",
         aliases: &["uos_nj204"],
-        rolling_element: RollingElement::CylindricalRoller,
-        n_balls: 11,
-        ball_diameter_m: 7.50e-3,
-        pitch_diameter_m: 34.0e-3,
-        contact_angle_deg: 0.0,
-        diametral_clearance_m: P_D,
-        source: "Lee, Kim & Kim, Data in Brief 57 (2024) 110940 (UOS), Table 2: \
-                 11 rollers, 7.50 mm, pitch 34.0 mm, 0 deg",
+        ..N204
     },
 ];
 
