@@ -52,6 +52,31 @@ impl SensorSettings {
     }
 }
 
+/// `$target` (a [`CwruRig`] or a [`Scenario`], whose setters have the same names) with
+/// the physics of the [`Record`] `$record`: speed, load, slip, the seed (set by
+/// `$seeded`, the rig's slip seed or the scenario's seed), the balls' wandering spin
+/// axis, the roughness and the rotor's forces, in this order; `?` on every setter that
+/// validates. The one chain of the two kinds of record.
+macro_rules! with_physics {
+    ($target:expr, $record:expr, |$t:ident, $seed:ident| $seeded:expr) => {{
+        let record: &Record = $record;
+        let $t = $target
+            .with_shaft_rpm(record.rpm)?
+            .with_load_n(record.load_n)?
+            .with_slip_percent(record.slip_percent)?;
+        let $seed = record.seed;
+        $seeded
+            .with_ball_axis_wander_deg(record.ball_axis_wander_deg)?
+            .with_roughness_um(record.roughness_um)?
+            .with_rotor(
+                record
+                    .rotor
+                    .rotor()
+                    .map_err(bearing_simulation::Error::from)?,
+            )?
+    }};
+}
+
 impl Record {
     /// The `cwru_rig` record as the rig's API builds it: fault and pit width, speed,
     /// load, the slip and the sensor channel (noise or its replacement, background)
@@ -74,18 +99,8 @@ impl Record {
             })?;
         let rig = CwruRig::for_end(sensor.end)
             .with_fault(self.fault)
-            .with_duration_s(signal.duration_s())?
-            .with_shaft_rpm(self.rpm)?
-            .with_load_n(self.load_n)?
-            .with_slip_percent(self.slip_percent)?
-            .with_slip_seed(self.seed)
-            .with_ball_axis_wander_deg(self.ball_axis_wander_deg)?
-            .with_roughness_um(self.roughness_um)?
-            .with_rotor(
-                self.rotor
-                    .rotor()
-                    .map_err(bearing_simulation::Error::from)?,
-            )?
+            .with_duration_s(signal.duration_s())?;
+        let rig = with_physics!(rig, self, |r, seed| r.with_slip_seed(seed))
             .with_rolling_elements(self.rolling_elements)?
             .with_dynamics(sensor.rig_dynamics()?)
             .with_contact_patch(sensor.contact_patch)
@@ -103,18 +118,8 @@ impl Record {
         if let Some(rig) = self.cwru_rig(signal)? {
             return Ok(rig.scenario()?);
         }
-        let s = Scenario::new(Bearing::from_name(&self.preset)?)?
-            .with_shaft_rpm(self.rpm)?
-            .with_load_n(self.load_n)?
-            .with_slip_percent(self.slip_percent)?
-            .with_seed(self.seed)?
-            .with_ball_axis_wander_deg(self.ball_axis_wander_deg)?
-            .with_roughness_um(self.roughness_um)?
-            .with_rotor(
-                self.rotor
-                    .rotor()
-                    .map_err(bearing_simulation::Error::from)?,
-            )?
+        let s = Scenario::new(Bearing::from_name(&self.preset)?)?;
+        let s = with_physics!(s, self, |s, seed| s.with_seed(seed)?)
             .with_run(signal.run_settings(self.rolling_elements)?);
         match &self.fault {
             Some(f) => Ok(s.with_fault(f)?),
