@@ -23,14 +23,15 @@ use clap::Parser;
 
 #[path = "common/cli.rs"]
 mod cli;
+#[path = "common/cwru_dir.rs"]
+mod cwru_dir;
 
 /// Simulated vs measured outer-race fault, side by side in one HTML report.
 #[derive(Parser, Debug)]
 #[command(version)]
 struct Args {
-    /// Folder of the CWRU records (default: $CWRU_DATA_DIR, else ../shared/data/cwru)
-    #[arg(long)]
-    cwru_dir: Option<PathBuf>,
+    #[command(flatten)]
+    cwru: cwru_dir::CwruDir,
     /// Simulated duration in s, the first 0.1 s discarded as settling
     #[arg(long, default_value_t = 1.1)]
     duration: f64,
@@ -42,7 +43,7 @@ struct Args {
 fn run(args: Args) -> Result<(), Error> {
     let geometry = study::cwru_drive_end()?;
     let config = DiagnosisConfig::default();
-    let dir = args.cwru_dir.unwrap_or_else(study::default_cwru_dir);
+    let dir = args.cwru.path();
     let measured = Recording::from_cwru(&CwruRecord::parse(&dir.join("1797_OR_at6_7_DE12.npz"))?)?;
     eprintln!("simulating {} s ...", args.duration);
     let result = Scenario::new(Bearing::Cwru6205)?

@@ -38,14 +38,15 @@ use clap::Parser;
 
 #[path = "common/cli.rs"]
 mod cli;
+#[path = "common/cwru_dir.rs"]
+mod cwru_dir;
 
 /// Simulated cwru_rig against measured CWRU records, same analysis on both.
 #[derive(Parser, Debug)]
 #[command(version)]
 struct Args {
-    /// Folder of the CWRU records (default: $CWRU_DATA_DIR, else ../shared/data/cwru)
-    #[arg(long)]
-    cwru_dir: Option<PathBuf>,
+    #[command(flatten)]
+    cwru: cwru_dir::CwruDir,
     /// Simulated duration, s (the first 0.1 s is discarded)
     #[arg(long, default_value_t = 2.1)]
     duration: f64,
@@ -372,7 +373,7 @@ fn check(b: bool) -> &'static str {
 }
 
 fn run(a: Args) -> Result<(), Error> {
-    let dir = a.cwru_dir.clone().unwrap_or_else(study::default_cwru_dir);
+    let dir = a.cwru.path();
     if a.fan_end {
         return run_fan_end(&a, &dir);
     }
