@@ -48,14 +48,9 @@ def simulate(
     oversampling: Optional[int],
     rtol: float,
     atol: float,
-    preset: Optional[str] = None,
-    cwru_size: float = 0.007,
-    noise_snr_db: Optional[float] = None,
-    noise_density: Optional[float] = None,
-    no_noise: bool = False,
-    background: Optional[str] = None,
-    sensor_direction_deg: Optional[float] = None,
-    rolling_elements: Optional[str] = None,
+    # the keyword options of ``bearing_vibration.simulate`` (``preset`` to ``mains_hz``),
+    # passed through by name with their defaults there: one list, in the wrapper
+    **options: Any,
 ) -> Tuple[_F64, _F64, _F64, _F64, Optional[_F64], Optional[_F64], str]: ...
 def read_record(path: str, key: Optional[str] = None) -> _F64: ...
 def dataset_info(source: str, kind: str) -> str: ...
