@@ -70,8 +70,9 @@ impl BearingModel {
     /// Net force on the inner race and, if `RHS`, the rest of the right-hand side in
     /// `dydt` (velocities, the balls' radial accelerations and, with a housing, the
     /// bodies' derivatives; `dydt` is unused otherwise), dispatched once on whether the
-    /// housing moves and whether a defect acts on the inner contacts (and then on whether
-    /// some inner contact may have a drop now, in [`Self::forces_kernel`]).
+    /// housing moves and whether some inner contact may have a drop now (a defect acts on
+    /// the inner contacts and puts a drop into one at this instant; if none may, the
+    /// variant without inner drops, module docs).
     #[inline]
     pub(super) fn forces_fast<const RHS: bool>(
         &self,
@@ -80,7 +81,12 @@ impl BearingModel {
         y: &[f64],
         dydt: &mut [f64],
     ) -> (f64, f64) {
-        match (self.housing.is_some(), self.drops.has_inner()) {
+        let l = &self.layout;
+        let inner = self.drops.has_inner()
+            && self
+                .drops
+                .inner_may_act([y[l.cage_angle_index()], y[l.shaft_angle_index()]]);
+        match (self.housing.is_some(), inner) {
             (false, true) => self.forces_law::<RHS, true, false>(t, sp, y, dydt),
             (false, false) => self.forces_law::<RHS, false, false>(t, sp, y, dydt),
             (true, true) => self.forces_law::<RHS, true, true>(t, sp, y, dydt),
@@ -88,7 +94,8 @@ impl BearingModel {
         }
     }
 
-    /// [`Self::forces_fast`] dispatched on the contact law.
+    /// [`Self::forces_body`] dispatched on the contact law (`INNER`: some inner contact
+    /// may have a drop now, [`Self::forces_fast`]).
     #[inline]
     fn forces_law<const RHS: bool, const INNER: bool, const HOUSING: bool>(
         &self,
@@ -99,41 +106,17 @@ impl BearingModel {
     ) -> (f64, f64) {
         match self.contacts.law {
             ContactLaw::Linear => {
-                self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Linear, t, sp, y, dydt)
+                self.forces_body::<RHS, INNER, HOUSING>(ContactLaw::Linear, t, sp, y, dydt)
             }
             ContactLaw::Hertz => {
-                self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Hertz, t, sp, y, dydt)
+                self.forces_body::<RHS, INNER, HOUSING>(ContactLaw::Hertz, t, sp, y, dydt)
             }
             ContactLaw::Line => {
-                self.forces_kernel::<RHS, INNER, HOUSING>(ContactLaw::Line, t, sp, y, dydt)
+                self.forces_body::<RHS, INNER, HOUSING>(ContactLaw::Line, t, sp, y, dydt)
             }
             law @ ContactLaw::Power(_) => {
-                self.forces_kernel::<RHS, INNER, HOUSING>(law, t, sp, y, dydt)
+                self.forces_body::<RHS, INNER, HOUSING>(law, t, sp, y, dydt)
             }
-        }
-    }
-
-    /// [`Self::forces_body`], `INNER` (a defect acts on the inner contacts) dispatched on
-    /// whether some inner contact may have a drop at this instant: if none may, the
-    /// variant without inner drops (module docs).
-    #[inline(always)]
-    fn forces_kernel<const RHS: bool, const INNER: bool, const HOUSING: bool>(
-        &self,
-        law: ContactLaw,
-        t: f64,
-        sp: Speeds,
-        y: &[f64],
-        dydt: &mut [f64],
-    ) -> (f64, f64) {
-        let l = &self.layout;
-        if INNER
-            && !self
-                .drops
-                .inner_may_act([y[l.cage_angle_index()], y[l.shaft_angle_index()]])
-        {
-            self.forces_body::<RHS, false, HOUSING>(law, t, sp, y, dydt)
-        } else {
-            self.forces_body::<RHS, INNER, HOUSING>(law, t, sp, y, dydt)
         }
     }
 
