@@ -1,7 +1,7 @@
 //! The simulation's error type: the lower crates' errors nested, plus the scenario's own.
 //!
 //! The crates above (the rigs, the facade) nest this type once and reach the integrator's,
-//! the model's and the signal processing's errors through it: [`nest_errors!`] writes
+//! the model's and the signal processing's errors through it: [`crate::nest_errors!`] writes
 //! their `From` conversions.
 
 /// An error of building, running or analysing a [`crate::Scenario`].
