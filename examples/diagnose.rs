@@ -472,8 +472,8 @@ fn diagnose_file(
                 t,
                 " {}x {:.1} dB{}",
                 h.order,
-                h.level_db,
-                if h.detected { "*" } else { "" }
+                h.line.level_db,
+                if h.line.detected { "*" } else { "" }
             );
         }
         t.push('\n');

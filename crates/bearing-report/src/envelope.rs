@@ -424,7 +424,7 @@ fn found(
         );
     }
     let colour = f.colour;
-    let (fill, ring, class, note) = match (h.detected, h.shared_with) {
+    let (fill, ring, class, note) = match (h.line.detected, h.shared_with) {
         (_, Some(other)) => (
             Some((190, 190, 190)),
             GREY,
@@ -440,7 +440,7 @@ fn found(
         ),
     };
     o.circle(
-        area.at(h.frequency_hz, h.amplitude),
+        area.at(h.line.frequency_hz, h.line.amplitude),
         if fill == Some(colour) { 5.0 } else { 4.0 },
         fill,
         Stroke {
@@ -452,7 +452,7 @@ fn found(
         class,
         Some(&format!(
             "{name}: peak at {:.2} {}, {:.1} dB over the background ({note})",
-            h.frequency_hz, area.unit, h.level_db
+            h.line.frequency_hz, area.unit, h.line.level_db
         )),
     );
 }
@@ -494,9 +494,9 @@ fn sidebands(o: &mut Overlay, area: &PlotArea<'_, '_, '_>, f: &Family<'_>) {
     for s in
         f.e.sidebands
             .iter()
-            .filter(|s| s.frequency_hz <= area.top_hz)
+            .filter(|s| s.line.frequency_hz <= area.top_hz)
     {
-        let (cx, cy) = area.at(s.frequency_hz, s.amplitude);
+        let (cx, cy) = area.at(s.line.frequency_hz, s.line.amplitude);
         o.polygon(
             &[
                 (cx, cy - 5.0),
@@ -504,12 +504,12 @@ fn sidebands(o: &mut Overlay, area: &PlotArea<'_, '_, '_>, f: &Family<'_>) {
                 (cx, cy + 5.0),
                 (cx - 4.0, cy),
             ],
-            s.detected.then_some(f.colour),
+            s.line.detected.then_some(f.colour),
             Stroke {
                 opacity: 1.0,
                 ..f.solid(1.3)
             },
-            if s.detected {
+            if s.line.detected {
                 "sideband detected"
             } else {
                 "sideband not-detected"
@@ -532,10 +532,10 @@ fn sideband_note(
     format!(
         "{} {sign} {k}{spacing} sideband: {:.2} {}, {:.1} dB{}",
         f.name(s.harmonic),
-        s.frequency_hz,
+        s.line.frequency_hz,
         area.unit,
-        s.level_db,
-        if s.detected { " (detected)" } else { "" }
+        s.line.level_db,
+        if s.line.detected { " (detected)" } else { "" }
     )
 }
 

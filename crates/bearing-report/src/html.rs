@@ -323,7 +323,7 @@ fn evidence_text(e: &FaultEvidence) -> String {
         e.harmonics.len()
     );
     if let Some(h) = e.harmonics.first().filter(|h| h.order == 1) {
-        let _ = write!(s, ", 1× at {:.1} dB", h.level_db);
+        let _ = write!(s, ", 1× at {:.1} dB", h.line.level_db);
     }
     if !e.sidebands.is_empty() {
         let _ = write!(

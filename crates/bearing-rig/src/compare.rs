@@ -132,15 +132,15 @@ impl RecordMetrics {
             verdict: d.verdict.name(),
             grade: d.grade.name(),
             diagnosis_band_hz: (d.band.low_hz, d.band.high_hz),
-            bpfo_over_background: bpfo.amplitude / bpfo.background,
-            bpfi_level_db: bpfi.level_db,
+            bpfo_over_background: bpfo.line.amplitude / bpfo.background,
+            bpfi_level_db: bpfi.line.level_db,
             bpfi_sideband_db: (
-                sl.map_or(f64::NEG_INFINITY, |s| s.level_db),
-                su.map_or(f64::NEG_INFINITY, |s| s.level_db),
+                sl.map_or(f64::NEG_INFINITY, |s| s.line.level_db),
+                su.map_or(f64::NEG_INFINITY, |s| s.line.level_db),
             ),
-            bpfi_with_sidebands: bpfi.detected
-                && sl.is_some_and(|s| s.detected)
-                && su.is_some_and(|s| s.detected),
+            bpfi_with_sidebands: bpfi.line.detected
+                && sl.is_some_and(|s| s.line.detected)
+                && su.is_some_and(|s| s.line.detected),
             position_bpfo_g: b.amplitude,
         })
     }

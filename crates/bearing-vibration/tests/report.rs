@@ -223,8 +223,11 @@ fn bpfo_marker_is_drawn_at_the_diagnosed_frequency() {
     let peak = outer.harmonics[0];
     let figs = r.figures(&FigureOptions::default()).unwrap();
     for (svg, level) in [
-        (&figs.envelope_spectrum, peak.amplitude),
-        (&figs.envelope_spectrum_db, 20.0 * peak.amplitude.log10()),
+        (&figs.envelope_spectrum, peak.line.amplitude),
+        (
+            &figs.envelope_spectrum_db,
+            20.0 * peak.line.amplitude.log10(),
+        ),
     ] {
         let x = only_axis(svg, "middle");
         let y = only_axis(svg, "end");
@@ -268,7 +271,7 @@ fn bpfo_marker_is_drawn_at_the_diagnosed_frequency() {
             .find(|(_, c)| c.contains("<title>BPFO: peak at"))
             .expect("1×BPFO peak");
         assert_eq!(attr(c, "class"), Some("line detected"));
-        assert!((x.value(num(c, "cx")) - peak.frequency_hz).abs() <= x.per_pixel());
+        assert!((x.value(num(c, "cx")) - peak.line.frequency_hz).abs() <= x.per_pixel());
         assert!(
             (y.value(num(c, "cy")) - level).abs() <= y.per_pixel(),
             "peak drawn at {}, diagnosis {level}",

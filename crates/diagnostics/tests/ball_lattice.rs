@@ -76,7 +76,7 @@ fn a_ball_fault_with_cage_rate_sidebands_is_ball_not_a_race() {
         assert!(
             e.harmonics
                 .iter()
-                .filter(|h| h.detected && h.discounted.is_none())
+                .filter(|h| h.line.stands())
                 .all(|h| h.shared_with == Some(FaultKind::Ball)),
             "{kind:?}: {:?}",
             e.harmonics

@@ -332,8 +332,10 @@ fn constant_speed_records_get_the_same_verdict_over_orders() {
                 let bin = over_orders.spectrum.frequency_step_hz;
                 for (ha, hb) in a.harmonics.iter().zip(&b.harmonics) {
                     if ha.counted() && hb.counted() {
-                        let (fa, fb) =
-                            (ha.frequency_hz / over_time.speed.shaft_hz, hb.frequency_hz);
+                        let (fa, fb) = (
+                            ha.line.frequency_hz / over_time.speed.shaft_hz,
+                            hb.line.frequency_hz,
+                        );
                         assert!(
                             (fa - fb).abs() <= bin,
                             "{f} {:?} {}: {fa} vs {fb} orders",

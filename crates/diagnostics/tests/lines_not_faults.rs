@@ -65,9 +65,9 @@ fn a_mains_line_next_to_bpfi_is_not_an_inner_fault() {
     let d = run("healthy, mains stated", &x, shaft_hz, &g, &mains);
     assert_eq!(d.verdict, Verdict::None);
     let bpfi = &d.evidence_for(FaultKind::Inner).unwrap().harmonics[0];
-    assert!(bpfi.detected, "the 120 Hz line is strong: {bpfi:?}");
-    assert!((bpfi.frequency_hz - 120.0).abs() <= 0.25, "{bpfi:?}");
-    assert_eq!(bpfi.discounted, Some(Discount::Mains));
+    assert!(bpfi.line.detected, "the 120 Hz line is strong: {bpfi:?}");
+    assert!((bpfi.line.frequency_hz - 120.0).abs() <= 0.25, "{bpfi:?}");
+    assert_eq!(bpfi.line.discounted, Some(Discount::Mains));
     assert!(d.explanation().contains("discounted: mains"));
 
     // Mains not stated: the line is counted, but a lone line gives no verdict.
@@ -160,7 +160,7 @@ fn b_shaft_harmonics_next_to_bpfo_are_not_a_fault() {
         assert!(shaft.contains(&k), "{k}×f_r not found: {shaft:?}");
     }
     let bpfo = &d.evidence_for(FaultKind::Outer).unwrap().harmonics[0];
-    assert_eq!(bpfo.discounted, Some(Discount::Shaft), "{bpfo:?}");
+    assert_eq!(bpfo.line.discounted, Some(Discount::Shaft), "{bpfo:?}");
     assert!(d.explanation().contains("discounted: shaft (3×f_r"));
     for e in &d.evidence {
         assert_eq!(
@@ -215,10 +215,10 @@ fn c_a_weak_genuine_outer_fault_is_still_outer() {
     let outer = d.evidence_for(FaultKind::Outer).unwrap();
     for h in &outer.harmonics[..2] {
         assert!(
-            (10.0..=12.0).contains(&h.level_db),
+            (10.0..=12.0).contains(&h.line.level_db),
             "recipe: harmonic {} should stand 10-12 dB above the background, not {:.2} dB",
             h.order,
-            h.level_db
+            h.line.level_db
         );
     }
     assert_eq!(

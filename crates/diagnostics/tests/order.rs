@@ -267,10 +267,10 @@ fn a_run_up_is_diagnosed_over_orders() {
             let want = h.order as f64 * bpfo_order;
             println!(
                 "{name}: {}×BPFO at {:.5} orders ({:.1} dB)",
-                h.order, h.frequency_hz, h.level_db
+                h.order, h.line.frequency_hz, h.line.level_db
             );
             assert!(
-                h.counted() && (h.frequency_hz - want).abs() / want < 1e-3,
+                h.counted() && (h.line.frequency_hz - want).abs() / want < 1e-3,
                 "{name}: {h:?}"
             );
         }

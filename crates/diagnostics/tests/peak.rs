@@ -171,13 +171,13 @@ fn diagnosis_lines_lie_within_a_tenth_of_a_percent() {
         assert!(counted.len() >= 2, "{kind:?}: {e:?}");
         for h in counted {
             let truth = h.order as f64 * f0;
-            let rel = (h.frequency_hz - truth).abs() / truth;
+            let rel = (h.line.frequency_hz - truth).abs() / truth;
             let bin = (truth.round() - truth).abs() / truth;
             worst_bin = worst_bin.max(bin);
             println!(
                 "{kind:?} {}x: {:.4} Hz, truth {truth:.4} Hz: {:.4} % (the bin alone {:.3} %)",
                 h.order,
-                h.frequency_hz,
+                h.line.frequency_hz,
                 100.0 * rel,
                 100.0 * bin
             );
@@ -185,7 +185,7 @@ fn diagnosis_lines_lie_within_a_tenth_of_a_percent() {
                 rel <= 1e-3,
                 "{kind:?} {}x at {} Hz, truth {truth}",
                 h.order,
-                h.frequency_hz
+                h.line.frequency_hz
             );
         }
     }

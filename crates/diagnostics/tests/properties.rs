@@ -217,7 +217,7 @@ proptest! {
         if let Ok(d) = c.clone().and_then(|c| diagnose_in_orders(&x, &angle, &catalogue::lookup("6205").unwrap(), &c)) {
             for e in &d.evidence {
                 for h in &e.harmonics {
-                    prop_assert!(h.level_db.is_finite() && h.amplitude.is_finite());
+                    prop_assert!(h.line.level_db.is_finite() && h.line.amplitude.is_finite());
                 }
             }
         }
@@ -225,7 +225,7 @@ proptest! {
             prop_assert_eq!(d.evidence.len(), 3);
             for e in &d.evidence {
                 for h in &e.harmonics {
-                    prop_assert!(h.level_db.is_finite() && h.amplitude.is_finite());
+                    prop_assert!(h.line.level_db.is_finite() && h.line.amplitude.is_finite());
                 }
             }
         }

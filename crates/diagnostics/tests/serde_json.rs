@@ -57,6 +57,24 @@ fn diagnosis_json_keys() {
     assert_eq!(back.verdict, d.verdict);
     assert_eq!(back.findings, d.findings);
     assert_eq!(back.evidence, d.evidence);
+    // The line test is flattened: a harmonic and a sideband written before
+    // `threshold_db`, `tail` and `discounted` existed load with their defaults.
+    let mut old = serde_json::to_value(d.evidence[0].harmonics[0]).unwrap();
+    let mut old_sb = serde_json::to_value(d.evidence[1].sidebands[0]).unwrap();
+    for o in [&mut old, &mut old_sb] {
+        let fields = o.as_object_mut().unwrap();
+        for k in ["threshold_db", "tail", "discounted"] {
+            assert!(fields.remove(k).is_some(), "{k}");
+        }
+    }
+    let h: diagnostics::diagnosis::HarmonicEvidence = serde_json::from_value(old).unwrap();
+    let sb: diagnostics::diagnosis::SidebandEvidence = serde_json::from_value(old_sb).unwrap();
+    for line in [h.line, sb.line] {
+        assert_eq!((line.threshold_db, line.tail), (0.0, 1.0));
+        assert!(line.discounted.is_none());
+    }
+    assert_eq!(h.line.level_db, d.evidence[0].harmonics[0].line.level_db);
+    assert_eq!(sb.offset, d.evidence[1].sidebands[0].offset);
     let c = DiagnosisConfig::default()
         .with_harmonics(5)
         .unwrap()

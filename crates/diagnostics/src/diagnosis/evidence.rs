@@ -17,22 +17,21 @@ use crate::spectrum::Spectrum;
 
 use super::{DiagnosisConfig, Grade, Support};
 
-/// One harmonic of a fault family (or the cage line of the ball family) in the
-/// envelope spectrum.
+/// The test of one line of the envelope spectrum against its background: what a
+/// harmonic ([`HarmonicEvidence`]) and a sideband ([`SidebandEvidence`]) share. Held
+/// by both as their `line`; in serde its fields sit at the level of the holder
+/// (flattened), so the keys are those of the holder.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct HarmonicEvidence {
-    /// Harmonic number (1 = fundamental).
-    pub order: usize,
+pub struct LineTest {
     /// Frequency of the line found, Hz: between the bins, by the interpolated peak of
     /// [`crate::peak`] at the peak's bin (the bin's frequency if it is not a local
     /// maximum).
     pub frequency_hz: f64,
     /// Peak amplitude (units of the envelope spectrum): the value of the peak's bin.
     pub amplitude: f64,
-    /// Local median background.
-    pub background: f64,
-    /// `20 log10(amplitude / background)`.
+    /// `20 log10(amplitude / background)`: over the local median background of the
+    /// line (a sideband: of its harmonic).
     pub level_db: f64,
     /// The line's detection threshold, dB: the level whose noise tail is the family's
     /// per-bin `p*` at `alpha` ([`crate::significance`]).
@@ -44,20 +43,57 @@ pub struct HarmonicEvidence {
     pub tail: f64,
     /// `level_db >= threshold_db`.
     pub detected: bool,
-    /// Another family with a harmonic in an overlapping search band and a stronger
-    /// principal line: the line is attributed to it and not counted here.
-    pub shared_with: Option<FaultKind>,
     /// The peak is a known deterministic line (shaft harmonic, mains multiple): not
     /// counted ([`crate::discount`]).
     #[cfg_attr(feature = "serde", serde(default))]
     pub discounted: Option<Discount>,
 }
 
+impl LineTest {
+    /// Detected and not discounted: the line stands, as far as its own test goes (a
+    /// harmonic is counted if, besides, it is not shared:
+    /// [`HarmonicEvidence::counted`]).
+    pub fn stands(&self) -> bool {
+        self.detected && self.discounted.is_none()
+    }
+
+    /// The test of `peak` over `background`.
+    fn of(peak: Peak, background: Background, discounted: Option<Discount>) -> Self {
+        let level_db = level_db(peak.amplitude, background.median);
+        LineTest {
+            frequency_hz: peak.frequency_hz,
+            amplitude: peak.amplitude,
+            level_db,
+            threshold_db: background.threshold_db,
+            tail: background.tail(level_db),
+            detected: level_db >= background.threshold_db,
+            discounted,
+        }
+    }
+}
+
+/// One harmonic of a fault family (or the cage line of the ball family) in the
+/// envelope spectrum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct HarmonicEvidence {
+    /// Harmonic number (1 = fundamental).
+    pub order: usize,
+    /// The line's test (its keys at this level in serde).
+    #[cfg_attr(feature = "serde", serde(flatten))]
+    pub line: LineTest,
+    /// Local median background.
+    pub background: f64,
+    /// Another family with a harmonic in an overlapping search band and a stronger
+    /// principal line: the line is attributed to it and not counted here.
+    pub shared_with: Option<FaultKind>,
+}
+
 impl HarmonicEvidence {
     /// Detected, not shared with another family and not discounted: evidence of this
     /// family.
     pub fn counted(&self) -> bool {
-        self.detected && self.shared_with.is_none() && self.discounted.is_none()
+        self.line.stands() && self.shared_with.is_none()
     }
 }
 
@@ -69,24 +105,10 @@ pub struct SidebandEvidence {
     pub harmonic: usize,
     /// Offset in spacings (−1 = one spacing below).
     pub offset: i32,
-    /// Frequency of the line found, Hz (between the bins, as
-    /// [`HarmonicEvidence::frequency_hz`]).
-    pub frequency_hz: f64,
-    /// Peak amplitude.
-    pub amplitude: f64,
-    /// `20 log10(amplitude / background of the harmonic)`.
-    pub level_db: f64,
-    /// The line's detection threshold, dB (as [`HarmonicEvidence::threshold_db`]).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub threshold_db: f64,
-    /// Noise tail of its level (as [`HarmonicEvidence::tail`]).
-    #[cfg_attr(feature = "serde", serde(default = "one"))]
-    pub tail: f64,
-    /// `level_db >= threshold_db`.
-    pub detected: bool,
-    /// The peak is a known deterministic line: not counted.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub discounted: Option<Discount>,
+    /// The line's test, over the background of the harmonic (its keys at this level
+    /// in serde).
+    #[cfg_attr(feature = "serde", serde(flatten))]
+    pub line: LineTest,
 }
 
 /// Evidence for one fault family.
@@ -160,15 +182,13 @@ impl FaultEvidence {
     pub fn principal(&self) -> Option<&HarmonicEvidence> {
         self.principal_candidates()
             .filter(|h| h.counted())
-            .max_by(|a, b| a.level_db.total_cmp(&b.level_db))
+            .max_by(|a, b| a.line.level_db.total_cmp(&b.line.level_db))
     }
 
     /// Lines of the family's modulation that are counted: sidebands around counted
     /// harmonics, and the cage line.
     pub fn counted_modulation(&self) -> usize {
-        let cage = self
-            .cage
-            .is_some_and(|c| c.detected && c.discounted.is_none());
+        let cage = self.cage.is_some_and(|c| c.line.stands());
         self.detected_sidebands + usize::from(cage)
     }
 }
@@ -234,17 +254,10 @@ pub(super) fn family_evidence(
                 }
                 let nominal = h as f64 * f0 + offset * sb / scale;
                 let (peak, discounted) = line((f, nominal), h, b);
-                let level_db = level_db(peak.amplitude, b.median);
                 sidebands.push(SidebandEvidence {
                     harmonic: h,
                     offset: sign * o,
-                    frequency_hz: peak.frequency_hz,
-                    amplitude: peak.amplitude,
-                    level_db,
-                    threshold_db: b.threshold_db,
-                    tail: b.tail(level_db),
-                    detected: level_db >= b.threshold_db,
-                    discounted,
+                    line: LineTest::of(peak, b, discounted),
                 });
             }
         }
@@ -347,18 +360,11 @@ fn harmonic(
     background: Background,
     discounted: Option<Discount>,
 ) -> HarmonicEvidence {
-    let level_db = level_db(peak.amplitude, background.median);
     HarmonicEvidence {
         order,
-        frequency_hz: peak.frequency_hz,
-        amplitude: peak.amplitude,
+        line: LineTest::of(peak, background, discounted),
         background: background.median,
-        level_db,
-        threshold_db: background.threshold_db,
-        tail: background.tail(level_db),
-        detected: level_db >= background.threshold_db,
         shared_with: None,
-        discounted,
     }
 }
 

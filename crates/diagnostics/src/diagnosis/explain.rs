@@ -135,10 +135,10 @@ impl Diagnosis {
             let nominal = h.order as f64 * e.nominal_hz;
             let _ = writeln!(out, "    {}", self.line(&name, h, nominal));
         }
-        for s in e.sidebands.iter().filter(|s| s.detected) {
+        for s in e.sidebands.iter().filter(|s| s.line.detected) {
             let name = sideband_name(e.kind, s.harmonic, s.offset);
-            let state = match s.discounted {
-                Some(d) => self.discount(d, s.frequency_hz, s.frequency_hz),
+            let state = match s.line.discounted {
+                Some(d) => self.discount(d, s.line.frequency_hz, s.line.frequency_hz),
                 None if e
                     .harmonics
                     .iter()
@@ -151,7 +151,7 @@ impl Diagnosis {
             let _ = writeln!(
                 out,
                 "    {name} {:.1} dB (threshold {:.1} dB) at {:.2} {unit}: {state}",
-                s.level_db, s.threshold_db, s.frequency_hz
+                s.line.level_db, s.line.threshold_db, s.line.frequency_hz
             );
         }
         if let Some(cage) = &e.cage {
@@ -163,10 +163,10 @@ impl Diagnosis {
     /// `BPFO 47.7 dB at 107.61 Hz: counted` (or shared, discounted, not detected), for
     /// a line sought at `nominal_hz`.
     fn line(&self, name: &str, h: &HarmonicEvidence, nominal_hz: f64) -> String {
-        let state = if !h.detected {
+        let state = if !h.line.detected {
             "not detected".to_string()
-        } else if let Some(d) = h.discounted {
-            self.discount(d, h.frequency_hz, nominal_hz)
+        } else if let Some(d) = h.line.discounted {
+            self.discount(d, h.line.frequency_hz, nominal_hz)
         } else if let Some(k) = h.shared_with {
             format!("shared with {k}")
         } else {
@@ -174,9 +174,9 @@ impl Diagnosis {
         };
         format!(
             "{name} {:.1} dB (threshold {:.1} dB) at {:.2} {}: {state}",
-            h.level_db,
-            h.threshold_db,
-            h.frequency_hz,
+            h.line.level_db,
+            h.line.threshold_db,
+            h.line.frequency_hz,
             self.domain.unit()
         )
     }

@@ -85,8 +85,8 @@ impl fmt::Display for Support {
 /// strongest non-discounted principal candidate (fundamental; ball: BSF or 2×BSF).
 fn strength(e: &FaultEvidence) -> f64 {
     e.principal_candidates()
-        .filter(|h| h.discounted.is_none())
-        .map(|h| h.level_db)
+        .filter(|h| h.line.discounted.is_none())
+        .map(|h| h.line.level_db)
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
@@ -99,12 +99,8 @@ pub const MODULATION_LINES: usize = 2;
 /// not discounted (around any harmonic: this is the spectrum's content, before any
 /// attribution). The outer race, a fixed defect under a fixed load, has none.
 pub(super) fn modulation_present(e: &FaultEvidence) -> bool {
-    let sidebands = e
-        .sidebands
-        .iter()
-        .filter(|s| s.detected && s.discounted.is_none())
-        .count();
-    let cage = e.cage.is_some_and(|c| c.detected && c.discounted.is_none());
+    let sidebands = e.sidebands.iter().filter(|s| s.line.stands()).count();
+    let cage = e.cage.is_some_and(|c| c.line.stands());
     e.kind.sideband_line().is_some() && sidebands + usize::from(cage) >= MODULATION_LINES
 }
 
@@ -221,12 +217,12 @@ pub(super) fn grade_family(e: &mut FaultEvidence, cfg: &DiagnosisConfig) {
     let counted: Vec<&HarmonicEvidence> = e.harmonics.iter().filter(|h| h.counted()).collect();
     let n = counted.len();
     e.detected_harmonics = n;
-    e.score_db = counted.iter().fold(0.0, |sum, h| sum + h.level_db);
+    e.score_db = counted.iter().fold(0.0, |sum, h| sum + h.line.level_db);
     let orders: Vec<usize> = counted.iter().map(|h| h.order).collect();
     e.detected_sidebands = e
         .sidebands
         .iter()
-        .filter(|s| s.detected && s.discounted.is_none() && orders.contains(&s.harmonic))
+        .filter(|s| s.line.stands() && orders.contains(&s.harmonic))
         .count();
     e.support = match n {
         0 => Support::Nothing,
@@ -235,7 +231,9 @@ pub(super) fn grade_family(e: &mut FaultEvidence, cfg: &DiagnosisConfig) {
         _ => Support::Harmonics,
     };
     e.p_value = e.search.false_alarm(needed_tail(e));
-    let principal_clear = e.principal().is_some_and(|h| h.level_db >= cfg.clear_db());
+    let principal_clear = e
+        .principal()
+        .is_some_and(|h| h.line.level_db >= cfg.clear_db());
     e.grade = if principal_clear && n >= 2 {
         Grade::Clear
     } else if e.support.corroborates() {
@@ -264,7 +262,7 @@ pub(super) fn require_cyclostationarity(evidence: &mut [FaultEvidence], c: &Cycl
 /// is corroborated at `alpha` exactly when `F(tail) ≤ alpha`, since a line is
 /// detected exactly when its tail is at most `F⁻¹(alpha)`.
 fn needed_tail(e: &FaultEvidence) -> f64 {
-    let eligible = |h: &&HarmonicEvidence| h.shared_with.is_none() && h.discounted.is_none();
+    let eligible = |h: &&HarmonicEvidence| h.shared_with.is_none() && h.line.discounted.is_none();
     let second = |mut t: Vec<f64>| -> f64 {
         t.sort_by(f64::total_cmp);
         t.get(1).copied().unwrap_or(1.0)
@@ -273,14 +271,14 @@ fn needed_tail(e: &FaultEvidence) -> f64 {
         e.harmonics
             .iter()
             .filter(eligible)
-            .map(|h| h.tail)
+            .map(|h| h.line.tail)
             .collect(),
     );
     let cage = e
         .cage
         .iter()
-        .filter(|c| c.discounted.is_none())
-        .map(|c| c.tail);
+        .filter(|c| c.line.discounted.is_none())
+        .map(|c| c.line.tail);
     let modulation = e
         .harmonics
         .iter()
@@ -289,11 +287,11 @@ fn needed_tail(e: &FaultEvidence) -> f64 {
             let lines: Vec<f64> = e
                 .sidebands
                 .iter()
-                .filter(|s| s.harmonic == h.order && s.discounted.is_none())
-                .map(|s| s.tail)
+                .filter(|s| s.harmonic == h.order && s.line.discounted.is_none())
+                .map(|s| s.line.tail)
                 .chain(cage.clone())
                 .collect();
-            h.tail.max(second(lines))
+            h.line.tail.max(second(lines))
         })
         .fold(1.0, f64::min);
     harmonics.min(modulation)
@@ -303,7 +301,7 @@ fn needed_tail(e: &FaultEvidence) -> f64 {
 mod tests {
     use super::*;
 
-    use crate::diagnosis::{HarmonicEvidence, SidebandEvidence};
+    use crate::diagnosis::{HarmonicEvidence, LineTest, SidebandEvidence};
     use crate::significance::FamilySearch;
 
     fn family(
@@ -321,15 +319,9 @@ mod tests {
                 .enumerate()
                 .map(|(i, &level_db)| HarmonicEvidence {
                     order: i + 1,
-                    frequency_hz: (i + 1) as f64 * estimated_hz,
-                    amplitude: 1.0,
+                    line: line_at((i + 1) as f64 * estimated_hz, level_db),
                     background: 1.0,
-                    level_db,
-                    threshold_db: 10.0,
-                    tail: tail_of(level_db),
-                    detected: level_db >= 10.0,
                     shared_with: None,
-                    discounted: None,
                 })
                 .collect(),
             sidebands: Vec::new(),
@@ -342,6 +334,20 @@ mod tests {
             search: FamilySearch::default(),
             bin_alpha: 0.0,
             p_value: 1.0,
+        }
+    }
+
+    /// A line at `frequency_hz` of `level_db` over a unit background, not discounted
+    /// (detected at 10 dB).
+    fn line_at(frequency_hz: f64, level_db: f64) -> LineTest {
+        LineTest {
+            frequency_hz,
+            amplitude: 1.0,
+            level_db,
+            threshold_db: 10.0,
+            tail: tail_of(level_db),
+            detected: level_db >= 10.0,
+            discounted: None,
         }
     }
 
@@ -392,13 +398,7 @@ mod tests {
             .map(|(&level_db, offset)| SidebandEvidence {
                 harmonic: h,
                 offset,
-                frequency_hz: 0.0,
-                amplitude: 1.0,
-                level_db,
-                threshold_db: 10.0,
-                tail: tail_of(level_db),
-                detected: level_db >= 10.0,
-                discounted: None,
+                line: line_at(0.0, level_db),
             })
             .collect()
     }
@@ -438,15 +438,9 @@ mod tests {
         let image_hz = 2.0 * freqs.bsf + 2.0 * freqs.ftf;
         let cage = HarmonicEvidence {
             order: 1,
-            frequency_hz: freqs.ftf,
-            amplitude: 1.0,
+            line: line_at(freqs.ftf, 30.0),
             background: 1.0,
-            level_db: 30.0,
-            threshold_db: 10.0,
-            tail: tail_of(30.0),
-            detected: true,
             shared_with: None,
-            discounted: None,
         };
         let cfg = DiagnosisConfig::default();
         for (ball_modulated, inner_modulated, shared) in [

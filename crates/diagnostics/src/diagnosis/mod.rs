@@ -169,7 +169,7 @@ mod verdict;
 use bearing_kinematics::check;
 
 pub use config::{DiagnosisConfig, Prewhitening, CEPSTRUM_TAPER_ALPHA, DEFAULT_ALPHA};
-pub use evidence::{FaultEvidence, HarmonicEvidence, SidebandEvidence};
+pub use evidence::{FaultEvidence, HarmonicEvidence, LineTest, SidebandEvidence};
 pub use grading::{Grade, Support, MODULATION_LINES, MODULATION_ORDER};
 pub use interference::{Cyclostationarity, Interference, MainsSource};
 pub use orders::{diagnose_in_orders, Domain};

@@ -168,11 +168,8 @@ fn race_on_ball_lines(
         .iter()
         .filter(|e| e.kind.is_race())
         .filter_map(|e| {
-            let detected: Vec<&HarmonicEvidence> = e
-                .harmonics
-                .iter()
-                .filter(|h| h.detected && h.discounted.is_none())
-                .collect();
+            let detected: Vec<&HarmonicEvidence> =
+                e.harmonics.iter().filter(|h| h.line.stands()).collect();
             let on_ball = detected.len() >= 2
                 && detected
                     .iter()

@@ -20,17 +20,17 @@ fn derive(e: &FaultEvidence, clear_db: f64) -> Derived {
     let counted: Vec<_> = e
         .harmonics
         .iter()
-        .filter(|h| h.detected && h.shared_with.is_none() && h.discounted.is_none())
+        .filter(|h| h.line.detected && h.shared_with.is_none() && h.line.discounted.is_none())
         .collect();
     let orders: Vec<usize> = counted.iter().map(|h| h.order).collect();
     let sidebands = e
         .sidebands
         .iter()
-        .filter(|s| s.detected && s.discounted.is_none() && orders.contains(&s.harmonic))
+        .filter(|s| s.line.detected && s.line.discounted.is_none() && orders.contains(&s.harmonic))
         .count();
-    let cage = e
-        .cage
-        .map_or(0, |c| usize::from(c.detected && c.discounted.is_none()));
+    let cage = e.cage.map_or(0, |c| {
+        usize::from(c.line.detected && c.line.discounted.is_none())
+    });
     let modulation = sidebands + cage;
     let n = counted.len();
     let support = match (n, modulation) {
@@ -44,7 +44,7 @@ fn derive(e: &FaultEvidence, clear_db: f64) -> Derived {
     let principal = counted
         .iter()
         .filter(|h| h.order <= principal_orders)
-        .map(|h| h.level_db)
+        .map(|h| h.line.level_db)
         .fold(f64::NEG_INFINITY, f64::max);
     let grade = if principal >= clear_db && n >= 2 {
         Grade::Clear
@@ -56,7 +56,7 @@ fn derive(e: &FaultEvidence, clear_db: f64) -> Derived {
     Derived {
         kind: e.kind,
         grade,
-        score: counted.iter().map(|h| h.level_db).sum(),
+        score: counted.iter().map(|h| h.line.level_db).sum(),
         support,
         counted: n,
         sidebands,
@@ -122,7 +122,7 @@ pub fn assert_verdict_follows_from_evidence(case: &str, d: &Diagnosis) {
             let detected: Vec<_> = e
                 .harmonics
                 .iter()
-                .filter(|h| h.detected && h.discounted.is_none())
+                .filter(|h| h.line.detected && h.line.discounted.is_none())
                 .collect();
             detected.len() >= 2
                 && detected
