@@ -49,6 +49,8 @@ use clap::Parser;
 
 #[path = "common/cli.rs"]
 mod cli;
+#[path = "identify_rig/positions.rs"]
+mod positions;
 
 /// Identify resonances, levels and noise from a healthy and faulty records.
 #[derive(Parser, Debug)]
@@ -90,6 +92,30 @@ struct Args {
     /// 9 kg, for FE; the preset's for DE)
     #[arg(long)]
     housing_mass: Option<f64>,
+    /// Step 8a: the operating clearance from the 12:00/6:00 BPFO line ratio (drive end)
+    #[arg(long)]
+    clearance: bool,
+    /// Clearances scanned by --clearance, µm, loosest first
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true,
+          default_values_t = [10.0, 5.0, 0.0, -1.0, -1.5, -2.0, -2.5, -3.0])]
+    clearances: Vec<f64>,
+    /// Step 8b: the housing's coupling (principal axes of the resonance links) from the
+    /// 3:00 record against the 6:00 one (drive end)
+    #[arg(long)]
+    coupling: bool,
+    /// Frequency ratios across/along the principal axis tried by --coupling
+    #[arg(long, value_delimiter = ',', default_values_t = [0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 1.0])]
+    ratios: Vec<f64>,
+    /// Principal-axis directions tried by --coupling, degrees from +x
+    #[arg(long, value_delimiter = ',', default_values_t = [30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0])]
+    axes: Vec<f64>,
+    /// Clearance of the --coupling rigs, µm (default: the preset's)
+    #[arg(long, allow_hyphen_values = true)]
+    coupling_clearance: Option<f64>,
+    /// Duration of the position records compared by --clearance and --coupling, s (the
+    /// simulations add the rig's 0.1 s settling)
+    #[arg(long, default_value_t = 2.0)]
+    position_duration: f64,
 }
 
 /// Step 4: the housing mass `m_h` that gives the simulated noise-free record of the
@@ -370,12 +396,40 @@ fn run(a: Args) -> Result<(), Error> {
         (true, Some(p)) => Some(slip_widths(&a, p)?),
         _ => None,
     };
+    let (clearance, coupling) = if a.clearance || a.coupling {
+        let rec = |n: &str| load(&dir.join(format!("{n}.npz")), "DE", fs);
+        let (six, three, twelve) = (
+            rec("1797_OR_at6_7_DE12")?,
+            rec("1797_OR_at3_7_DE12")?,
+            rec("1797_OR_at12_7_DE12")?,
+        );
+        let samples = (a.position_duration * fs).round() as usize;
+        let rpm = bearing_vibration::rig::RIG_RPM;
+        let m = positions::measured([&six, &three, &twelve], samples, fs, rpm, h.rms)?;
+        let duration = a.position_duration + CwruRig::new().settle_s();
+        let c = if a.clearance {
+            Some(positions::clearance(&m, &a.clearances, duration)?)
+        } else {
+            None
+        };
+        let k = if a.coupling {
+            let cl = a.coupling_clearance;
+            Some(positions::coupling(&m, cl, &a.ratios, &a.axes, duration)?)
+        } else {
+            None
+        };
+        (c, k)
+    } else {
+        (None, None)
+    };
     if a.json {
         let out = serde_json::json!({
             "healthy": {"summary": h, "noise_density_g_per_sqrt_hz": rho},
             "faulty": rows,
             "slip_widths": widths,
             "housing_level": level,
+            "clearance": clearance,
+            "coupling": coupling,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
     }

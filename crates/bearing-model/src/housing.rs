@@ -44,12 +44,15 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use std::ops::Bound::Excluded;
 
 /// One resonance of the transmission path: a mass on a spring and damper to the body
-/// before it in the chain, set by its fixed-base natural frequency and damping ratio.
+/// before it in the chain, set by its fixed-base natural frequency and damping ratio;
+/// isotropic, or with principal axes ([`Resonance::with_anisotropy`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Resonance {
     mass_kg: f64,
     natural_frequency_hz: f64,
     damping_ratio: f64,
+    frequency_ratio: f64,
+    principal_axis_rad: f64,
 }
 
 impl Resonance {
@@ -73,7 +76,26 @@ impl Resonance {
                 (Excluded(0.0), Excluded(1.0)),
                 "must lie in (0, 1) (a lightly damped resonance)",
             )?,
+            frequency_ratio: 1.0,
+            principal_axis_rad: 0.0,
         })
+    }
+    /// Gives the link principal axes (module docs, *Anisotropic links*): along
+    /// `u = (cos φ, sin φ)`, `principal_axis_rad` = φ from +x counter-clockwise, the natural
+    /// frequency stays `f_k`; across it, along `u⊥`, it is `ρ f_k`, `ρ = frequency_ratio`,
+    /// at the same damping ratio. `ρ = 1` is the isotropic link, bit for bit.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`]: `resonance_frequency_ratio` unless finite and `> 0`;
+    /// `resonance_axis_rad` unless finite.
+    pub fn with_anisotropy(
+        mut self,
+        frequency_ratio: f64,
+        principal_axis_rad: f64,
+    ) -> Result<Self, ModelError> {
+        self.frequency_ratio = check::positive("resonance_frequency_ratio", frequency_ratio)?;
+        self.principal_axis_rad = check::finite("resonance_axis_rad", principal_axis_rad)?;
+        Ok(self)
     }
     /// Mass `m_k`, kg.
     pub fn mass_kg(&self) -> f64 {
@@ -87,12 +109,34 @@ impl Resonance {
     pub fn damping_ratio(&self) -> f64 {
         self.damping_ratio
     }
-    /// Stiffness `k_k = m_k (2π f_k)²`, N/m.
+    /// Ratio `ρ` of the natural frequency across the principal axis to `f_k` (1: an
+    /// isotropic link).
+    pub fn frequency_ratio(&self) -> f64 {
+        self.frequency_ratio
+    }
+    /// Direction `φ` of the principal axis (the one at `f_k`), rad from +x
+    /// counter-clockwise (no meaning while `ρ = 1`).
+    pub fn principal_axis_rad(&self) -> f64 {
+        self.principal_axis_rad
+    }
+    /// The link's stiffness and damping matrices in `(x, y)` (module docs).
+    pub(crate) fn link(&self) -> (LinkMatrix, LinkMatrix) {
+        let (k, c) = (self.stiffness_n_per_m(), self.damping_n_s_per_m());
+        if self.frequency_ratio == 1.0 {
+            return (LinkMatrix::isotropic(k), LinkMatrix::isotropic(c));
+        }
+        let (r, phi) = (self.frequency_ratio, self.principal_axis_rad);
+        (
+            LinkMatrix::principal(k, r * r * k, phi),
+            LinkMatrix::principal(c, r * c, phi),
+        )
+    }
+    /// Stiffness `k_k = m_k (2π f_k)²`, N/m (along the principal axis).
     pub fn stiffness_n_per_m(&self) -> f64 {
         let w = 2.0 * PI * self.natural_frequency_hz;
         self.mass_kg * w * w
     }
-    /// Damping `c_k = 2 ζ_k m_k (2π f_k)`, N·s/m.
+    /// Damping `c_k = 2 ζ_k m_k (2π f_k)`, N·s/m (along the principal axis).
     pub fn damping_n_s_per_m(&self) -> f64 {
         2.0 * self.damping_ratio * self.mass_kg * 2.0 * PI * self.natural_frequency_hz
     }
@@ -176,14 +220,75 @@ impl Housing {
     }
 }
 
+/// A link's symmetric 2×2 matrix in `(x, y)` (stiffness, N/m, or damping, N·s/m):
+/// `v I` for an isotropic link, `R(φ) diag(a, b) R(φ)ᵀ` with principal axes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct LinkMatrix {
+    xx: f64,
+    xy: f64,
+    yy: f64,
+    isotropic: bool,
+}
+
+impl LinkMatrix {
+    /// `v I`.
+    pub(crate) fn isotropic(v: f64) -> Self {
+        Self {
+            xx: v,
+            xy: 0.0,
+            yy: v,
+            isotropic: true,
+        }
+    }
+    /// `R(φ) diag(along, across) R(φ)ᵀ`: `along` on `(cos φ, sin φ)`, `across` on the
+    /// perpendicular.
+    pub(crate) fn principal(along: f64, across: f64, phi_rad: f64) -> Self {
+        let (s, c) = phi_rad.sin_cos();
+        Self {
+            xx: along * c * c + across * s * s,
+            xy: (along - across) * c * s,
+            yy: along * s * s + across * c * c,
+            isotropic: false,
+        }
+    }
+    /// The matrix times `d`.
+    #[inline]
+    pub(crate) fn apply(&self, d: [f64; 2]) -> [f64; 2] {
+        if self.isotropic {
+            [self.xx * d[0], self.xx * d[1]]
+        } else {
+            [
+                self.xx * d[0] + self.xy * d[1],
+                self.xy * d[0] + self.yy * d[1],
+            ]
+        }
+    }
+    /// The quadratic form `dᵀ M d`.
+    #[inline]
+    pub(crate) fn quadratic(&self, d: [f64; 2]) -> f64 {
+        let m = self.apply(d);
+        d[0] * m[0] + d[1] * m[1]
+    }
+}
+
 /// One linear body of the model's chain (housing or resonance): mass, the spring and
 /// damper to the body before it (the ground for the housing), derived at build time.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Body {
     pub mass: f64,
     pub inv_mass: f64,
-    pub stiffness: f64,
-    pub damping: f64,
+    pub stiffness: LinkMatrix,
+    pub damping: LinkMatrix,
+}
+
+impl Body {
+    /// Force (N) of the body's link on it, for the stretch `dp` (m) and its rate `dv`
+    /// (m/s): `−K dp − C dv`.
+    #[inline]
+    pub(crate) fn link_force(&self, dp: [f64; 2], dv: [f64; 2]) -> [f64; 2] {
+        let (kd, cd) = (self.stiffness.apply(dp), self.damping.apply(dv));
+        [-kd[0] - cd[0], -kd[1] - cd[1]]
+    }
 }
 
 /// The housing as the model uses it: the chain of bodies (housing first) and the
@@ -207,14 +312,17 @@ impl HousingModel {
         let mut bodies = vec![Body {
             mass: spec.mass_kg,
             inv_mass: 1.0 / spec.mass_kg,
-            stiffness: spec.stiffness_n_per_m,
-            damping: spec.damping_n_s_per_m,
+            stiffness: LinkMatrix::isotropic(spec.stiffness_n_per_m),
+            damping: LinkMatrix::isotropic(spec.damping_n_s_per_m),
         }];
-        bodies.extend(spec.resonances.iter().map(|r| Body {
-            mass: r.mass_kg,
-            inv_mass: 1.0 / r.mass_kg,
-            stiffness: r.stiffness_n_per_m(),
-            damping: r.damping_n_s_per_m(),
+        bodies.extend(spec.resonances.iter().map(|r| {
+            let (stiffness, damping) = r.link();
+            Body {
+                mass: r.mass_kg,
+                inv_mass: 1.0 / r.mass_kg,
+                stiffness,
+                damping,
+            }
         }));
         let (s, c) = spec.sensor_direction_rad.sin_cos();
         Self {

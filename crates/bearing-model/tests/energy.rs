@@ -9,7 +9,7 @@
 use bearing_kinematics::units;
 use bearing_model::{
     presets, BearingModel, Defect, EdgeRadius, Energies, HalfSine, Housing, LinearRamp,
-    ModelBuilder, RollingElements, SinusoidalSpeed, Slip,
+    ModelBuilder, Resonance, RollingElements, SinusoidalSpeed, Slip,
 };
 use ode::{DormandPrince54, IntegratorExt};
 
@@ -426,6 +426,60 @@ fn jacobi_integral_balance_with_a_housing() {
         .with_defect(presets::paper_defect(1.5 * std::f64::consts::PI).unwrap())
         .unwrap()
         .with_housing(housing())
+        .unwrap()
+        .build()
+        .unwrap();
+    let (w, wrong) = jacobi_and_energy_mismatch(&model, 0.025);
+    assert!(w < 1e-6, "Jacobi balance violated: {w}");
+    assert!(wrong > 100.0 * w, "{wrong} vs {w}");
+}
+
+/// The test housing with anisotropic resonance links: principal axes at 40° and 115°,
+/// the transverse frequencies 0.8 and 1.3 times the principal ones.
+fn anisotropic_housing() -> Housing {
+    let r = |m, f, z, ratio, axis_deg: f64| {
+        Resonance::new(m, f, z)
+            .unwrap()
+            .with_anisotropy(ratio, axis_deg.to_radians())
+            .unwrap()
+    };
+    Housing::new(5.0, 2e8, 2e3)
+        .unwrap()
+        .with_resonance(r(0.05, 3000.0, 0.03, 0.8, 40.0))
+        .unwrap()
+        .with_resonance(r(0.01, 8000.0, 0.05, 1.3, 115.0))
+        .unwrap()
+}
+
+#[test]
+fn power_balance_with_anisotropic_resonances() {
+    // the links' stiffness and damping are 2×2 matrices R diag(k, ρ²k) Rᵀ, R diag(c, ρc) Rᵀ:
+    // the right-hand side's forces −K Δp − C Δṗ against the energies' ½ ΔpᵀKΔp and
+    // ½ ΔṗᵀCΔṗ (dE/dt = −2F + Q·q̇ holds only if the forces derive from them)
+    let model = presets::cwru_6205_builder()
+        .unwrap()
+        .with_shaft_speed_rad_s(0.0)
+        .unwrap()
+        .with_housing(anisotropic_housing())
+        .unwrap()
+        .build()
+        .unwrap();
+    let l = *model.state_layout();
+    let mut y0 = model.static_equilibrium().unwrap().state;
+    y0[0] += 5e-8;
+    y0[l.velocity_index(l.body_index(1))] = 1e-3; // the 3 kHz resonance moving along x
+    y0[l.velocity_index(l.body_index(2)) + 1] = -1e-3; // the 8 kHz one along y
+    assert_power_balance(&model, &y0);
+}
+
+#[test]
+fn jacobi_integral_balance_with_an_anisotropic_housing() {
+    // as with the isotropic housing: rotation, a spall on the load line, impacts
+    let model = presets::cwru_6205_builder()
+        .unwrap()
+        .with_defect(presets::paper_defect(1.5 * std::f64::consts::PI).unwrap())
+        .unwrap()
+        .with_housing(anisotropic_housing())
         .unwrap()
         .build()
         .unwrap();

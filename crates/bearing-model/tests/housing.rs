@@ -227,13 +227,28 @@ fn a_heavy_stiff_housing_is_the_rigid_housing() {
     assert!(rms(b.sensor.as_ref().unwrap()) < 1e-5 * rms(&a.ay));
 }
 
-#[test]
-fn resonance_free_decay_is_the_single_dof_closed_form() {
-    // a 3 kHz, ζ = 0.05 resonance of 0.1 kg on a 1e5 kg housing (effectively a fixed
-    // base: the housing moves 1e-6 as much), no load, no rotation, nothing in contact:
-    // started 1 µm off along x, it decays as the closed form; the sensor (along 0°) reads
-    // its acceleration ẍ = −2ζω ẋ − ω² x
-    let (f, zeta, x0) = (3000.0, 0.05, 1e-6);
+/// The free decay from `x₀` at rest of a single-DOF oscillator `(f, ζ)`: displacement and
+/// velocity at `t`, `x(t) = x₀ e^(−ζωt) (cos ω_d t + ζ/√(1−ζ²) sin ω_d t)`.
+fn free_decay(f: f64, zeta: f64, x0: f64, t: f64) -> (f64, f64) {
+    let w = 2.0 * PI * f;
+    let s = (1.0 - zeta * zeta).sqrt();
+    let wd = w * s;
+    let e = (-zeta * w * t).exp();
+    let x = x0 * e * ((wd * t).cos() + zeta / s * (wd * t).sin());
+    let v = -x0 * e * w / s * (wd * t).sin();
+    (x, v)
+}
+
+/// A 0.1 kg resonance on a 1e5 kg housing (effectively a fixed base: the housing moves
+/// 1e-6 as much), no load, no rotation, nothing in contact, started `x0` off along x at
+/// rest, run 2 ms; the worst errors of its `(x, y)` displacement and of the sensor's
+/// reading (along `sensor_deg`) against `exact(t) -> ([x, y], [ẍ, ÿ])`.
+fn decay_errors(
+    resonance: Resonance,
+    sensor_deg: f64,
+    x0: f64,
+    exact: impl Fn(f64) -> ([f64; 2], [f64; 2]),
+) -> (f64, f64) {
     let m = presets::cwru_6205_builder()
         .unwrap()
         .with_load_n(0.0)
@@ -243,9 +258,9 @@ fn resonance_free_decay_is_the_single_dof_closed_form() {
         .with_housing(
             Housing::new(1e5, 1e12, 0.0)
                 .unwrap()
-                .with_resonance(Resonance::new(0.1, f, zeta).unwrap())
+                .with_resonance(resonance)
                 .unwrap()
-                .with_sensor_direction_rad(0.0)
+                .with_sensor_direction_rad(sensor_deg.to_radians())
                 .unwrap(),
         )
         .unwrap()
@@ -254,16 +269,8 @@ fn resonance_free_decay_is_the_single_dof_closed_form() {
     let l = *m.state_layout();
     let mut y0 = m.static_equilibrium().unwrap().state;
     let jr = l.body_index(1);
-    let x_eq = y0[jr];
+    let eq = [y0[jr], y0[jr + 1]];
     y0[jr] += x0;
-    let w = 2.0 * PI * f;
-    let wd = w * (1.0 - zeta * zeta).sqrt();
-    let exact = |t: f64| {
-        let e = (-zeta * w * t).exp();
-        let x = x0 * e * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
-        let v = -x0 * e * w / (1.0 - zeta * zeta).sqrt() * (wd * t).sin();
-        (x, v)
-    };
     use ode::{DormandPrince54, IntegratorExt};
     let dp = DormandPrince54::new()
         .with_rtol(1e-10)
@@ -271,19 +278,99 @@ fn resonance_free_decay_is_the_single_dof_closed_form() {
         .with_atol(1e-16)
         .unwrap();
     let sol = dp.solve_uniform(&m, 0.0, &y0, 2e-3, 200_000.0).unwrap();
+    let (s, c) = sensor_deg.to_radians().sin_cos();
     let mut worst = (0.0f64, 0.0f64);
     for (t, y) in sol.t.iter().zip(&sol.y) {
-        let (x, v) = exact(*t);
-        worst.0 = worst.0.max((y[jr] - x_eq - x).abs());
-        let a = m.sensor_acceleration(*t, y).unwrap().unwrap();
-        worst.1 = worst.1.max((a - (-2.0 * zeta * w * v - w * w * x)).abs());
+        let (p, a) = exact(*t);
+        for axis in 0..2 {
+            worst.0 = worst.0.max((y[jr + axis] - eq[axis] - p[axis]).abs());
+        }
+        let reading = m.sensor_acceleration(*t, y).unwrap().unwrap();
+        worst.1 = worst.1.max((reading - (a[0] * c + a[1] * s)).abs());
     }
+    worst
+}
+
+#[test]
+fn resonance_free_decay_is_the_single_dof_closed_form() {
+    // a 3 kHz, ζ = 0.05 resonance started 1 µm off along x decays as the closed form and
+    // stays on x; the sensor (along 0°) reads its acceleration ẍ = −2ζω ẋ − ω² x
+    let (f, zeta, x0) = (3000.0, 0.05, 1e-6);
+    let w = 2.0 * PI * f;
+    let worst = decay_errors(Resonance::new(0.1, f, zeta).unwrap(), 0.0, x0, |t| {
+        let (x, v) = free_decay(f, zeta, x0, t);
+        ([x, 0.0], [-2.0 * zeta * w * v - w * w * x, 0.0])
+    });
     assert!(worst.0 < 1e-4 * x0, "displacement error {} m", worst.0);
     assert!(
         worst.1 < 1e-4 * w * w * x0,
         "acceleration error {} m/s²",
         worst.1
     );
+}
+
+#[test]
+fn anisotropic_resonance_decays_along_its_principal_axes() {
+    // K = R(φ) diag(k, ρ²k) R(φ)ᵀ, C = R(φ) diag(c, ρc) R(φ)ᵀ: two uncoupled modes, along
+    // u = (cos φ, sin φ) at (f, ζ) and along u⊥ at (ρf, ζ). Started x₀ off along x, the mass
+    // moves as x₀ cos φ X_f(t) u − x₀ sin φ X_ρf(t) u⊥ (X the unit free decay): an x-push
+    // moves the vertical sensor (90°), by x₀ cos φ sin φ (X_f − X_ρf), which an isotropic
+    // link (ρ = 1) never does
+    let (f, zeta, x0) = (3000.0, 0.05, 1e-6);
+    for (rho, phi_deg) in [(0.8, 45.0), (1.3, 20.0), (0.6, 100.0)] {
+        let (s, c) = f64::to_radians(phi_deg).sin_cos();
+        let r = Resonance::new(0.1, f, zeta)
+            .unwrap()
+            .with_anisotropy(rho, phi_deg.to_radians())
+            .unwrap();
+        let mode = |fm: f64, amp: f64, t: f64| {
+            let w = 2.0 * PI * fm;
+            let (x, v) = free_decay(fm, zeta, amp, t);
+            (x, -2.0 * zeta * w * v - w * w * x)
+        };
+        let worst = decay_errors(r, 90.0, x0, |t| {
+            let (a, aa) = mode(f, x0 * c, t); // along u
+            let (b, ba) = mode(rho * f, -x0 * s, t); // along u⊥ = (−sin φ, cos φ)
+            (
+                [a * c - b * s, a * s + b * c],
+                [aa * c - ba * s, aa * s + ba * c],
+            )
+        });
+        let w = 2.0 * PI * f * rho.max(1.0);
+        assert!(
+            worst.0 < 1e-4 * x0,
+            "ρ {rho}, φ {phi_deg}: displacement error {} m",
+            worst.0
+        );
+        assert!(
+            worst.1 < 1e-4 * w * w * x0,
+            "ρ {rho}, φ {phi_deg}: acceleration error {} m/s²",
+            worst.1
+        );
+    }
+}
+
+#[test]
+fn anisotropy_is_validated_by_name_and_unit_ratio_is_isotropic() {
+    use bearing_model::ModelError;
+    let r = Resonance::new(0.1, 3000.0, 0.05).unwrap();
+    for (e, name) in [
+        (r.with_anisotropy(0.0, 0.3), "resonance_frequency_ratio"),
+        (
+            r.with_anisotropy(f64::NAN, 0.3),
+            "resonance_frequency_ratio",
+        ),
+        (r.with_anisotropy(-1.0, 0.3), "resonance_frequency_ratio"),
+        (r.with_anisotropy(0.8, f64::INFINITY), "resonance_axis_rad"),
+    ] {
+        match e {
+            Err(ModelError::Parameter(p)) => assert_eq!(p.name, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+    // ρ = 1 at any axis is the isotropic link: the same free decay, bit for bit
+    let run = |r: Resonance| decay_errors(r, 30.0, 1e-6, |_| ([0.0; 2], [0.0; 2]));
+    assert_eq!(run(r), run(r.with_anisotropy(1.0, 0.7).unwrap()));
 }
 
 #[test]

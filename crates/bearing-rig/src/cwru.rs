@@ -97,6 +97,22 @@ pub const RESONANCES: [(f64, f64, f64); 3] = [
     (0.00266, 3434.0, 0.029),
 ];
 
+/// Ratio of the resonance links' natural frequencies across and along their principal
+/// axis (`RigDynamics::with_resonance_frequency_ratio`): identified, with
+/// [`RESONANCE_AXIS_DEG`], from the 3:00 record's BPFO line and RMS against the 6:00
+/// record's (`docs/identification.md`, step 8; `identify_rig --coupling`).
+pub const RESONANCE_FREQUENCY_RATIO: f64 = 0.8;
+
+/// Direction of the resonance links' principal axis, degrees from +x (3:00)
+/// counter-clockwise (`docs/identification.md`, step 8).
+pub const RESONANCE_AXIS_DEG: f64 = 45.0;
+
+/// Operating diametral clearance of the drive-end bearing as mounted, µm (negative: a
+/// slight preload): identified from the 12:00 record's BPFO line against the 6:00
+/// record's, which the housing's coupling does not change (`docs/identification.md`,
+/// step 8; `identify_rig --clearance`).
+pub const DIAMETRAL_CLEARANCE_UM: f64 = -2.2;
+
 /// The housing of the rig (module docs), sensor vertical (90°).
 ///
 /// # Errors
@@ -149,6 +165,7 @@ pub struct CwruRig {
     slip_seed: u64,
     ball_axis_wander_deg: f64,
     roughness_um: f64,
+    diametral_clearance_um: Option<f64>,
     rotor: bearing_model::Rotor,
     contact_patch: bool,
     dynamics: RigDynamics,
@@ -206,6 +223,7 @@ impl CwruRig {
             slip_seed: 0,
             ball_axis_wander_deg: 0.0,
             roughness_um: 0.0,
+            diametral_clearance_um: Some(DIAMETRAL_CLEARANCE_UM),
             rotor: bearing_model::Rotor::default(),
             contact_patch: false,
             dynamics: RigDynamics::drive_end(),
@@ -240,6 +258,7 @@ impl CwruRig {
                 end,
                 load_n: end.load_n(),
                 dynamics: RigDynamics::fan_end(),
+                diametral_clearance_um: None,
                 chain: end.default_chain(),
                 ..Self::new()
             },
@@ -378,6 +397,26 @@ impl CwruRig {
         self.roughness_um
     }
 
+    /// Sets the bearing's operating diametral clearance, µm (negative: preloaded; the
+    /// drive end's default is the identified [`DIAMETRAL_CLEARANCE_UM`], the fan end keeps
+    /// its geometry's; `bearing_simulation::Scenario::with_diametral_clearance_um`).
+    ///
+    /// # Errors
+    /// The scenario's error naming `diametral_clearance_um` unless finite and above the
+    /// geometry's preload limit.
+    pub fn with_diametral_clearance_um(mut self, clearance_um: f64) -> Result<Self, Error> {
+        self.diametral_clearance_um = Some(bearing_simulation::scenario::check_clearance_um(
+            &self.end.bearing(),
+            clearance_um,
+        )?);
+        Ok(self)
+    }
+
+    /// The operating diametral clearance set, µm (`None`: the bearing's geometry's).
+    pub fn diametral_clearance_um(&self) -> Option<f64> {
+        self.diametral_clearance_um
+    }
+
     /// Sets the rotor's forces on the shaft (unbalance, misalignment, the motor's
     /// magnetic pull; `bearing_model::rotor`, in user units by
     /// [`bearing_simulation::scenario::RotorForces`]; default none, as the rig was
@@ -514,6 +553,10 @@ impl CwruRig {
             .with_roughness_um(self.roughness_um)?
             .with_rotor(self.rotor)?
             .with_run(self.run.clone());
+        let s = match self.diametral_clearance_um {
+            Some(um) => s.with_diametral_clearance_um(um)?,
+            None => s,
+        };
         Ok(match &self.fault {
             None => s,
             Some(f) => s.with_shared_defect(f.race(), f.position_deg(), self.seen_profile(f)?)?,
@@ -607,6 +650,7 @@ impl CwruRig {
             "slip_seed": self.slip_seed,
             "ball_axis_wander_deg": self.ball_axis_wander_deg,
             "roughness_um": self.roughness_um,
+            "diametral_clearance_um": self.diametral_clearance_um,
             "contact_patch": self.contact_patch,
             "load_n": self.load_n,
             "sensor_direction_deg": self.dynamics.sensor_direction_deg(),

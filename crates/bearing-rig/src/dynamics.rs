@@ -20,9 +20,16 @@
 //! more or less damped, as another motor of the same make or another mounting of the
 //! sensor would be. With every scale 1 and the gain 1 the rig is the identified one, bit
 //! for bit.
+//!
+//! The chain's links may share principal axes ([`RigDynamics::with_resonance_axis_deg`],
+//! [`RigDynamics::with_resonance_frequency_ratio`]): each link keeps `f_j` along the axis
+//! at `φ` (degrees from +x) and has `ρ f_j` across it, at the same damping ratio
+//! (`bearing_model::Resonance::with_anisotropy`), so that a horizontal force moves the
+//! vertical sensor. `ρ = 1` is the isotropic chain.
 
 use bearing_kinematics::check;
 use bearing_model::{Housing, Resonance};
+use std::ops::Bound::Included;
 
 use crate::Error;
 
@@ -37,6 +44,8 @@ pub struct RigDynamics {
     resonances: Vec<(f64, f64, f64)>,
     resonance_frequency_scale: f64,
     resonance_damping_scale: f64,
+    resonance_frequency_ratio: f64,
+    resonance_axis_deg: f64,
     sensor_direction_deg: f64,
     sensor_gain: f64,
 }
@@ -50,8 +59,9 @@ impl Default for RigDynamics {
 impl RigDynamics {
     /// The drive end of the CWRU rig, as identified: [`crate::HOUSING_MASS_KG`],
     /// [`crate::HOUSING_FREQUENCY_HZ`], [`crate::HOUSING_DAMPING_RATIO`], the chain
-    /// [`crate::RESONANCES`], the sensor vertical ([`crate::CwruRig::SENSOR_DIRECTION_DEG`]),
-    /// gain 1.
+    /// [`crate::RESONANCES`] with the principal axes [`crate::RESONANCE_AXIS_DEG`] and
+    /// [`crate::RESONANCE_FREQUENCY_RATIO`], the sensor vertical
+    /// ([`crate::CwruRig::SENSOR_DIRECTION_DEG`]), gain 1.
     pub fn drive_end() -> Self {
         Self {
             housing_mass_kg: crate::HOUSING_MASS_KG,
@@ -60,6 +70,8 @@ impl RigDynamics {
             resonances: crate::RESONANCES.to_vec(),
             resonance_frequency_scale: 1.0,
             resonance_damping_scale: 1.0,
+            resonance_frequency_ratio: crate::RESONANCE_FREQUENCY_RATIO,
+            resonance_axis_deg: crate::RESONANCE_AXIS_DEG,
             sensor_direction_deg: crate::CwruRig::SENSOR_DIRECTION_DEG,
             sensor_gain: 1.0,
         }
@@ -70,7 +82,8 @@ impl RigDynamics {
     /// [`crate::fan_end::FE_HOUSING_FREQUENCY_HZ`],
     /// [`crate::fan_end::FE_HOUSING_DAMPING_RATIO`], the chain
     /// [`crate::fan_end::FE_RESONANCES`], the sensor vertical
-    /// ([`crate::fan_end::FE_SENSOR_DIRECTION_DEG`]), gain 1.
+    /// ([`crate::fan_end::FE_SENSOR_DIRECTION_DEG`]), gain 1; its chain isotropic (the fan
+    /// end's coupling is not identified).
     pub fn fan_end() -> Self {
         use crate::fan_end as fe;
         Self {
@@ -80,6 +93,8 @@ impl RigDynamics {
             resonances: fe::FE_RESONANCES.to_vec(),
             resonance_frequency_scale: 1.0,
             resonance_damping_scale: 1.0,
+            resonance_frequency_ratio: 1.0,
+            resonance_axis_deg: 0.0,
             sensor_direction_deg: fe::FE_SENSOR_DIRECTION_DEG,
             sensor_gain: 1.0,
         }
@@ -152,6 +167,32 @@ impl RigDynamics {
         Ok(self)
     }
 
+    /// Sets the ratio `ρ` of every link's natural frequency across its principal axis to
+    /// the one along it (module docs; 1: isotropic links).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`resonance_frequency_ratio`) unless finite and in
+    /// `[0.2, 5]`.
+    pub fn with_resonance_frequency_ratio(mut self, ratio: f64) -> Result<Self, Error> {
+        self.resonance_frequency_ratio = check::in_range(
+            "resonance_frequency_ratio",
+            ratio,
+            (Included(0.2), Included(5.0)),
+            "must lie in [0.2, 5]",
+        )?;
+        Ok(self)
+    }
+
+    /// Sets the direction of the links' principal axis, degrees from +x (3:00)
+    /// counter-clockwise (module docs).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`resonance_axis_deg`) unless finite.
+    pub fn with_resonance_axis_deg(mut self, axis_deg: f64) -> Result<Self, Error> {
+        self.resonance_axis_deg = check::finite("resonance_axis_deg", axis_deg)?;
+        Ok(self)
+    }
+
     /// Sets the accelerometer's measuring direction, degrees (0° = +x = 3:00, 90° =
     /// 12:00).
     ///
@@ -192,6 +233,15 @@ impl RigDynamics {
     pub fn resonance_damping_scale(&self) -> f64 {
         self.resonance_damping_scale
     }
+    /// The ratio `ρ` of the links' natural frequencies across and along their principal
+    /// axis (1: isotropic).
+    pub fn resonance_frequency_ratio(&self) -> f64 {
+        self.resonance_frequency_ratio
+    }
+    /// The direction of the links' principal axis, degrees from +x.
+    pub fn resonance_axis_deg(&self) -> f64 {
+        self.resonance_axis_deg
+    }
     /// The accelerometer's measuring direction, degrees.
     pub fn sensor_direction_deg(&self) -> f64 {
         self.sensor_direction_deg
@@ -225,8 +275,11 @@ impl RigDynamics {
         let w = 2.0 * std::f64::consts::PI * self.housing_frequency_hz;
         let m = self.housing_mass_kg;
         let mut h = Housing::new(m, m * w * w, 2.0 * self.housing_damping_ratio * m * w)?;
+        let axis_rad = self.resonance_axis_deg.to_radians();
         for (m, f, z) in self.resonances() {
-            h = h.with_resonance(Resonance::new(m, f, z)?)?;
+            let r = Resonance::new(m, f, z)?
+                .with_anisotropy(self.resonance_frequency_ratio, axis_rad)?;
+            h = h.with_resonance(r)?;
         }
         Ok(h.with_sensor_direction_rad(self.sensor_direction_deg.to_radians())?)
     }
@@ -289,6 +342,18 @@ mod tests {
                 "sensor_direction_deg",
             ),
             (name(d().with_sensor_gain(0.0).unwrap_err()), "sensor_gain"),
+            (
+                name(d().with_resonance_frequency_ratio(0.1).unwrap_err()),
+                "resonance_frequency_ratio",
+            ),
+            (
+                name(d().with_resonance_frequency_ratio(f64::NAN).unwrap_err()),
+                "resonance_frequency_ratio",
+            ),
+            (
+                name(d().with_resonance_axis_deg(f64::NAN).unwrap_err()),
+                "resonance_axis_deg",
+            ),
         ];
         for (got, want) in cases {
             assert_eq!(got.as_deref(), Some(want));

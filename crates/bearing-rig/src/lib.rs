@@ -25,14 +25,16 @@ pub mod error;
 pub mod fan_end;
 pub mod identify;
 pub mod measurement;
+pub mod positions;
 
 pub use channel::{
     is_cwru_rig, measure_g, preset_slip_percent, with_sensor_direction, ChannelOptions,
 };
 pub use cwru::{
     cwru_housing, edm_fault, edm_pit, pit_position_deg, CwruRig, RigRecord, CWRU_DEPTH_M,
-    CWRU_SIZES_IN, HOUSING_DAMPING_RATIO, HOUSING_FREQUENCY_HZ, HOUSING_MASS_KG, INCH_M,
-    RESONANCES, RIG_LOAD_N, RIG_RPM, RIG_SAMPLE_RATE_HZ,
+    CWRU_SIZES_IN, DIAMETRAL_CLEARANCE_UM, HOUSING_DAMPING_RATIO, HOUSING_FREQUENCY_HZ,
+    HOUSING_MASS_KG, INCH_M, RESONANCES, RESONANCE_AXIS_DEG, RESONANCE_FREQUENCY_RATIO, RIG_LOAD_N,
+    RIG_RPM, RIG_SAMPLE_RATE_HZ,
 };
 pub use detectability::{detection_rates, DetectionRow};
 pub use dynamics::RigDynamics;

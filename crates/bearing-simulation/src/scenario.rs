@@ -187,6 +187,32 @@ pub fn check_roughness_um(rms_um: f64) -> Result<f64, ParameterError> {
     )
 }
 
+/// `clearance_um` if `bearing`'s geometry takes it as its diametral clearance (µm:
+/// finite, above the preload limit `−0.001 D`).
+///
+/// # Errors
+/// [`Error::Parameter`] (`diametral_clearance_um`, the value in µm) otherwise.
+pub fn check_clearance_um(bearing: &Bearing, clearance_um: f64) -> Result<f64, Error> {
+    let named = |expected| {
+        Error::Parameter(ParameterError::new(
+            "diametral_clearance_um",
+            clearance_um,
+            expected,
+        ))
+    };
+    if !clearance_um.is_finite() {
+        return Err(named("must be finite"));
+    }
+    match bearing
+        .builder()?
+        .with_diametral_clearance_m(clearance_um / 1e6)
+    {
+        Ok(_) => Ok(clearance_um),
+        Err(bearing_model::ModelError::Parameter(p)) => Err(named(p.expected)),
+        Err(e) => Err(e.into()),
+    }
+}
+
 /// The largest accepted rms roughness, µm.
 pub const MAX_ROUGHNESS_UM: f64 = 10.0;
 
@@ -364,6 +390,7 @@ pub struct Scenario<I = DormandPrince54> {
     slip_percent: f64,
     ball_axis_wander_deg: f64,
     roughness_um: f64,
+    diametral_clearance_um: Option<f64>,
     rotor: Rotor,
     seed: u64,
     load_n: f64,
@@ -450,6 +477,7 @@ impl Scenario {
             slip_percent: 0.0,
             ball_axis_wander_deg: 0.0,
             roughness_um: 0.0,
+            diametral_clearance_um: None,
             rotor: Rotor::default(),
             seed: 0,
             load_n: m.load_n(),
@@ -573,6 +601,19 @@ impl<I: Integrator> Scenario<I> {
         Ok(self)
     }
 
+    /// Sets the bearing's operating diametral clearance, µm (negative: an interference,
+    /// every ball preloaded): the clearance left once the bearing is mounted, its fits
+    /// having taken up part of what it was made with (`docs/model.md` §14, *Operating
+    /// clearance*). Unset, the default, the bearing keeps its geometry's.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] (`diametral_clearance_um`) unless finite and above the
+    /// geometry's preload limit (`−0.001 D`, `Geometry::with_diametral_clearance_m`).
+    pub fn with_diametral_clearance_um(mut self, clearance_um: f64) -> Result<Self, Error> {
+        self.diametral_clearance_um = Some(check_clearance_um(&self.bearing, clearance_um)?);
+        Ok(self)
+    }
+
     /// Sets the rotor's forces on the inner race (unbalance, misalignment, the motor's
     /// magnetic pull; [`bearing_model::rotor`], in user units by [`RotorForces`]); their
     /// phases are drawn from the scenario's seed. No forces, the default, is the model
@@ -691,6 +732,7 @@ impl<I: Integrator> Scenario<I> {
             slip_percent: self.slip_percent,
             ball_axis_wander_deg: self.ball_axis_wander_deg,
             roughness_um: self.roughness_um,
+            diametral_clearance_um: self.diametral_clearance_um,
             rotor: self.rotor,
             seed: self.seed,
             load_n: self.load_n,
@@ -882,6 +924,10 @@ impl<I: Integrator> Scenario<I> {
     pub fn roughness_um(&self) -> f64 {
         self.roughness_um
     }
+    /// The operating diametral clearance set, µm (`None`: the geometry's).
+    pub fn diametral_clearance_um(&self) -> Option<f64> {
+        self.diametral_clearance_um
+    }
     /// The rotor's forces (none unless set).
     pub fn rotor(&self) -> &Rotor {
         &self.rotor
@@ -971,6 +1017,11 @@ impl<I: Integrator> Scenario<I> {
             "settle_s": self.settle_s(),
             "integrator": format!("{:?}", self.integrator()),
         });
+        // set only (the default's metadata stays what it always was)
+        if let (Some(um), serde_json::Value::Object(map)) = (self.diametral_clearance_um, &mut meta)
+        {
+            map.insert("diametral_clearance_um".into(), um.into());
+        }
         // massless balls only (the default's metadata stays what it always was)
         if let (RollingElements::QuasiStatic, serde_json::Value::Object(map)) =
             (self.rolling_elements(), &mut meta)
@@ -1027,6 +1078,9 @@ impl<I: Integrator> Scenario<I> {
             .without_defects()
             .with_shaft_speed_rad_s(units::rpm_to_rad_per_s(self.shaft_rpm))?
             .with_load_n(self.load_n)?;
+        if let Some(um) = self.diametral_clearance_um {
+            b = b.with_diametral_clearance_m(um / 1e6)?;
+        }
         if let Some(p) = &self.speed_profile {
             b = b.with_shared_speed_profile(Arc::clone(p))?;
         }

@@ -3,8 +3,9 @@
 //! links (the bodies, their coordinates and the sensor: [`crate::housing`]).
 //!
 //! From the top of the chain down, body `k` (mass `m_k`, kg, at `p_k`, m) feels its own
-//! link to the body below, `−k_k (p_k − p_{k−1}) − c_k (ṗ_k − ṗ_{k−1})` (N; `p_{−1}` = the
-//! ground, 0), and the reaction of the link above it; the housing also feels the balls'
+//! link to the body below, `−K_k (p_k − p_{k−1}) − C_k (ṗ_k − ṗ_{k−1})` (N; `p_{−1}` = the
+//! ground, 0; `K_k = k_k I`, `C_k = c_k I` for an isotropic link, 2×2 matrices with
+//! principal axes otherwise, `crate::housing`), and the reaction of the link above it; the housing also feels the balls'
 //! force `g` (N) and its acceleration solves `(m_h I + m_b Σ n nᵀ) r̈_h = g + (links)`
 //! (`crate::housing::HousingModel::housing_acceleration`; `docs/model.md` §14).
 
@@ -39,45 +40,45 @@ impl BearingModel {
         let mut above = [0.0; 2];
         for k in (1..nb).rev() {
             let b = &bodies[k];
+            let (dp, dv) = (
+                [0, 1].map(|a| p[k][a] - p[k - 1][a]),
+                [0, 1].map(|a| v[k][a] - v[k - 1][a]),
+            );
+            let f = b.link_force(dp, dv);
             for axis in 0..2 {
-                let (dp, dv) = (p[k][axis] - p[k - 1][axis], v[k][axis] - v[k - 1][axis]);
-                let f = -b.stiffness * dp - b.damping * dv;
-                acc[k][axis] = (f - above[axis]) * b.inv_mass;
-                above[axis] = f;
+                acc[k][axis] = (f[axis] - above[axis]) * b.inv_mass;
             }
+            above = f;
         }
-        let b = &bodies[0];
-        let mut a_h = [0.0; 2];
-        for axis in 0..2 {
-            let f = -b.stiffness * p[0][axis] - b.damping * v[0][axis];
-            a_h[axis] = g[axis] + (f - above[axis]);
-        }
+        let f = bodies[0].link_force(p[0], v[0]);
+        let a_h = [0, 1].map(|axis| g[axis] + (f[axis] - above[axis]));
         let a_h = h.housing_acceleration(a_h, cage);
         acc[0] = a_h;
         a_h
     }
 
     /// Force (N) of link `k` (the spring and damper between body `k` and the body below
-    /// it, the ground for the housing) on body `k` along `axis` (0 = x, 1 = y):
-    /// `−k_k (p_k − p_{k−1}) − c_k (ṗ_k − ṗ_{k−1})`.
+    /// it, the ground for the housing) on body `k`: `−K_k (p_k − p_{k−1}) − C_k (ṗ_k − ṗ_{k−1})`.
     #[inline]
-    pub(super) fn link_force(&self, h: &HousingModel, k: usize, axis: usize, y: &[f64]) -> f64 {
-        let (dp, dv) = self.link_stretch(k, axis, y);
-        let b = &h.bodies[k];
-        -b.stiffness * dp - b.damping * dv
+    pub(super) fn link_force(&self, h: &HousingModel, k: usize, y: &[f64]) -> [f64; 2] {
+        let (dp, dv) = self.link_stretch(k, y);
+        h.bodies[k].link_force(dp, dv)
     }
 
-    /// Stretch (m) and stretch rate (m/s) of link `k` along `axis`: `p_k − p_{k−1}` and
+    /// Stretch (m) and stretch rate (m/s) of link `k` in `(x, y)`: `p_k − p_{k−1}` and
     /// `ṗ_k − ṗ_{k−1}` (`p_{−1}` = the ground, 0).
     #[inline]
-    pub(super) fn link_stretch(&self, k: usize, axis: usize, y: &[f64]) -> (f64, f64) {
+    pub(super) fn link_stretch(&self, k: usize, y: &[f64]) -> ([f64; 2], [f64; 2]) {
         let l = &self.layout;
-        let j = l.body_index(k) + axis;
-        let (mut dp, mut dv) = (y[j], y[l.velocity_index(j)]);
-        if k > 0 {
-            let jb = l.body_index(k - 1) + axis;
-            dp -= y[jb];
-            dv -= y[l.velocity_index(jb)];
+        let (mut dp, mut dv) = ([0.0; 2], [0.0; 2]);
+        for axis in 0..2 {
+            let j = l.body_index(k) + axis;
+            (dp[axis], dv[axis]) = (y[j], y[l.velocity_index(j)]);
+            if k > 0 {
+                let jb = l.body_index(k - 1) + axis;
+                dp[axis] -= y[jb];
+                dv[axis] -= y[l.velocity_index(jb)];
+            }
         }
         (dp, dv)
     }

@@ -100,6 +100,21 @@ impl ModelBuilder {
         self.geometry = Some(geometry);
         Ok(self)
     }
+    /// Sets the diametral clearance `P_d` of the geometry set before (m; negative: an
+    /// interference, the balls preloaded; `Geometry::with_diametral_clearance_m`): the
+    /// operating clearance of a mounted bearing, whose fits take up part of the clearance
+    /// it was made with.
+    ///
+    /// # Errors
+    /// [`ModelError::Missing`] (`geometry`) if no geometry is set;
+    /// [`ModelError::Parameter`] (`diametral_clearance_m`) as the geometry's setter.
+    pub fn with_diametral_clearance_m(mut self, clearance_m: f64) -> Result<Self, ModelError> {
+        let g = self
+            .geometry
+            .ok_or(ModelError::Missing { name: "geometry" })?;
+        self.geometry = Some(g.with_diametral_clearance_m(clearance_m)?);
+        Ok(self)
+    }
     /// Mass `M` of the inner race with its share of the shaft, kg.
     ///
     /// # Errors

@@ -260,12 +260,11 @@ impl BearingModel {
             for (k, body) in h.bodies.iter().enumerate() {
                 let j = l.velocity_index(l.body_index(k));
                 e.kinetic_quadratic += 0.5 * body.mass * (y[j] * y[j] + y[j + 1] * y[j + 1]);
-                for axis in 0..2 {
-                    let (dp, dv) = self.link_stretch(k, axis, y);
-                    e.potential += 0.5 * body.stiffness * dp * dp;
-                    e.rayleigh += 0.5 * body.damping * dv * dv;
-                    e.dissipated_power += body.damping * dv * dv;
-                }
+                let (dp, dv) = self.link_stretch(k, y);
+                let dissipated = body.damping.quadratic(dv);
+                e.potential += 0.5 * body.stiffness.quadratic(dp);
+                e.rayleigh += 0.5 * dissipated;
+                e.dissipated_power += dissipated;
             }
         }
     }
@@ -322,18 +321,19 @@ impl BearingModel {
             dissipative[hi..hi + 2].copy_from_slice(&on_housing[2..]);
             // each link acts on its body and, reversed, on the body below
             for (k, body) in h.bodies.iter().enumerate() {
+                let (dp, dv) = self.link_stretch(k, y);
+                let (elastic, viscous) = (body.stiffness.apply(dp), body.damping.apply(dv));
                 for axis in 0..2 {
-                    let (dp, dv) = self.link_stretch(k, axis, y);
                     let j = l.body_index(k) + axis;
                     if k > 0 {
                         conservative[j] = 0.0;
                         dissipative[j] = 0.0;
                     }
-                    conservative[j] -= body.stiffness * dp;
-                    dissipative[j] -= body.damping * dv;
+                    conservative[j] -= elastic[axis];
+                    dissipative[j] -= viscous[axis];
                     if k > 0 {
-                        conservative[j - 2] += body.stiffness * dp;
-                        dissipative[j - 2] += body.damping * dv;
+                        conservative[j - 2] += elastic[axis];
+                        dissipative[j - 2] += viscous[axis];
                     }
                 }
             }

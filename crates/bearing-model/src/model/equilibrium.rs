@@ -230,7 +230,7 @@ impl BearingModel {
                 }
             }
         }
-        let k = h.bodies[0].stiffness;
+        let k = h.spec.stiffness_n_per_m();
         [g[0] / k, g[1] / k]
     }
 

@@ -119,10 +119,7 @@ impl BearingModel {
         let a = if top > 0 {
             // the last resonance feels its own link only: the right-hand side's arithmetic
             let inv = h.bodies[top].inv_mass;
-            [
-                self.link_force(h, top, 0, y) * inv,
-                self.link_force(h, top, 1, y) * inv,
-            ]
+            self.link_force(h, top, y).map(|f| f * inv)
         } else {
             scratch.resize(l.state_dim(), 0.0);
             self.derivatives(t, y, scratch);
