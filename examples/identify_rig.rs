@@ -97,17 +97,22 @@ struct Args {
     clearance: bool,
     /// Clearances scanned by --clearance, µm, loosest first
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true,
-          default_values_t = [10.0, 5.0, 0.0, -1.0, -1.5, -2.0, -2.5, -3.0])]
+          default_values_t = [-1.5, -1.75, -2.0, -2.25, -2.5, -2.75, -3.0])]
     clearances: Vec<f64>,
+    /// Frequency ratio of the links of the --clearance rigs (default: the preset's; 1 for
+    /// the first pass, with isotropic links)
+    #[arg(long)]
+    clearance_links_ratio: Option<f64>,
     /// Step 8b: the housing's coupling (principal axes of the resonance links) from the
     /// 3:00 record against the 6:00 one (drive end)
     #[arg(long)]
     coupling: bool,
-    /// Frequency ratios across/along the principal axis tried by --coupling
-    #[arg(long, value_delimiter = ',', default_values_t = [0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 1.0])]
+    /// Frequency ratios across/along the principal axis tried by --coupling (≥ 1: the
+    /// records have no power below 2.4 kHz, `docs/identification.md` step 8)
+    #[arg(long, value_delimiter = ',', default_values_t = [1.0, 1.05, 1.1, 1.15, 1.2, 1.3, 1.4])]
     ratios: Vec<f64>,
     /// Principal-axis directions tried by --coupling, degrees from +x
-    #[arg(long, value_delimiter = ',', default_values_t = [30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0])]
+    #[arg(long, value_delimiter = ',', default_values_t = [30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0, 65.0, 70.0])]
     axes: Vec<f64>,
     /// Clearance of the --coupling rigs, µm (default: the preset's)
     #[arg(long, allow_hyphen_values = true)]
@@ -408,7 +413,12 @@ fn run(a: Args) -> Result<(), Error> {
         let m = positions::measured([&six, &three, &twelve], samples, fs, rpm, h.rms)?;
         let duration = a.position_duration + CwruRig::new().settle_s();
         let c = if a.clearance {
-            Some(positions::clearance(&m, &a.clearances, duration)?)
+            Some(positions::clearance(
+                &m,
+                &a.clearances,
+                a.clearance_links_ratio,
+                duration,
+            )?)
         } else {
             None
         };

@@ -38,22 +38,32 @@ fn print_figures(label: &str, f: &[PositionFigures; 3]) {
     );
 }
 
-/// `--clearance`: the 12:00/6:00 line ratio of isotropic-link rigs at each clearance of
-/// `clearances_um` (loosest first) and the clearance where it meets the measured ratio.
+/// `--clearance`: the 12:00/6:00 line ratio of rigs at each clearance of
+/// `clearances_um` (loosest first), their links the preset's or with the frequency ratio
+/// `links_ratio` (1: isotropic, the first pass), and the clearance where it meets the
+/// measured ratio.
 pub fn clearance(
     measured: &[PositionFigures; 3],
     clearances_um: &[f64],
+    links_ratio: Option<f64>,
     duration_s: f64,
 ) -> Result<serde_json::Value, Error> {
     print_figures("\nstep 8a: measured", measured);
-    let isotropic = RigDynamics::drive_end().with_resonance_frequency_ratio(1.0)?;
+    let mut links = RigDynamics::drive_end();
+    if let Some(r) = links_ratio {
+        links = links.with_resonance_frequency_ratio(r)?;
+    }
+    let (ratio, axis) = (
+        links.resonance_frequency_ratio(),
+        links.resonance_axis_deg(),
+    );
     let mut scan = Vec::new();
     for &pd in clearances_um {
         let r = rig(duration_s)?
-            .with_dynamics(isotropic.clone())
+            .with_dynamics(links.clone())
             .with_diametral_clearance_um(pd)?;
         let f = simulate_positions(&r)?;
-        print_figures(&format!("P_d {pd:+.2} um, isotropic"), &f);
+        print_figures(&format!("P_d {pd:+.2} um, rho {ratio}, phi {axis}"), &f);
         scan.push((pd, twelve_over_six(&f)));
     }
     let target = twelve_over_six(measured);

@@ -18,6 +18,17 @@
 //!   `(cos φ_s, sin φ_s)` (angle `φ_s` from +x counter-clockwise, 90° = top, the
 //!   model's convention), m/s².
 //!
+//! # Anisotropic links
+//!
+//! A resonance's link may have principal axes ([`Resonance::with_anisotropy`]): its
+//! natural frequency is `f_k` along `u = (cos φ, sin φ)` and `ρ f_k` across it, at the same
+//! damping ratio, so its stiffness and damping are the symmetric matrices
+//! `K_k = R(φ) diag(k_k, ρ² k_k) R(φ)ᵀ` (N/m) and `C_k = R(φ) diag(c_k, ρ c_k) R(φ)ᵀ`
+//! (N·s/m). A force along x then moves the body along y unless `ρ = 1` or `φ` is a
+//! multiple of 90°: the coupling of a structure whose principal axes are not the sensor's
+//! (`docs/model.md` §20). `ρ = 1` is the isotropic link, bit for bit. The housing's own
+//! support stays isotropic.
+//!
 //! The balls' radial coordinates `ξ_i` are measured from the **outer race's** centre
 //! (the housing): ball `i`'s centre is at `r_h + q_i e_i`. The outer contact then keeps
 //! its form `δ_o = ξ_i − h_o`, the inner contact sees the inner race relative to the

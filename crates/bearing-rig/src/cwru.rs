@@ -99,19 +99,20 @@ pub const RESONANCES: [(f64, f64, f64); 3] = [
 
 /// Ratio of the resonance links' natural frequencies across and along their principal
 /// axis (`RigDynamics::with_resonance_frequency_ratio`): identified, with
-/// [`RESONANCE_AXIS_DEG`], from the 3:00 record's BPFO line and RMS against the 6:00
-/// record's (`docs/identification.md`, step 8; `identify_rig --coupling`).
-pub const RESONANCE_FREQUENCY_RATIO: f64 = 0.8;
+/// [`RESONANCE_AXIS_DEG`], from the 3:00 record's BPFO line against the 6:00 record's
+/// and the 6:00 record's RMS (`docs/identification.md`, step 8; `identify_rig
+/// --coupling`; `crate::positions`).
+pub const RESONANCE_FREQUENCY_RATIO: f64 = 1.1;
 
 /// Direction of the resonance links' principal axis, degrees from +x (3:00)
 /// counter-clockwise (`docs/identification.md`, step 8).
-pub const RESONANCE_AXIS_DEG: f64 = 45.0;
+pub const RESONANCE_AXIS_DEG: f64 = 55.0;
 
 /// Operating diametral clearance of the drive-end bearing as mounted, µm (negative: a
 /// slight preload): identified from the 12:00 record's BPFO line against the 6:00
 /// record's, which the housing's coupling does not change (`docs/identification.md`,
 /// step 8; `identify_rig --clearance`).
-pub const DIAMETRAL_CLEARANCE_UM: f64 = -2.2;
+pub const DIAMETRAL_CLEARANCE_UM: f64 = -2.174;
 
 /// The housing of the rig (module docs), sensor vertical (90°).
 ///

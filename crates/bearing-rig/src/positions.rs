@@ -13,8 +13,10 @@
 //!    ([`clearance_at_ratio`] on a scan of `P_d`);
 //! 2. the links' principal axes `(ρ, φ)` at that `P_d` from the 3:00 record against the
 //!    6:00 one: the least sum of squared log ratios ([`coupling_misfit`]) of the 3:00/6:00
-//!    line ratio, the 3:00/6:00 RMS ratio and the 6:00 RMS (which keeps the housing
-//!    mass's calibration of step 4).
+//!    line ratio and of the 6:00 RMS (which keeps the housing mass's calibration of
+//!    step 4), over `ρ ≥ 1`: none of the three records has power below 2.4 kHz, where
+//!    links softer across their axis (`ρ < 0.93`) would put the chain's transverse modes.
+//!    The 3:00 record's RMS is then a prediction.
 //!
 //! The line is the position study's (`bearing_simulation::analysis::position_analysis`,
 //! the envelope amplitude at BPFO in the band `[4 BPFO, 0.45 fs]`, g), as
@@ -112,15 +114,9 @@ pub fn clearance_at_ratio(scan: &[(f64, f64)], measured: f64) -> Option<f64> {
 
 /// How far simulated figures lie from measured ones, both in [`POSITIONS_DEG`] order:
 /// the sum of the squared natural logs of the ratios simulated/measured of the 3:00/6:00
-/// line ratio, the 3:00/6:00 RMS ratio and the 6:00 RMS (module docs).
+/// line ratio and of the 6:00 RMS (module docs).
 pub fn coupling_misfit(sim: &[PositionFigures; 3], measured: &[PositionFigures; 3]) -> f64 {
-    let figures = |f: &[PositionFigures; 3]| {
-        [
-            f[1].line_g / f[0].line_g,
-            f[1].rms_g / f[0].rms_g,
-            f[0].rms_g,
-        ]
-    };
+    let figures = |f: &[PositionFigures; 3]| [f[1].line_g / f[0].line_g, f[0].rms_g];
     figures(sim)
         .iter()
         .zip(figures(measured))
@@ -175,5 +171,7 @@ mod tests {
         // every figure scaled by the same factor: only the 6:00 RMS moves
         let s = coupling_misfit(&f(1.2, 0.8, 1.32, 1.5), &m);
         assert!((s - 2f64.ln().powi(2)).abs() < 1e-12);
+        // the 3:00 RMS is a prediction, not fitted
+        assert_eq!(coupling_misfit(&f(0.6, 0.4, 0.66, 0.1), &m), 0.0);
     }
 }

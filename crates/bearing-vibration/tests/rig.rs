@@ -13,7 +13,9 @@ use bearing_vibration::bearing_model::{Fault, Race};
 use bearing_vibration::diagnostics::diagnosis::{DiagnosisConfig, Verdict};
 use bearing_vibration::measurement::{Background, MeasurementChain, NoiseLevel, SensorBand};
 use bearing_vibration::rig::Error;
-use bearing_vibration::rig::{edm_fault, edm_pit, identify, CwruRig, RIG_RPM, RIG_SAMPLE_RATE_HZ};
+use bearing_vibration::rig::{
+    edm_fault, edm_pit, identify, CwruRig, RigDynamics, RIG_RPM, RIG_SAMPLE_RATE_HZ,
+};
 use bearing_vibration::{io, study};
 
 fn verdict(fault: Option<Fault>) -> (Verdict, String) {
@@ -46,20 +48,87 @@ fn outer_race_pit_in_the_load_zone_is_diagnosed_outer() {
     assert_eq!(v, Verdict::Outer, "{why}");
 }
 
-/// The pit at 3:00 (0°, at the edge of the 45 N load zone) is crossed with impacts, as
-/// the one at 12:00 is, but they push the ring along x, and the rig's housing and
-/// resonances are isotropic with uncoupled x and y motions: a horizontal sensor
-/// diagnoses the pit outer, the rig's vertical one sees nothing of it
-/// (`docs/validation.md`, "Angular position": why the simulated 3:00/6:00 ratio is 0
-/// where the measured is 0.65).
+/// The pit at 3:00 (0°) pushes the ring along x. Through the rig's coupled housing
+/// (resonance links with principal axes at 55°, `docs/model.md` §20) the vertical sensor
+/// diagnoses it outer; with isotropic links, whose x and y motions are uncoupled, the
+/// same pit and sensor give nothing, and only a horizontal sensor sees it
+/// (`docs/validation.md`, "Angular position").
 #[test]
-fn a_pit_at_3_00_is_seen_along_x_not_by_the_vertical_sensor() {
+fn a_pit_at_3_00_reaches_the_vertical_sensor_through_the_coupled_housing() {
     let at_3 = CwruRig::new().with_fault(edm_fault(Race::Outer, 0.0, 0.007).unwrap());
     assert_eq!(at_3.sensor_direction_deg(), 90.0);
-    let (v, why) = verdict_of(at_3.clone().with_sensor_direction_deg(0.0).unwrap());
-    assert_eq!(v, Verdict::Outer, "horizontal sensor: {why}");
-    let (v, why) = verdict_of(at_3);
-    assert_eq!(v, Verdict::None, "vertical sensor: {why}");
+    let (v, why) = verdict_of(at_3.clone());
+    assert_eq!(v, Verdict::Outer, "coupled housing, vertical sensor: {why}");
+    let isotropic = RigDynamics::drive_end()
+        .with_resonance_frequency_ratio(1.0)
+        .unwrap();
+    let uncoupled = at_3.with_dynamics(isotropic);
+    let (v, why) = verdict_of(uncoupled.clone().with_sensor_direction_deg(0.0).unwrap());
+    assert_eq!(
+        v,
+        Verdict::Outer,
+        "isotropic links, horizontal sensor: {why}"
+    );
+    let (v, why) = verdict_of(uncoupled);
+    assert_eq!(v, Verdict::None, "isotropic links, vertical sensor: {why}");
+}
+
+/// The three clock positions against the shared records (`docs/identification.md`,
+/// step 8): the preset's 3:00/6:00 and 12:00/6:00 BPFO line ratios (the position study's
+/// line, 2 s noise-free records) lie within the range of the measured ratios over the
+/// five 2-s segments of the 10-s records, and its 6:00 RMS within 15 % of the measured
+/// one (the level the housing mass calibrates). The clearance was identified from the
+/// 12:00/6:00 ratio of the first segment and the coupling from the 3:00 and 6:00 records'
+/// first segment; the other four segments are not used by the identification.
+#[test]
+fn clock_position_ratios_land_in_the_measured_range() {
+    use bearing_vibration::rig::positions::{simulate_positions, twelve_over_six, PositionFigures};
+    let Some(dir) = cwru_dir() else { return };
+    let fs = RIG_SAMPLE_RATE_HZ;
+    let rec = |n: &str| io::read_npz(&dir.join(format!("{n}.npz")), "DE").unwrap();
+    let (six, three, twelve) = (
+        rec("1797_OR_at6_7_DE12"),
+        rec("1797_OR_at3_7_DE12"),
+        rec("1797_OR_at12_7_DE12"),
+    );
+    let healthy = io::read_npz(&dir.join("1797_Normal.npz"), "DE").unwrap();
+    let healthy = bearing_vibration::diagnostics::resample::decimate(&healthy, 4).unwrap();
+    let h_rms = (healthy.iter().map(|v| v * v).sum::<f64>() / healthy.len() as f64).sqrt();
+    let n = (2.0 * fs) as usize;
+    let segments: Vec<[PositionFigures; 3]> = (0..5)
+        .map(|k| {
+            let f = |x: &[f64]| {
+                PositionFigures::of(&x[k * n..(k + 1) * n], fs, RIG_RPM, h_rms).unwrap()
+            };
+            [f(&six), f(&three), f(&twelve)]
+        })
+        .collect();
+    let range = |r: &dyn Fn(&[PositionFigures; 3]) -> f64| {
+        segments
+            .iter()
+            .map(r)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            })
+    };
+    let three_over_six = |f: &[PositionFigures; 3]| f[1].line_g / f[0].line_g;
+    let sim = simulate_positions(&CwruRig::new().with_duration_s(2.1).unwrap()).unwrap();
+    for (name, ratio, (lo, hi)) in [
+        ("3:00/6:00", three_over_six(&sim), range(&three_over_six)),
+        ("12:00/6:00", twelve_over_six(&sim), range(&twelve_over_six)),
+    ] {
+        eprintln!("{name}: simulated {ratio:.3}, measured {lo:.3}-{hi:.3}");
+        assert!(
+            lo <= ratio && ratio <= hi,
+            "{name}: simulated {ratio:.3}, measured {lo:.3}-{hi:.3}"
+        );
+    }
+    let measured_rms = segments[0][0].rms_g;
+    assert!(
+        (sim[0].rms_g / measured_rms - 1.0).abs() < 0.15,
+        "6:00 RMS {} g against {measured_rms} g",
+        sim[0].rms_g
+    );
 }
 
 /// A ball pit (each CWRU size, default seeds and noise): the simulated envelope
@@ -241,7 +310,8 @@ fn background_recording_is_resampled_and_added() {
 }
 
 /// The rough surfaces (`docs/model.md` §18, `docs/identification.md` step 6): at the
-/// roughness fitted to the healthy record's level (0.006 µm), the noiseless healthy rig's
+/// roughness fitted to the healthy record's level (0.0043 µm with the coupled housing and
+/// the preload of step 8; 0.006 µm before them), the noiseless healthy rig's
 /// share of power in 2–5 kHz is a prediction, and lands within 10 points of the measured
 /// record's; with smooth surfaces the noiseless rig has almost nothing there. Its level
 /// is within 20 % of the measured (the fit, with the seed's spread).
@@ -263,7 +333,7 @@ fn rough_surfaces_give_the_healthy_record_its_resonance_band() {
             .unwrap();
         identify::summarize(&rec.sensor_g, RIG_SAMPLE_RATE_HZ, band.0, band.1).unwrap()
     };
-    let rough = healthy(0.006);
+    let rough = healthy(0.0043);
     assert!(
         (rough.band_power_fraction - measured.band_power_fraction).abs() < 0.10,
         "2–5 kHz share: simulated {} vs measured {}",

@@ -5,8 +5,9 @@
 //! From the top of the chain down, body `k` (mass `m_k`, kg, at `p_k`, m) feels its own
 //! link to the body below, `−K_k (p_k − p_{k−1}) − C_k (ṗ_k − ṗ_{k−1})` (N; `p_{−1}` = the
 //! ground, 0; `K_k = k_k I`, `C_k = c_k I` for an isotropic link, 2×2 matrices with
-//! principal axes otherwise, `crate::housing`), and the reaction of the link above it; the housing also feels the balls'
-//! force `g` (N) and its acceleration solves `(m_h I + m_b Σ n nᵀ) r̈_h = g + (links)`
+//! principal axes otherwise, `crate::housing`), and the reaction of the link above it;
+//! the housing also feels the balls' force `g` (N) and its acceleration solves
+//! `(m_h I + m_b Σ n nᵀ) r̈_h = g + (links)`
 //! (`crate::housing::HousingModel::housing_acceleration`; `docs/model.md` §14).
 
 use super::BearingModel;
@@ -58,7 +59,8 @@ impl BearingModel {
     }
 
     /// Force (N) of link `k` (the spring and damper between body `k` and the body below
-    /// it, the ground for the housing) on body `k`: `−K_k (p_k − p_{k−1}) − C_k (ṗ_k − ṗ_{k−1})`.
+    /// it, the ground for the housing) on body `k`:
+    /// `−K_k (p_k − p_{k−1}) − C_k (ṗ_k − ṗ_{k−1})`.
     #[inline]
     pub(super) fn link_force(&self, h: &HousingModel, k: usize, y: &[f64]) -> [f64; 2] {
         let (dp, dv) = self.link_stretch(k, y);
