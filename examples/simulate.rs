@@ -67,8 +67,8 @@ use bearing_vibration::io::{self, NpzArray, WavNormalization};
 use bearing_vibration::ode::{BogackiShampine32, CashKarp54, DormandPrince54, Rk4};
 use bearing_vibration::report::STANDARD_GRAVITY_M_S2;
 use bearing_vibration::rig::{
-    edm_pit, measure_g, preset_slip_percent, with_sensor_direction, ChannelOptions, CwruRig,
-    RigEnd, RIG_SAMPLE_RATE_HZ,
+    edm_pit, measure_g, preset_slip_percent, with_resonance_axes, with_sensor_direction,
+    ChannelOptions, CwruRig, RigEnd, RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
@@ -135,6 +135,16 @@ struct Args {
     /// default 90, vertical; needs a sensor: cwru_rig)
     #[arg(long, allow_negative_numbers = true)]
     sensor_direction_deg: Option<f64>,
+    /// The ratio of the resonance links' natural frequencies across and along their
+    /// principal axis, in [0.2, 5] (1: isotropic links; default: the preset's, identified
+    /// at the drive end, 1 at the fan end; needs a housing: cwru_rig, cwru_rig_fe)
+    #[arg(long = "resonance-frequency-ratio")]
+    resonance_frequency_ratio: Option<f64>,
+    /// The direction of the resonance links' principal axis, degrees from +x (3:00)
+    /// counter-clockwise (default: the preset's, identified at the drive end, 0 at the
+    /// fan end; needs a housing: cwru_rig, cwru_rig_fe)
+    #[arg(long = "resonance-axis-deg", allow_negative_numbers = true)]
+    resonance_axis_deg: Option<f64>,
     /// Shaft speed, rpm (default: the preset's, 1797); the start speed with --rpm-end
     #[arg(long)]
     rpm: Option<f64>,
@@ -153,6 +163,11 @@ struct Args {
     /// profiles, so that a healthy bearing excites the structure (default 0, smooth)
     #[arg(long = "roughness-um")]
     roughness_um: Option<f64>,
+    /// The bearing's operating diametral clearance, µm (negative: preloaded, above the
+    /// geometry's limit -0.001 D; default: the preset's, cwru_rig its identified one,
+    /// otherwise the geometry's)
+    #[arg(long = "diametral-clearance-um", allow_negative_numbers = true)]
+    diametral_clearance_um: Option<f64>,
     /// The rotor's unbalance, g·mm (ISO 21940-11): a force m·e·ω² turning with the shaft
     /// (default 0)
     #[arg(long = "unbalance-g-mm")]
@@ -361,6 +376,9 @@ fn run(a: Args) -> Result<(), Error> {
     if let Some(r) = a.roughness_um {
         s = s.with_roughness_um(r)?;
     }
+    if let Some(c) = a.diametral_clearance_um {
+        s = s.with_diametral_clearance_um(c)?;
+    }
     let forces = [
         a.unbalance_g_mm,
         a.misalignment_n,
@@ -381,6 +399,12 @@ fn run(a: Args) -> Result<(), Error> {
     if let Some(w) = a.load {
         s = s.with_load_n(w)?;
     }
+    s = with_resonance_axes(
+        s,
+        &a.preset,
+        a.resonance_frequency_ratio,
+        a.resonance_axis_deg,
+    )?;
     s = with_sensor_direction(s, &a.preset, a.sensor_direction_deg)?;
     let profile = profile(&a, rig)?;
     let rig_pits = CwruRig::for_end(end.unwrap_or_default())

@@ -145,6 +145,9 @@ def simulate(
     rolling_elements: Optional[str] = None,
     ball_axis_wander_deg: Optional[float] = None,
     roughness_um: Optional[float] = None,
+    diametral_clearance_um: Optional[float] = None,
+    resonance_frequency_ratio: Optional[float] = None,
+    resonance_axis_deg: Optional[float] = None,
     unbalance_g_mm: Optional[float] = None,
     misalignment_n: Optional[float] = None,
     misalignment_4x_n: Optional[float] = None,
@@ -216,6 +219,19 @@ def simulate(
             surface profiles (``None``: 0, smooth; ``docs/model.md`` §18), so that a
             healthy bearing excites the structure by itself, as the CLI's
             ``--roughness-um``.
+        diametral_clearance_um: the bearing's operating diametral clearance, µm
+            (negative: preloaded, above the geometry's limit ``-0.001 D``; ``None``: the
+            preset's, with ``preset="cwru_rig"`` its identified clearance, otherwise the
+            geometry's), as the CLI's ``--diametral-clearance-um``.
+        resonance_frequency_ratio: ``cwru_rig``, ``cwru_rig_fe``: the ratio in
+            ``[0.2, 5]`` of the resonance links' natural frequencies across and along
+            their principal axis (1: isotropic links; ``None``: the preset's, identified
+            at the drive end, 1 at the fan end), as the CLI's
+            ``--resonance-frequency-ratio``.
+        resonance_axis_deg: ``cwru_rig``, ``cwru_rig_fe``: the direction of the
+            resonance links' principal axis, degrees from +x (3:00) counter-clockwise
+            (``None``: the preset's, identified at the drive end, 0 at the fan end), as
+            the CLI's ``--resonance-axis-deg``.
         unbalance_g_mm: the rotor's unbalance, g·mm (ISO 21940-11; ``None``: 0): a force
             ``m e ω²`` turning with the shaft (``docs/model.md`` §19), as the CLI's
             ``--unbalance-g-mm``.
@@ -269,6 +285,9 @@ def simulate(
         rolling_elements=rolling_elements,
         ball_axis_wander_deg=ball_axis_wander_deg,
         roughness_um=roughness_um,
+        diametral_clearance_um=diametral_clearance_um,
+        resonance_frequency_ratio=resonance_frequency_ratio,
+        resonance_axis_deg=resonance_axis_deg,
         unbalance_g_mm=unbalance_g_mm,
         misalignment_n=misalignment_n,
         misalignment_4x_n=misalignment_4x_n,

@@ -12,8 +12,8 @@ use bearing_vibration::bearing_model::RollingElements;
 use bearing_vibration::dataset::Fault;
 use bearing_vibration::ode::DormandPrince54;
 use bearing_vibration::rig::{
-    edm_pit, is_cwru_rig, measure_g, preset_slip_percent, with_sensor_direction, ChannelOptions,
-    CwruRig, RigEnd, RIG_SAMPLE_RATE_HZ,
+    edm_pit, is_cwru_rig, measure_g, preset_slip_percent, with_resonance_axes,
+    with_sensor_direction, ChannelOptions, CwruRig, RigEnd, RIG_SAMPLE_RATE_HZ,
 };
 use bearing_vibration::scenario::RotorForces;
 use bearing_vibration::{Bearing, Error, Scenario, Signal};
@@ -146,11 +146,14 @@ const SIMULATE_NAMES: &[(&str, &str)] = &[
 /// `rtol`/`atol`. The sensor channel's noise (`noise_snr_db` dB, `noise_density`
 /// (m/s²)/√Hz, `no_noise`) and `background` (`FILE.npz[:KEY]`) as
 /// [`ChannelOptions`], its noise drawn from `seed`; `sensor_direction_deg` the sensor's
-/// measuring direction (`cwru_rig` only, default vertical); `rolling_elements`
+/// measuring direction (`cwru_rig` only, default vertical); `diametral_clearance_um` the
+/// operating clearance (µm, `None`: the preset's), `resonance_frequency_ratio` and
+/// `resonance_axis_deg` the resonance links' principal axes (`cwru_rig`, `cwru_rig_fe`
+/// only, `None`: the preset's); `rolling_elements`
 /// `inertial` (default) or `quasi_static` (massless balls). Returns `(t, ax, ay, shaft_angle,
 /// sensor, de, meta)`, `sensor` (m/s²) and `de` (g) `None` without a sensor.
 #[pyfunction]
-#[pyo3(signature = (bearing, faults_json, rpm, rpm_end, load_n, slip_percent, duration_s, fs, seed, oversampling, rtol, atol, preset=None, cwru_size=0.007, noise_snr_db=None, noise_density=None, no_noise=false, background=None, sensor_direction_deg=None, rolling_elements=None, ball_axis_wander_deg=None, roughness_um=None, unbalance_g_mm=None, misalignment_n=None, misalignment_4x_n=None, mains_pull_n=None, mains_hz=60.0))]
+#[pyo3(signature = (bearing, faults_json, rpm, rpm_end, load_n, slip_percent, duration_s, fs, seed, oversampling, rtol, atol, preset=None, cwru_size=0.007, noise_snr_db=None, noise_density=None, no_noise=false, background=None, sensor_direction_deg=None, rolling_elements=None, ball_axis_wander_deg=None, roughness_um=None, diametral_clearance_um=None, resonance_frequency_ratio=None, resonance_axis_deg=None, unbalance_g_mm=None, misalignment_n=None, misalignment_4x_n=None, mains_pull_n=None, mains_hz=60.0))]
 #[allow(clippy::too_many_arguments)] // mirrors the keyword arguments of the Python function
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -176,6 +179,9 @@ pub fn simulate<'py>(
     rolling_elements: Option<&str>,
     ball_axis_wander_deg: Option<f64>,
     roughness_um: Option<f64>,
+    diametral_clearance_um: Option<f64>,
+    resonance_frequency_ratio: Option<f64>,
+    resonance_axis_deg: Option<f64>,
     unbalance_g_mm: Option<f64>,
     misalignment_n: Option<f64>,
     misalignment_4x_n: Option<f64>,
@@ -224,6 +230,9 @@ pub fn simulate<'py>(
         if let Some(r) = roughness_um {
             s = s.with_roughness_um(r)?;
         }
+        if let Some(c) = diametral_clearance_um {
+            s = s.with_diametral_clearance_um(c)?;
+        }
         let forces = [
             unbalance_g_mm,
             misalignment_n,
@@ -241,6 +250,12 @@ pub fn simulate<'py>(
             };
             s = s.with_rotor(rotor.rotor()?)?;
         }
+        s = with_resonance_axes(
+            s,
+            preset.unwrap_or(bearing),
+            resonance_frequency_ratio,
+            resonance_axis_deg,
+        )?;
         s = with_sensor_direction(s, preset.unwrap_or(bearing), sensor_direction_deg)?;
         if let Some(q) = oversampling {
             s = s.with_oversampling(q)?;

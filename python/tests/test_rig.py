@@ -211,6 +211,39 @@ def test_roughness_equals_the_cli_record_and_is_checked(tmp_path):
             bv.simulate(preset="cwru_rig", duration_s=T, roughness_um=bad)
 
 
+def test_clearance_and_resonance_axes_equal_the_cli_record_and_are_checked(tmp_path):
+    # the operating clearance and the resonance links' principal axes (issue 21 item 2):
+    # the CLI's record bit for bit, another record than the preset's, the metadata, and a
+    # ValueError naming each option
+    outer = [{"race": "outer", "defect_deg": 270.0}]
+    kw = dict(preset="cwru_rig", faults=outer, duration_s=0.3, seed=5, no_noise=True)
+    base = bv.simulate(**kw)
+    opts = dict(diametral_clearance_um=6.0, resonance_frequency_ratio=1.5,
+                resonance_axis_deg=10.0)
+    flags = {"diametral_clearance_um": "--diametral-clearance-um",
+             "resonance_frequency_ratio": "--resonance-frequency-ratio",
+             "resonance_axis_deg": "--resonance-axis-deg"}
+    for name, value in opts.items():
+        sim = bv.simulate(**kw, **{name: value})
+        cli = cli_npz(tmp_path, "--preset", "cwru_rig", "--defect-deg", "270",
+                      "--duration", "0.3", "--seed", "5", "--no-noise", flags[name], str(value))
+        np.testing.assert_array_equal(sim["DE"], cli["DE"])
+        assert not np.array_equal(sim["DE"], base["DE"]), name
+    meta = json.loads(bv.simulate(**kw, diametral_clearance_um=6.0)["meta"])
+    assert meta["scenario"]["diametral_clearance_um"] == 6.0
+    for name, bad in (("diametral_clearance_um", -100.0),
+                      ("diametral_clearance_um", float("nan")),
+                      ("resonance_frequency_ratio", 0.1),
+                      ("resonance_frequency_ratio", float("nan")),
+                      ("resonance_axis_deg", float("inf"))):
+        with pytest.raises(ValueError, match=name):
+            bv.simulate(preset="cwru_rig", duration_s=T, **{name: bad})
+    # the model presets have no resonance chain
+    for name in ("resonance_frequency_ratio", "resonance_axis_deg"):
+        with pytest.raises(ValueError, match=name):
+            bv.simulate(duration_s=T, **{name: 1.0})
+
+
 def test_rotor_forces_equal_the_cli_record_and_are_checked(tmp_path):
     # the rotor's forces (docs/model.md §19): the CLI's record bit for bit, their lines in
     # the sensor channel (the 2× line of a 5 N misalignment: the rig's path gives

@@ -6,7 +6,10 @@
 //! `fault` (`none`, `outer`, `inner`, `ball`), `preset`, `rpm`, `shaft_hz`, `load_n`, `defect_deg`,
 //! `shape`, `defect_length_m`, `defect_depth_m`, `edge_radius_m` (null where a record has
 //! no defect, or `edge_radius_m` for a shape without one), the kinematic `ftf_hz`,
-//! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, `ball_axis_wander_deg`, `roughness_um`, the sensor settings of a `cwru_rig`
+//! `bpfo_hz`, `bpfi_hz`, `bsf_hz`, `slip_percent`, `ball_axis_wander_deg`, `roughness_um`,
+//! `diametral_clearance_um` (the operating clearance the record runs with, µm: the drawn
+//! one, else `cwru_rig`'s identified one; NaN where the bearing keeps its geometry's: a
+//! model preset or `cwru_rig_fe` whose group gives none), the sensor settings of a `cwru_rig`
 //! record (`cwru_size_in`, `noise_snr_db`, `noise_density` in (m/s²)/√Hz — the preset's
 //! when neither is given, null without noise — `sensor_channel` (`DE` or `FE`: the channel that holds the
 //! record; in a spec listing both, the other end's is zeros), `contact_patch` (`true`/`false`),
@@ -14,7 +17,8 @@
 //! presets), the rotor's forces (`unbalance_g_mm`, `misalignment_n`, `misalignment_4x_n`,
 //! `mains_pull_n`, `mains_hz`; every record), the transmission path of a `cwru_rig` record (`housing_mass_kg`,
 //! `housing_frequency_hz`, `housing_damping_ratio`, `resonance_frequency_scale`,
-//! `resonance_damping_scale`, `sensor_direction_deg`, `sensor_gain`: the drawn values, the
+//! `resonance_damping_scale`, `resonance_frequency_ratio`, `resonance_axis_deg`,
+//! `sensor_direction_deg`, `sensor_gain`: the drawn values, the
 //! preset's where the group gives none; null for the model presets), and
 //! `sample_rate_hz`, `record_s`, `settle_s`.
 
@@ -69,6 +73,19 @@ struct Row {
     record: Record,
     shaft_hz: f64,
     lines_hz: [f64; 4],
+}
+
+/// The operating diametral clearance a record runs with, µm: the drawn one, else the
+/// rig's own (`cwru_rig`: [`bearing_rig::DIAMETRAL_CLEARANCE_UM`]), NaN where none is
+/// set (a model preset's or `cwru_rig_fe`'s geometry's).
+fn clearance_used_um(record: &Record) -> f64 {
+    record
+        .diametral_clearance_um
+        .or_else(|| {
+            let end = record.sensor.as_ref()?.end;
+            bearing_rig::CwruRig::for_end(end).diametral_clearance_um()
+        })
+        .unwrap_or(f64::NAN)
 }
 
 fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
@@ -147,6 +164,10 @@ fn columns(spec: &Spec, rows: &[Row]) -> Vec<(&'static str, Values)> {
             float(&|r| r.record.ball_axis_wander_deg),
         ),
         ("roughness_um", float(&|r| r.record.roughness_um)),
+        (
+            "diametral_clearance_um",
+            float(&|r| clearance_used_um(&r.record)),
+        ),
         (
             "cwru_size_in",
             opt(&|r| r.record.sensor.as_ref().map(|x| x.cwru_size_in)),

@@ -71,6 +71,9 @@ fn drawn_values_follow_their_distributions() {
          resonance_frequency_scale = { log_uniform = [0.8, 1.25] }\n\
          sensor_gain = { normal = [1.0, 0.1] }\n\
          sensor_direction_deg = { choice = [60.0, 90.0, 120.0] }\n\
+         resonance_frequency_ratio = { log_uniform = [0.5, 2.0] }\n\
+         resonance_axis_deg = { uniform = [-30.0, 60.0] }\n\
+         diametral_clearance_um = { normal = [4.0, 1.5] }\n\
          housing_mass_kg = 3.5",
         DRAWS,
     ))
@@ -87,6 +90,16 @@ fn drawn_values_follow_their_distributions() {
     let d = ks(s, |v| ((v.ln() - lo) / (hi - lo)).clamp(0.0, 1.0));
     assert!(d < ks_critical(n), "log-uniform: D = {d}");
 
+    // the links' principal axes: log-uniform and uniform
+    let r = drawn(&spec, "resonance_frequency_ratio");
+    let (lo, hi) = (0.5f64.ln(), 2.0f64.ln());
+    assert!(r.iter().all(|v| (0.5..2.0).contains(v)));
+    let d = ks(r, |v| ((v.ln() - lo) / (hi - lo)).clamp(0.0, 1.0));
+    assert!(d < ks_critical(n), "log-uniform ratio: D = {d}");
+    let a = drawn(&spec, "resonance_axis_deg");
+    let d = ks(a, |v| ((v + 30.0) / 90.0).clamp(0.0, 1.0));
+    assert!(d < ks_critical(n), "uniform axis: D = {d}");
+
     // normal: the sample mean within 4 standard errors, the sample variance within 4 of
     // its standard deviations (σ²·√(2/(n−1)) for a normal population)
     let g = drawn(&spec, "sensor_gain");
@@ -95,6 +108,15 @@ fn drawn_values_follow_their_distributions() {
     assert!((mean - 1.0).abs() < 4.0 * 0.1 / (n as f64).sqrt(), "{mean}");
     let var_se = 0.01 * (2.0 / (n - 1) as f64).sqrt();
     assert!((var - 0.01).abs() < 4.0 * var_se, "{var}");
+    // the operating clearance, a physics field: the same moments of N(4, 1.5²)
+    let c: Vec<f64> = (0..spec.n_records())
+        .map(|id| spec.record(id).unwrap().diametral_clearance_um.unwrap())
+        .collect();
+    let mean = c.iter().sum::<f64>() / n as f64;
+    let var = c.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    assert!((mean - 4.0).abs() < 4.0 * 1.5 / (n as f64).sqrt(), "{mean}");
+    let var_se = 2.25 * (2.0 / (n - 1) as f64).sqrt();
+    assert!((var - 2.25).abs() < 4.0 * var_se, "{var}");
 
     // choice: each value's count within 4 binomial standard deviations of n/3
     let dir = drawn(&spec, "sensor_direction_deg");
@@ -114,6 +136,16 @@ fn drawn_values_follow_their_distributions() {
     assert!(drawn(&spec, "housing_damping_ratio")
         .iter()
         .all(|&z| z == identified));
+    // ... also the links' principal axes and the clearance (the rig's own: `None`)
+    let plain = Spec::from_toml_str(&rig_spec("", 3)).unwrap();
+    let rig = RigDynamics::drive_end();
+    assert!(drawn(&plain, "resonance_frequency_ratio")
+        .iter()
+        .all(|&r| r == rig.resonance_frequency_ratio()));
+    assert!(drawn(&plain, "resonance_axis_deg")
+        .iter()
+        .all(|&a| a == rig.resonance_axis_deg()));
+    assert!((0..3).all(|id| plain.record(id).unwrap().diametral_clearance_um.is_none()));
 
     // two fields of one record are drawn from independent streams: their correlation
     // stays within 4 standard errors (1/√n) of 0
@@ -142,13 +174,15 @@ fn a_randomised_record_is_the_rigs_record_with_the_drawn_path() {
          housing_damping_ratio = { uniform = [0.03, 0.07] }\n\
          resonance_frequency_scale = { uniform = [0.9, 1.1] }\n\
          resonance_damping_scale = { uniform = [0.7, 1.5] }\n\
+         resonance_frequency_ratio = { uniform = [0.6, 1.4] }\n\
+         resonance_axis_deg = { uniform = [0.0, 90.0] }\n\
          sensor_direction_deg = { uniform = [80.0, 100.0] }\n\
          sensor_gain = { uniform = [0.8, 1.2] }",
         2,
     ))
     .unwrap();
     let rec = spec.record(1).unwrap();
-    let [m, f, z, fs, zs, dir, gain] = rec.sensor.as_ref().unwrap().dynamics;
+    let [m, f, z, fs, zs, ratio, axis, dir, gain] = rec.sensor.as_ref().unwrap().dynamics;
     let dynamics = RigDynamics::drive_end()
         .with_housing_mass_kg(m)
         .unwrap()
@@ -159,6 +193,10 @@ fn a_randomised_record_is_the_rigs_record_with_the_drawn_path() {
         .with_resonance_frequency_scale(fs)
         .unwrap()
         .with_resonance_damping_scale(zs)
+        .unwrap()
+        .with_resonance_frequency_ratio(ratio)
+        .unwrap()
+        .with_resonance_axis_deg(axis)
         .unwrap()
         .with_sensor_direction_deg(dir)
         .unwrap()
@@ -220,6 +258,60 @@ fn a_rough_record_is_the_rigs_record_with_the_drawn_roughness() {
     );
 }
 
+/// The operating diametral clearance (issue 21 item 2): drawn per record, written in the
+/// table, and the record is the rig's record with that clearance, bit for bit (another
+/// record than the rig's with its identified clearance).
+#[test]
+fn a_record_with_a_drawn_clearance_is_the_rigs_record_with_that_clearance() {
+    let spec = Spec::from_toml_str(&rig_spec(
+        "diametral_clearance_um = { uniform = [4.0, 12.0] }",
+        2,
+    ))
+    .unwrap();
+    let c = spec.record(1).unwrap().diametral_clearance_um.unwrap();
+    assert!((4.0..=12.0).contains(&c), "{c}");
+    assert_record_is_the_rigs_with(
+        &spec,
+        |rig| rig.with_diametral_clearance_um(c).unwrap(),
+        &[("diametral_clearance_um", c)],
+    );
+}
+
+/// The clearance of a model preset's and of a fan-end group: the record's scenario has it
+/// (unset: the preset's own), and the table writes the value used (NaN: the geometry's).
+#[test]
+fn the_clearance_reaches_model_presets_and_the_fan_end() {
+    let model = Spec::from_toml_str(&common::model_spec("diametral_clearance_um = 5.0")).unwrap();
+    let rec = model.record(0).unwrap();
+    assert_eq!(rec.diametral_clearance_um, Some(5.0));
+    let s = rec.scenario(model.signal()).unwrap();
+    assert_eq!(s.diametral_clearance_um(), Some(5.0));
+    let plain = Spec::from_toml_str(&common::model_spec("")).unwrap();
+    let s = plain.record(0).unwrap().scenario(plain.signal()).unwrap();
+    assert_eq!(s.diametral_clearance_um(), None);
+    let fe = rig_spec("diametral_clearance_um = 3.0", 1)
+        .replace("\"cwru_rig\"", "\"cwru_rig_fe\"")
+        .replace("[\"DE\"]", "[\"FE\"]");
+    let fe = Spec::from_toml_str(&fe).unwrap();
+    let s = fe.record(0).unwrap().scenario(fe.signal()).unwrap();
+    assert_eq!(s.diametral_clearance_um(), Some(3.0));
+    // unset on the drive end: the rig's identified clearance, in the scenario
+    let de = Spec::from_toml_str(&rig_spec("", 1)).unwrap();
+    let s = de.record(0).unwrap().scenario(de.signal()).unwrap();
+    let rig = bearing_rig::CwruRig::new().diametral_clearance_um();
+    assert_eq!(s.diametral_clearance_um(), rig);
+    // the table: the value used, NaN where the geometry's
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("bv-clearance-model");
+    let _ = std::fs::remove_dir_all(&dir);
+    let opts = Options::default().with_progress(false);
+    generate(&plain, &dir, &Selection::All, &opts).unwrap();
+    match field(&table(&dir)[0], "diametral_clearance_um") {
+        Field::Double(v) => assert!(v.is_nan(), "{v}"),
+        other => panic!("{other:?}"),
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// The rotor's forces (`docs/model.md` §19): drawn per record, written in the table, and
 /// the record is the rig's record with those forces and the record's seed (which draws
 /// their phases), bit for bit; another record than the rig's without them.
@@ -263,6 +355,11 @@ fn the_table_holds_every_drawn_value() {
         for (name, want) in dynamics_fields().iter().zip(values) {
             assert_eq!(field(row, name), Field::Double(want), "record {id}: {name}");
         }
+        // the clearance not given: the rig's identified one, the one it runs with
+        let rig = bearing_rig::CwruRig::new()
+            .diametral_clearance_um()
+            .unwrap();
+        assert_eq!(field(row, "diametral_clearance_um"), Field::Double(rig));
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -315,6 +412,34 @@ fn bad_randomisation_is_a_typed_error_naming_the_field() {
         ),
         ("mains_pull_n = -3.0", "`group[0].mains_pull_n` = -3"),
         (
+            "diametral_clearance_um = -100.0",
+            "`group[0].diametral_clearance_um` = -100",
+        ),
+        (
+            "diametral_clearance_um = { uniform = [-100.0, 5.0] }",
+            "`group[0].diametral_clearance_um` = -100",
+        ),
+        (
+            "diametral_clearance_um = { normal = [0.0, -1.0] }",
+            "`group[0].diametral_clearance_um`",
+        ),
+        (
+            "resonance_frequency_ratio = { uniform = [0.1, 2.0] }",
+            "`group[0].resonance_frequency_ratio` = 0.1",
+        ),
+        (
+            "resonance_frequency_ratio = { choice = [1.0, 6.0] }",
+            "`group[0].resonance_frequency_ratio` = 6",
+        ),
+        (
+            "resonance_axis_deg = inf",
+            "`group[0].resonance_axis_deg` = Fixed(inf)",
+        ),
+        (
+            "resonance_axis_deg = { log_uniform = [-10.0, 10.0] }",
+            "`group[0].resonance_axis_deg`",
+        ),
+        (
             "mains_hz = { choice = [50.0, 0.0] }",
             "`group[0].mains_hz` = 0",
         ),
@@ -331,6 +456,42 @@ fn bad_randomisation_is_a_typed_error_naming_the_field() {
         e.contains("`group[0].sensor_gain`") && e.contains("cwru_rig"),
         "{e}"
     );
+    for extra in [
+        "resonance_frequency_ratio = 1.2",
+        "resonance_axis_deg = 30.0",
+    ] {
+        let e = Spec::from_toml_str(&common::model_spec(extra))
+            .unwrap_err()
+            .to_string();
+        let name = extra.split(' ').next().unwrap();
+        assert!(
+            e.contains(&format!("`group[0].{name}`")) && e.contains("cwru_rig"),
+            "{e}"
+        );
+    }
+    // the clearance is a physics field: a model preset takes it, within its geometry's
+    // preload limit
+    assert!(Spec::from_toml_str(&common::model_spec("diametral_clearance_um = 5.0")).is_ok());
+    let e = Spec::from_toml_str(&common::model_spec("diametral_clearance_um = -100.0"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`group[0].diametral_clearance_um` = -100"),
+        "{e}"
+    );
+    // a normal draw out of range is an error of that record naming the field
+    let spec = Spec::from_toml_str(&rig_spec(
+        "diametral_clearance_um = { normal = [-50.0, 1.0] }",
+        1,
+    ))
+    .unwrap();
+    let e = spec
+        .record(0)
+        .unwrap()
+        .scenario(spec.signal())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("diametral_clearance_um"), "{e}");
     // a normal draw out of range is an error of that record naming the field
     let spec =
         Spec::from_toml_str(&rig_spec("housing_mass_kg = { normal = [0.0, 1.0] }", 8)).unwrap();

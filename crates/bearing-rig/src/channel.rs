@@ -17,8 +17,8 @@
 
 use crate::fan_end::RigEnd;
 use crate::measurement::{Background, Measured, MeasurementChain, NoiseLevel};
-use crate::CwruRig;
 use crate::Error;
+use crate::{CwruRig, RigDynamics};
 use bearing_kinematics::units::STANDARD_GRAVITY_M_S2;
 use bearing_simulation::Scenario;
 
@@ -51,6 +51,48 @@ pub fn with_sensor_direction<I: ode::Integrator>(
         });
     }
     Ok(scenario.with_sensor_direction_deg(deg)?)
+}
+
+/// `scenario` of `preset` with its resonance links' principal axes: the ratio `ratio` of
+/// each link's natural frequency across its axis to the one along it and the axis'
+/// direction `axis_deg` (degrees from +x; `None`: the preset's), as the `simulate`
+/// example's `--resonance-frequency-ratio`, `--resonance-axis-deg` and the Python
+/// `simulate(resonance_frequency_ratio=…, resonance_axis_deg=…)` set them: the housing
+/// becomes the preset's transmission path ([`RigDynamics::for_end`]) with these values
+/// (a direction set by `Scenario::with_sensor_direction_deg` is kept).
+///
+/// # Errors
+/// [`Error::NeedsSensor`] (`resonance_frequency_ratio`, `resonance_axis_deg`) for a
+/// preset without a housing (any but `cwru_rig` and `cwru_rig_fe`); the errors of
+/// [`RigDynamics::with_resonance_frequency_ratio`] and
+/// [`RigDynamics::with_resonance_axis_deg`] for a value out of range.
+pub fn with_resonance_axes<I: ode::Integrator>(
+    scenario: Scenario<I>,
+    preset: &str,
+    ratio: Option<f64>,
+    axis_deg: Option<f64>,
+) -> Result<Scenario<I>, Error> {
+    let given = [
+        ("resonance_frequency_ratio", ratio),
+        ("resonance_axis_deg", axis_deg),
+    ];
+    let Some(option) = given.iter().find(|(_, v)| v.is_some()).map(|(n, _)| *n) else {
+        return Ok(scenario);
+    };
+    let Some(end) = RigEnd::from_preset(preset) else {
+        return Err(Error::NeedsSensor {
+            option,
+            preset: preset.to_owned(),
+        });
+    };
+    let mut d = RigDynamics::for_end(end);
+    if let Some(r) = ratio {
+        d = d.with_resonance_frequency_ratio(r)?;
+    }
+    if let Some(a) = axis_deg {
+        d = d.with_resonance_axis_deg(a)?;
+    }
+    Ok(scenario.with_housing(d.housing()?)?)
 }
 
 /// The random slip (rms percent of the cage speed) of a run of `preset`: `slip` if given,

@@ -28,7 +28,8 @@ pub mod measurement;
 pub mod positions;
 
 pub use channel::{
-    is_cwru_rig, measure_g, preset_slip_percent, with_sensor_direction, ChannelOptions,
+    is_cwru_rig, measure_g, preset_slip_percent, with_resonance_axes, with_sensor_direction,
+    ChannelOptions,
 };
 pub use cwru::{
     cwru_housing, edm_fault, edm_pit, pit_position_deg, CwruRig, RigRecord, CWRU_DEPTH_M,

@@ -12,7 +12,7 @@ use bearing_rig::RigDynamics;
 use bearing_simulation::scenario::RotorForces;
 
 /// The grid axes of a group, in their fixed order (the last varies fastest).
-pub(super) const AXES: [&str; 25] = [
+pub(super) const AXES: [&str; 28] = [
     "rpm",
     "load_n",
     "defect_deg",
@@ -26,6 +26,7 @@ pub(super) const AXES: [&str; 25] = [
     "ball_axis_wander_deg",
     "background_offset",
     "roughness_um",
+    "diametral_clearance_um",
     "unbalance_g_mm",
     "misalignment_n",
     "misalignment_4x_n",
@@ -36,6 +37,8 @@ pub(super) const AXES: [&str; 25] = [
     "housing_damping_ratio",
     "resonance_frequency_scale",
     "resonance_damping_scale",
+    "resonance_frequency_ratio",
+    "resonance_axis_deg",
     "sensor_direction_deg",
     "sensor_gain",
 ];
@@ -51,10 +54,11 @@ pub(super) const DENSITY: usize = 9;
 pub(super) const WANDER: usize = 10;
 pub(super) const OFFSET: usize = 11;
 pub(super) const ROUGHNESS: usize = 12;
+pub(super) const CLEARANCE: usize = 13;
 /// The rotor's fields, in [`RotorForces::NAMES`] order.
-pub(super) const ROTOR_START: usize = 13;
+pub(super) const ROTOR_START: usize = 14;
 /// The first of the transmission path's axes ([`RigDynamics`], in [`dynamics_fields`] order).
-pub(super) const DYNAMICS_START: usize = 18;
+pub(super) const DYNAMICS_START: usize = 19;
 
 /// The transmission path's fields of a `cwru_rig` group ([`RigDynamics`]), the order of
 /// [`SensorSettings::dynamics`](crate::SensorSettings::dynamics) and the metadata
@@ -93,6 +97,7 @@ impl Group {
             &self.ball_axis_wander_deg,
             &self.background_offset,
             &self.roughness_um,
+            &self.diametral_clearance_um,
             &self.unbalance_g_mm,
             &self.misalignment_n,
             &self.misalignment_4x_n,
@@ -103,6 +108,8 @@ impl Group {
             &self.housing_damping_ratio,
             &self.resonance_frequency_scale,
             &self.resonance_damping_scale,
+            &self.resonance_frequency_ratio,
+            &self.resonance_axis_deg,
             &self.sensor_direction_deg,
             &self.sensor_gain,
         ]

@@ -10,8 +10,8 @@
 #[cfg(doc)]
 use super::axes::dynamics_fields;
 use super::axes::{
-    AXES, DEFECT_DEG, DENSITY, DYNAMICS_START, LOAD, N_DYNAMICS, OFFSET, ROTOR_START, ROUGHNESS,
-    RPM, SIZE, SLIP, SNR, WANDER,
+    AXES, CLEARANCE, DEFECT_DEG, DENSITY, DYNAMICS_START, LOAD, N_DYNAMICS, OFFSET, ROTOR_START,
+    ROUGHNESS, RPM, SIZE, SLIP, SNR, WANDER,
 };
 use super::grammar::Spec;
 use super::param::Param;
@@ -76,6 +76,10 @@ pub struct Record {
     pub ball_axis_wander_deg: f64,
     /// The rms roughness of the races and the balls, µm.
     pub roughness_um: f64,
+    /// The operating diametral clearance, µm (`None`: the group gives none, the preset's
+    /// own: on `cwru_rig` [`bearing_rig::DIAMETRAL_CLEARANCE_UM`], otherwise the
+    /// geometry's).
+    pub diametral_clearance_um: Option<f64>,
     /// The rotor's forces.
     pub rotor: RotorForces,
     /// The sensor channel of a `cwru_rig` record (`None` for the model presets).
@@ -103,7 +107,8 @@ pub struct SensorSettings {
     pub contact_patch: bool,
     /// The transmission path's values in [`dynamics_fields`] order: housing mass (kg),
     /// frequency (Hz) and damping ratio, the resonance chain's frequency and damping
-    /// scales, the sensor's direction (degrees) and gain (the preset's where the group
+    /// scales, its links' frequency ratio across their principal axis and that axis
+    /// (degrees), the sensor's direction (degrees) and gain (the preset's where the group
     /// gives none).
     pub dynamics: [f64; N_DYNAMICS],
 }
@@ -116,6 +121,8 @@ fn dynamics_values(d: &RigDynamics) -> [f64; N_DYNAMICS] {
         d.housing_damping_ratio(),
         d.resonance_frequency_scale(),
         d.resonance_damping_scale(),
+        d.resonance_frequency_ratio(),
+        d.resonance_axis_deg(),
         d.sensor_direction_deg(),
         d.sensor_gain(),
     ]
@@ -225,6 +232,10 @@ impl Spec {
             rolling_elements: g.rolling_elements(),
             ball_axis_wander_deg: value(WANDER, 0.0),
             roughness_um: value(ROUGHNESS, 0.0),
+            diametral_clearance_um: g
+                .diametral_clearance_um
+                .as_ref()
+                .map(|_| value(CLEARANCE, f64::NAN)),
             rotor: RotorForces::from_values(std::array::from_fn(|i| {
                 value(ROTOR_START + i, RotorForces::DEFAULT.values()[i])
             })),

@@ -278,6 +278,11 @@ pub struct Group {
     /// `bearing_model::surface`); seeded with the record's seed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(super) roughness_um: Option<Param>,
+    /// The bearing's operating diametral clearance, µm (negative: preloaded; absent: the
+    /// preset's, on `cwru_rig` the identified [`bearing_rig::DIAMETRAL_CLEARANCE_UM`],
+    /// otherwise the geometry's; `Scenario::with_diametral_clearance_um`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) diametral_clearance_um: Option<Param>,
     /// The rotor's unbalance, g·mm (absent: 0; `bearing_model::rotor`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(super) unbalance_g_mm: Option<Param>,
@@ -308,6 +313,16 @@ pub struct Group {
     /// `cwru_rig`: the scale of the resonance chain's damping ratios (absent: 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(super) resonance_damping_scale: Option<Param>,
+    /// `cwru_rig`: the ratio of the resonance links' natural frequencies across and along
+    /// their principal axis, in `[0.2, 5]` (absent: the preset's,
+    /// [`bearing_rig::RESONANCE_FREQUENCY_RATIO`] at the drive end, 1 at the fan end).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) resonance_frequency_ratio: Option<Param>,
+    /// `cwru_rig`: the direction of the resonance links' principal axis, degrees from +x
+    /// (absent: the preset's, [`bearing_rig::RESONANCE_AXIS_DEG`] at the drive end, 0 at
+    /// the fan end).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(super) resonance_axis_deg: Option<Param>,
     /// `cwru_rig`: the accelerometer's direction, degrees (absent: 90, vertical).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(super) sensor_direction_deg: Option<Param>,

@@ -29,13 +29,15 @@ impl SensorSettings {
     /// [`bearing_rig::Error::Parameter`] naming the field for a value out of range (a
     /// drawn mass ≤ 0, ...).
     pub fn rig_dynamics(&self) -> Result<RigDynamics, bearing_rig::Error> {
-        let [m, f, z, fs, zs, dir, gain] = self.dynamics;
+        let [m, f, z, fs, zs, ratio, axis, dir, gain] = self.dynamics;
         RigDynamics::for_end(self.end)
             .with_housing_mass_kg(m)?
             .with_housing_frequency_hz(f)?
             .with_housing_damping_ratio(z)?
             .with_resonance_frequency_scale(fs)?
             .with_resonance_damping_scale(zs)?
+            .with_resonance_frequency_ratio(ratio)?
+            .with_resonance_axis_deg(axis)?
             .with_sensor_direction_deg(dir)?
             .with_sensor_gain(gain)
     }
@@ -55,8 +57,9 @@ impl SensorSettings {
 /// `$target` (a [`CwruRig`] or a [`Scenario`], whose setters have the same names) with
 /// the physics of the [`Record`] `$record`: speed, load, slip, the seed (set by
 /// `$seeded`, the rig's slip seed or the scenario's seed), the balls' wandering spin
-/// axis, the roughness and the rotor's forces, in this order; `?` on every setter that
-/// validates. The one chain of the two kinds of record.
+/// axis, the roughness, the rotor's forces and the operating clearance (only when the
+/// record gives one: otherwise the target keeps its own), in this order; `?` on every
+/// setter that validates. The one chain of the two kinds of record.
 macro_rules! with_physics {
     ($target:expr, $record:expr, |$t:ident, $seed:ident| $seeded:expr) => {{
         let record: &Record = $record;
@@ -65,7 +68,7 @@ macro_rules! with_physics {
             .with_load_n(record.load_n)?
             .with_slip_percent(record.slip_percent)?;
         let $seed = record.seed;
-        $seeded
+        let $t = $seeded
             .with_ball_axis_wander_deg(record.ball_axis_wander_deg)?
             .with_roughness_um(record.roughness_um)?
             .with_rotor(
@@ -73,7 +76,11 @@ macro_rules! with_physics {
                     .rotor
                     .rotor()
                     .map_err(bearing_simulation::Error::from)?,
-            )?
+            )?;
+        match record.diametral_clearance_um {
+            Some(um) => $t.with_diametral_clearance_um(um)?,
+            None => $t,
+        }
     }};
 }
 

@@ -17,8 +17,8 @@ use bearing_model::RollingElements;
 use bearing_model::{Race, Shape};
 use bearing_rig::fan_end::RigEnd;
 use bearing_rig::measurement::Background;
-use bearing_rig::{CwruRig, RIG_SAMPLE_RATE_HZ};
-use bearing_simulation::scenario::{check_roughness_um, RotorForces};
+use bearing_rig::{CwruRig, RigDynamics, RIG_SAMPLE_RATE_HZ};
+use bearing_simulation::scenario::{check_clearance_um, check_roughness_um, RotorForces};
 use bearing_simulation::{Bearing, Scenario};
 
 impl Param {
@@ -164,18 +164,19 @@ impl Spec {
             if g.repeats == 0 {
                 return Err(DatasetError::invalid(field("repeats"), 0, "must be >= 1"));
             }
-            let defaults = if let Some(end) = g.rig_end() {
+            let (bearing, defaults) = if let Some(end) = g.rig_end() {
                 let r = CwruRig::for_end(end);
-                (r.shaft_rpm(), r.load_n())
+                (end.bearing(), (r.shaft_rpm(), r.load_n()))
             } else {
-                let s = Scenario::new(Bearing::from_name(&g.preset).map_err(|e| {
+                let bearing = Bearing::from_name(&g.preset).map_err(|e| {
                     DatasetError::invalid(
                         field("preset"),
                         &g.preset,
                         format!("{e}, or the sensor presets cwru_rig, cwru_rig_fe"),
                     )
-                })?)?;
-                (s.shaft_rpm(), s.load_n())
+                })?;
+                let s = Scenario::new(bearing.clone())?;
+                (bearing, (s.shaft_rpm(), s.load_n()))
             };
             self.preset_defaults.push(defaults);
             for (name, p) in AXES.iter().zip(g.params()) {
@@ -202,6 +203,18 @@ impl Spec {
                     &field("roughness_um"),
                     |v| check_roughness_um(v).is_ok(),
                     "an rms roughness in [0, 10] µm",
+                )?;
+            }
+            if let Some(p) = &g.diametral_clearance_um {
+                // the geometry's rule (its preload limit), as its error words it
+                let rule = match check_clearance_um(&bearing, f64::MIN) {
+                    Err(bearing_simulation::Error::Parameter(e)) => e.expected,
+                    _ => "a diametral clearance above the geometry's preload limit, µm",
+                };
+                p.check_values(
+                    &field("diametral_clearance_um"),
+                    |v| check_clearance_um(&bearing, v).is_ok(),
+                    rule,
                 )?;
             }
             let params = g.params();
@@ -406,10 +419,17 @@ impl Spec {
         }
         for (name, p) in dynamics_fields().iter().zip(&params[DYNAMICS_START..]) {
             let Some(p) = p else { continue };
-            if *name == "sensor_direction_deg" {
+            if name.ends_with("_deg") {
                 continue; // any finite angle (checked by `Param::validate`)
             }
-            if name.ends_with("damping_ratio") {
+            if *name == "resonance_frequency_ratio" {
+                let ok = |v| {
+                    RigDynamics::default()
+                        .with_resonance_frequency_ratio(v)
+                        .is_ok()
+                };
+                p.check_values(&field(name), ok, "must lie in [0.2, 5]")?;
+            } else if name.ends_with("damping_ratio") {
                 p.check_values(&field(name), |v| v > 0.0 && v < 1.0, "must be in (0, 1)")?;
             } else {
                 p.check_values(&field(name), |v| v > 0.0, "must be positive")?;
