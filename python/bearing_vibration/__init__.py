@@ -322,7 +322,7 @@ def diagnose(
         ``not_diagnosable``), ``band`` (Hz), ``fault_frequencies`` (Hz), ``indicators``,
         ``filtered_kurtosis``, ``evidence`` (per family: harmonics and sidebands with
         levels in dB, thresholds and the family's ``p_value``), ``interference`` (the
-        mains found and the lines discounted), ``cyclostationarity``, ``summary``, ``sample_rate_hz``, ``rpm``; a list of them for a batch.
+        mains found, the lines discounted and the tonal-band decision ``tonal_band``), ``cyclostationarity``, ``summary``, ``sample_rate_hz``, ``rpm``; a list of them for a batch.
     """
     a = _signals(x)
     angle = None

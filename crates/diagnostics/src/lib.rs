@@ -107,6 +107,7 @@ pub mod resample;
 pub mod significance;
 pub mod spectrum;
 pub mod speed;
+pub mod tonal;
 pub mod whiten;
 
 #[cfg(test)]

@@ -41,6 +41,11 @@ fn diagnosis_json_keys() {
     assert!(v["findings"][0]["p_value"].is_number());
     assert!(v["interference"]["source"].is_string());
     assert!(v["interference"]["discounted_mains_lines"].is_number());
+    // the tonal-band decision (docs/diagnostics.md, "Tonal bands")
+    assert!(v["interference"]["tonal_band"]["removed"].is_boolean());
+    assert!(v["interference"]["tonal_band"]["impulsive"].is_boolean());
+    let tones = &v["interference"]["tonal_band"]["tones"];
+    assert!(tones.is_null() || tones["lines"].is_number(), "{tones}");
     assert!(v["cyclostationarity"]["kurtosis"]["p_value"].is_number());
     assert!(v["cyclostationarity"]["ses_p_value"].is_number());
     assert!(

@@ -6,6 +6,7 @@ use core::fmt;
 use crate::discount::{DeterministicLines, Discount};
 use crate::mains::MainsDetection;
 use crate::significance::KurtosisTest;
+use crate::tonal::BandTones;
 
 use super::Prewhitening;
 
@@ -66,6 +67,69 @@ pub struct Interference {
     /// The pre-whitening applied (the setting: never chosen automatically, since
     /// discounting the lines found keeps the faults that pre-whitening loses).
     pub prewhitening: Prewhitening,
+    /// The discrete lines of the demodulation band and whether they were taken out
+    /// of the record before the demodulation ([`crate::tonal`]).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub tonal_band: TonalBand,
+}
+
+/// The decision about the demodulation band's discrete lines (step 2 of the module
+/// docs of [`super`], [`crate::tonal`]): when the band's kurtosis is not
+/// significantly above 3 and the band is tonal, its discrete lines are removed before
+/// the demodulation (unless they are a fault frequency's harmonic comb), since the
+/// squared envelope spectrum's Gaussian threshold does not hold for their beats.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct TonalBand {
+    /// The discrete lines found in the band (`None`: not sought, the band being
+    /// impulsive, or in a diagnosis read from JSON written before the field existed).
+    pub tones: Option<BandTones>,
+    /// `true` if the band-passed signal's kurtosis is significantly above 3 at
+    /// `alpha` (its lines are then kept).
+    pub impulsive: bool,
+    /// The expected number of pairs of the band's lines whose difference falls in a
+    /// family's fundamental window ([`crate::tonal::expected_beats`]); the band is
+    /// tonal when it is at least 1.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub expected_beats: f64,
+    /// The fundamental (Hz), within the slip of a fault frequency, of which the band's
+    /// lines form a harmonic comb ([`crate::tonal::harmonic_comb`]: a slip-free
+    /// fault's own raw comb, kept); `None`: none.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub comb_hz: Option<f64>,
+    /// `true` if the band was tonal, not impulsive and not a fault's harmonic comb, and
+    /// its lines were removed before the demodulation.
+    pub removed: bool,
+}
+
+impl fmt::Display for TonalBand {
+    /// `band: 95 discrete lines (tonal, not impulsive): removed before the
+    /// demodulation (502 bins)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Some(t) = &self.tones else {
+            return if self.impulsive {
+                write!(f, "band impulsive: its discrete lines not sought, kept")
+            } else {
+                write!(f, "band's discrete lines not sought")
+            };
+        };
+        write!(f, "band: {} discrete lines", t.lines)?;
+        match (self.expected_beats >= 1.0, self.removed, self.impulsive) {
+            (true, true, _) => write!(
+                f,
+                " (tonal, not impulsive): removed before the demodulation ({} bins)",
+                t.bins
+            ),
+            (true, false, true) => write!(f, " (tonal), kept: the band is impulsive"),
+            (true, false, false) if self.comb_hz.is_some() => write!(
+                f,
+                " (tonal), kept: a harmonic comb of {:.2} Hz, a fault's own",
+                self.comb_hz.unwrap_or_default()
+            ),
+            (true, false, false) => write!(f, " (tonal), kept"),
+            (false, _, _) => write!(f, " (not tonal), kept"),
+        }
+    }
 }
 
 impl Interference {
@@ -77,6 +141,7 @@ impl Interference {
         lines: &DeterministicLines,
         prewhitening: Prewhitening,
         removed_mains_bins: usize,
+        tonal_band: TonalBand,
     ) -> Self {
         let count = |d: Discount| lines.lines.iter().filter(|l| l.discount == d).count();
         Self {
@@ -87,6 +152,7 @@ impl Interference {
             discounted_shaft_lines: count(Discount::Shaft),
             removed_mains_bins,
             prewhitening,
+            tonal_band,
         }
     }
 }
@@ -129,9 +195,10 @@ impl fmt::Display for Interference {
         }
         write!(
             f,
-            "; {} shaft harmonics discounted; pre-whitening: {}",
+            "; {} shaft harmonics discounted; pre-whitening: {}; {}",
             self.discounted_shaft_lines,
-            self.prewhitening.name()
+            self.prewhitening.name(),
+            self.tonal_band
         )
     }
 }

@@ -33,6 +33,22 @@
 //! 2. **Spectrum** ([`crate::demodulation`]). Order-`filter_order` (default 4) Butterworth band-pass,
 //!    zero-phase ([`crate::filter::sosfiltfilt`]), then the squared envelope spectrum
 //!    (default; or the envelope spectrum), rectangular window, mean removed.
+//!
+//!    **Tonal band** ([`crate::tonal`], [`TonalBand`]): unless the band-passed
+//!    signal's kurtosis is significantly above 3 (the test of step 7), the band's
+//!    discrete lines are sought in the DFT of the signal the band-pass takes (a bin
+//!    whose tail over its local median is at most `alpha / T`, `T` the band's bins,
+//!    and its leakage). If the band holds enough lines that their differences are
+//!    expected to fall in a family's fundamental window
+//!    ([`crate::tonal::expected_beats`] ≥ 1; tones beat, putting lines at their
+//!    differences into the SES, which the Gaussian threshold of step 5 does not
+//!    expect) and they are not a
+//!    harmonic comb of a fault frequency within the slip
+//!    ([`crate::tonal::harmonic_comb`]: a slip-free fault's own raw comb), those bins
+//!    are set to their background (phase kept) and the same band is demodulated again.
+//!    A bearing fault, second-order cyclostationary with a random carrier (Antoni
+//!    2007), has no discrete lines of its own there and is kept.
+//!    [`Interference::tonal_band`] reports the lines found and what was decided.
 //! 3. **Speed** ([`SpeedSource`], [`DiagnosisSpeed`]). By default the given shaft speed is
 //!    refined from the shaft harmonics `k f_r`, `k ≤ 10`, of this spectrum within
 //!    ±1 % ([`crate::speed`], a comb fit of lines placed between the bins; if this
@@ -171,7 +187,7 @@ use bearing_kinematics::check;
 pub use config::{DiagnosisConfig, Prewhitening, CEPSTRUM_TAPER_ALPHA, DEFAULT_ALPHA};
 pub use evidence::{FaultEvidence, HarmonicEvidence, LineTest, SidebandEvidence};
 pub use grading::{Grade, Support, MODULATION_LINES, MODULATION_ORDER};
-pub use interference::{Cyclostationarity, Interference, MainsSource};
+pub use interference::{Cyclostationarity, Interference, MainsSource, TonalBand};
 pub use orders::{diagnose_in_orders, Domain};
 pub use rate::{WorkingRate, OCCUPIED_BINS_PER_BAND};
 pub use speed::{DiagnosisSpeed, SpeedSource, SpeedSpectrum, SPEED_HARMONICS, SPEED_MIN_LINES};
@@ -191,6 +207,7 @@ use crate::mains::{detect_mains, MainsDetection, MainsRemover};
 use crate::resample::decimate;
 use crate::significance::{kurtosis_lags, KurtosisTest};
 use crate::spectrum::{Spectrum, SpectrumPlanner, Window};
+use crate::tonal::{expected_beats, harmonic_comb, BandTones, COMB_TOLERANCE_BINS};
 
 /// Result of [`diagnose`].
 #[derive(Debug, Clone, PartialEq)]
@@ -285,14 +302,13 @@ pub fn diagnose(
         q => Some(decimate(x, q)?),
     };
     let (xw, fs) = (decimated.as_deref().unwrap_or(x), rate.working_hz);
-    let front = Front::compute(x, xw, &rate, &given, config)?;
+    let mut front = Front::compute(x, xw, &rate, &given, config)?;
     let demodulation = config.demodulation();
-    let demodulated = demodulation.apply(
-        &mut SpectrumPlanner::new(),
-        front.signal(xw),
-        fs,
-        &front.band,
-    )?;
+    let mut planner = SpectrumPlanner::new();
+    let mut demodulated = demodulation.apply(&mut planner, front.signal(xw), fs, &front.band)?;
+    if front.remove_band_tones(xw, &demodulated.filtered, &given, config)? {
+        demodulated = demodulation.apply(&mut planner, front.signal(xw), fs, &front.band)?;
+    }
     let inputs = speed::SpeedInputs {
         envelope: (&demodulated.spectrum, demodulation.window()),
         signal: (xw, fs),
@@ -320,6 +336,11 @@ struct Front {
     whitened: Option<Vec<f64>>,
     band: SelectedBand,
     kurtogram: Option<Kurtogram>,
+    /// The band's discrete lines and whether they were removed (step 2).
+    tonal: TonalBand,
+    /// The band-passed signal's kurtosis and its test, when the signal demodulated is
+    /// the one they were computed from (no lines removed).
+    first_kurtosis: Option<(f64, KurtosisTest)>,
 }
 
 impl Front {
@@ -396,7 +417,93 @@ impl Front {
             whitened,
             band,
             kurtogram,
+            tonal: TonalBand::default(),
+            first_kurtosis: None,
         })
+    }
+
+    /// The tonal-band decision of step 2, from `filtered`, the band-passed signal the
+    /// band-pass takes (from the record `x` at the working rate), with the fault
+    /// frequencies `given` in Hz: unless the band is impulsive, its discrete lines are
+    /// sought ([`crate::tonal`]); if the band is tonal and its lines are not a fault
+    /// frequency's harmonic comb, they are taken out of that signal. `true` if so (the
+    /// caller then demodulates the same band again).
+    fn remove_band_tones(
+        &mut self,
+        x: &[f64],
+        filtered: &[f64],
+        given: &FaultFrequencies,
+        config: &DiagnosisConfig,
+    ) -> Result<bool> {
+        let kurtosis = Indicators::compute(filtered)
+            .map(|i| i.kurtosis)
+            .unwrap_or(0.0);
+        let test = self.kurtosis_test(filtered, kurtosis);
+        let impulsive = test.significant(config.alpha());
+        self.first_kurtosis = Some((kurtosis, test));
+        if impulsive {
+            // An impulsive band is kept as it is: its lines are not sought.
+            self.tonal = TonalBand {
+                tones: None,
+                impulsive,
+                expected_beats: 0.0,
+                comb_hz: None,
+                removed: false,
+            };
+            return Ok(false);
+        }
+        let (mut cleaned, mut peaks) = (Vec::new(), Vec::new());
+        let signal = self.signal(x);
+        let df = self.fs / signal.len() as f64;
+        let tones = BandTones::remove_with_peaks_into(
+            signal,
+            self.fs,
+            self.band.low_hz,
+            self.band.high_hz,
+            config.alpha(),
+            &mut cleaned,
+            &mut peaks,
+        )?;
+        // A slip-free fault's own raw comb is a harmonic comb of its frequency: those
+        // lines are kept.
+        let fundamentals: Vec<(f64, f64)> = [given.bpfo, given.bpfi, given.bsf, given.two_bsf]
+            .iter()
+            .map(|&f| (f * (1.0 - config.slip()), f * (1.0 + config.slip())))
+            .collect();
+        // Tonal: enough lines that their differences are expected to fall in a
+        // family's fundamental window, `2 L (L − 1) slip f₀ / B ≥ 1` (module docs of
+        // `crate::tonal`).
+        let expected_beats = expected_beats(
+            tones.lines,
+            self.band.high_hz - self.band.low_hz,
+            config.slip(),
+            &[given.bpfo, given.bpfi, given.bsf, given.two_bsf],
+        );
+        let tonal = tones.tonal() && expected_beats >= 1.0;
+        let comb_hz = if tonal {
+            harmonic_comb(
+                &peaks,
+                COMB_TOLERANCE_BINS * df,
+                &fundamentals,
+                config.alpha(),
+            )
+            .map(|(f, _)| f)
+        } else {
+            None
+        };
+        let removed = tonal && comb_hz.is_none();
+        if removed {
+            self.whitened = Some(cleaned);
+            self.first_kurtosis = None;
+        }
+        self.tonal = TonalBand {
+            tones: Some(tones),
+            impulsive,
+            expected_beats,
+            comb_hz,
+            removed,
+        };
+        Ok(removed)
     }
 
     /// The signal the band-pass takes: the pre-whitened one, or the record with the
@@ -432,10 +539,15 @@ impl Front {
         config: &DiagnosisConfig,
     ) -> Result<Diagnosis> {
         let Demodulated { filtered, spectrum } = demodulated;
-        let filtered_kurtosis = Indicators::compute(&filtered)
-            .map(|i| i.kurtosis)
-            .unwrap_or(0.0);
-        let kurtosis = self.kurtosis_test(&filtered, filtered_kurtosis);
+        let (filtered_kurtosis, kurtosis) = match self.first_kurtosis {
+            Some(cached) => cached,
+            None => {
+                let k = Indicators::compute(&filtered)
+                    .map(|i| i.kurtosis)
+                    .unwrap_or(0.0);
+                (k, self.kurtosis_test(&filtered, k))
+            }
+        };
         // Mains lines are fixed in Hz: over orders they are not lines.
         let (mains, source) = match (domain, config.mains_hz(), &self.mains) {
             (Domain::Orders { .. }, _, _) => (None, MainsSource::NotApplicable),
@@ -472,6 +584,7 @@ impl Front {
             &deterministic_lines,
             config.prewhitening(),
             self.removed_mains_bins,
+            self.tonal,
         );
         let verdict::Decision {
             verdict,

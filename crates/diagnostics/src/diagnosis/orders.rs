@@ -70,14 +70,19 @@ pub fn diagnose_in_orders(
     let speed = angle.speed_range_hz(x.len())?;
     let given = geometry.fault_frequencies_hz(speed.max_hz)?;
     let rate = Front::working_rate(x, fs, &given, config, false)?;
-    let front = Front::compute(x, x, &rate, &given, config)?;
+    let mut front = Front::compute(x, x, &rate, &given, config)?;
     let orders = geometry.fault_frequencies_hz(1.0)?;
     let samples_per_rev = samples_per_rev_for(config.search_top_hz(&orders), &speed)?;
     let mut planner = OrderPlanner::new().with_samples_per_rev(samples_per_rev)?;
-    let demodulated =
-        config
-            .demodulation()
-            .apply_in_orders(&mut planner, front.signal(x), angle, &front.band)?;
+    let demodulation = config.demodulation();
+    let mut demodulated =
+        demodulation.apply_in_orders(&mut planner, front.signal(x), angle, &front.band)?;
+    // The discrete lines are those of the record in Hz (step 2 of the module docs of
+    // [`super`]): the decision is taken on the time signal, as in [`super::diagnose`].
+    if front.remove_band_tones(x, &demodulated.filtered, &given, config)? {
+        demodulated =
+            demodulation.apply_in_orders(&mut planner, front.signal(x), angle, &front.band)?;
+    }
     let speed = DiagnosisSpeed {
         given_shaft_hz: speed.mean_hz,
         shaft_hz: speed.mean_hz,
