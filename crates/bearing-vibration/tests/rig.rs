@@ -85,13 +85,13 @@ fn clock_position_ratios_land_in_the_measured_range() {
     use bearing_vibration::rig::positions::{simulate_positions, twelve_over_six, PositionFigures};
     let Some(dir) = cwru_dir() else { return };
     let fs = RIG_SAMPLE_RATE_HZ;
-    let rec = |n: &str| io::read_npz(&dir.join(format!("{n}.npz")), "DE").unwrap();
+    let rec = |n: &str| io::read_npz(dir.join(format!("{n}.npz")), "DE").unwrap();
     let (six, three, twelve) = (
         rec("1797_OR_at6_7_DE12"),
         rec("1797_OR_at3_7_DE12"),
         rec("1797_OR_at12_7_DE12"),
     );
-    let healthy = io::read_npz(&dir.join("1797_Normal.npz"), "DE").unwrap();
+    let healthy = io::read_npz(dir.join("1797_Normal.npz"), "DE").unwrap();
     let healthy = bearing_vibration::diagnostics::resample::decimate(&healthy, 4).unwrap();
     let h_rms = (healthy.iter().map(|v| v * v).sum::<f64>() / healthy.len() as f64).sqrt();
     let n = (2.0 * fs) as usize;
