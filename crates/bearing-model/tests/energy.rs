@@ -420,18 +420,23 @@ fn jacobi_integral_balance_with_a_housing() {
     // rotation, a spall on the load line, clamped contacts and impacts, the housing and
     // its resonances ringing: dh/dt = ∂U/∂t − ∂T/∂t − P + Q·q̇ with h = T₂ − T₀ + U, T₂
     // and ∂T/∂t holding the balls carried by the housing (T₁ = Σ m_b q ω_c ṙ_h·n drops
-    // out of h)
-    let model = presets::cwru_6205_builder()
-        .unwrap()
-        .with_defect(presets::paper_defect(1.5 * std::f64::consts::PI).unwrap())
-        .unwrap()
-        .with_housing(housing())
-        .unwrap()
-        .build()
-        .unwrap();
-    let (w, wrong) = jacobi_and_energy_mismatch(&model, 0.025);
-    assert!(w < 1e-6, "Jacobi balance violated: {w}");
-    assert!(wrong > 100.0 * w, "{wrong} vs {w}");
+    // out of h); with isotropic links and with links of principal axes
+    for (name, h) in [
+        ("isotropic", housing()),
+        ("anisotropic", anisotropic_housing()),
+    ] {
+        let model = presets::cwru_6205_builder()
+            .unwrap()
+            .with_defect(presets::paper_defect(1.5 * std::f64::consts::PI).unwrap())
+            .unwrap()
+            .with_housing(h)
+            .unwrap()
+            .build()
+            .unwrap();
+        let (w, wrong) = jacobi_and_energy_mismatch(&model, 0.025);
+        assert!(w < 1e-6, "{name} links: Jacobi balance violated: {w}");
+        assert!(wrong > 100.0 * w, "{name} links: {wrong} vs {w}");
+    }
 }
 
 /// The test housing with anisotropic resonance links: principal axes at 40° and 115°,
@@ -470,22 +475,6 @@ fn power_balance_with_anisotropic_resonances() {
     y0[l.velocity_index(l.body_index(1))] = 1e-3; // the 3 kHz resonance moving along x
     y0[l.velocity_index(l.body_index(2)) + 1] = -1e-3; // the 8 kHz one along y
     assert_power_balance(&model, &y0);
-}
-
-#[test]
-fn jacobi_integral_balance_with_an_anisotropic_housing() {
-    // as with the isotropic housing: rotation, a spall on the load line, impacts
-    let model = presets::cwru_6205_builder()
-        .unwrap()
-        .with_defect(presets::paper_defect(1.5 * std::f64::consts::PI).unwrap())
-        .unwrap()
-        .with_housing(anisotropic_housing())
-        .unwrap()
-        .build()
-        .unwrap();
-    let (w, wrong) = jacobi_and_energy_mismatch(&model, 0.025);
-    assert!(w < 1e-6, "Jacobi balance violated: {w}");
-    assert!(wrong > 100.0 * w, "{wrong} vs {w}");
 }
 
 #[test]
