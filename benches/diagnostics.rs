@@ -133,5 +133,68 @@ fn benches(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(diag, benches);
+/// A 6-s record at 97.656 kHz (issue 23's budget, 150 ms): Gaussian noise band-passed to
+/// 2.5–3.5 kHz (a resonance excited by noise), unit RMS, and with `tones` sinusoids of
+/// 0.1 RMS each between 1 and 3 kHz (seeded; the tonal-band path of the diagnosis).
+fn fast_record(tones: usize) -> Vec<f64> {
+    let fs = 97_656.25;
+    let n = (6.0 * fs) as usize;
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut uniform = move || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let noise: Vec<f64> = (0..n)
+        .map(|_| {
+            let (u, v) = (uniform().max(1e-300), uniform());
+            (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+        })
+        .collect();
+    let sos = butter(4, BandType::Bandpass(2500.0, 3500.0), fs).unwrap();
+    let mut x = sosfiltfilt(&sos, &noise).unwrap();
+    let rms = (x.iter().map(|v| v * v).sum::<f64>() / n as f64).sqrt();
+    let freqs: Vec<(f64, f64)> = (0..tones)
+        .map(|_| {
+            (
+                1000.0 + 2000.0 * uniform(),
+                2.0 * std::f64::consts::PI * uniform(),
+            )
+        })
+        .collect();
+    for (i, v) in x.iter_mut().enumerate() {
+        let t = i as f64 / fs;
+        *v /= rms;
+        for &(f, p) in &freqs {
+            *v += 0.1 * std::f64::consts::SQRT_2 * (2.0 * std::f64::consts::PI * f * t + p).sin();
+        }
+    }
+    x
+}
+
+fn fast_benches(c: &mut Criterion) {
+    let geometry = catalogue::lookup("6205-2RS JEM").unwrap();
+    let mut g = c.benchmark_group("fast_97656_6s");
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    for tones in [0usize, 48] {
+        let x = fast_record(tones);
+        g.bench_function(format!("diagnose_{tones}_tones"), |b| {
+            b.iter(|| {
+                diagnose(
+                    black_box(&x),
+                    97_656.25,
+                    29.95,
+                    &geometry,
+                    &DiagnosisConfig::default(),
+                )
+                .unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(diag, benches, fast_benches);
 criterion_main!(diag);
