@@ -304,11 +304,24 @@ pub fn diagnose(
     let (xw, fs) = (decimated.as_deref().unwrap_or(x), rate.working_hz);
     let mut front = Front::compute(x, xw, &rate, &given, config)?;
     let demodulation = config.demodulation();
-    let mut planner = SpectrumPlanner::new();
-    let mut demodulated = demodulation.apply(&mut planner, front.signal(xw), fs, &front.band)?;
-    if front.remove_band_tones(xw, &demodulated.filtered, &given, config)? {
-        demodulated = demodulation.apply(&mut planner, front.signal(xw), fs, &front.band)?;
-    }
+    // Each planner is dropped before the next step makes its own, so that the later
+    // ones reuse its plans (`crate::fft`: one spare set of plans per thread).
+    let first = demodulation.apply(
+        &mut SpectrumPlanner::new(),
+        front.signal(xw),
+        fs,
+        &front.band,
+    )?;
+    let demodulated = if front.remove_band_tones(xw, &first.filtered, &given, config)? {
+        demodulation.apply(
+            &mut SpectrumPlanner::new(),
+            front.signal(xw),
+            fs,
+            &front.band,
+        )?
+    } else {
+        first
+    };
     let inputs = speed::SpeedInputs {
         envelope: (&demodulated.spectrum, demodulation.window()),
         signal: (xw, fs),
