@@ -17,12 +17,12 @@
 
 use bearing_model::Race;
 use diagnostics::diagnosis::{DiagnosisConfig, FaultEvidence};
-use diagnostics::frequencies::{FaultKind, Line};
+use diagnostics::frequencies::FaultKind;
 
 use super::identify;
+use crate::positions::bpfo_line_g;
 use crate::Error;
 use bearing_report::labels::{cwru_drive_end, diagnose_signal};
-use bearing_simulation::analysis::position_analysis;
 
 /// The diagnosis' fault family for a defect on `race`: the verdict a simulated record of
 /// that fault should get (`Verdict::from` it). The one mapping from the model's
@@ -119,10 +119,8 @@ impl RecordMetrics {
         };
         let (sl, su) = (side(-1), side(1));
         let f = geometry.fault_frequencies_hz(rpm / 60.0)?;
-        let pos = position_analysis(x, fs, &f)?;
-        let b = pos
-            .line(Line::Bpfo)
-            .ok_or_else(|| missing("position-study BPFO"))?;
+        let position_bpfo_g =
+            bpfo_line_g(x, fs, &f)?.ok_or_else(|| missing("position-study BPFO"))?;
         Ok(Self {
             name: name.to_owned(),
             rms_g: s.rms,
@@ -141,7 +139,7 @@ impl RecordMetrics {
             bpfi_with_sidebands: bpfi.line.detected
                 && sl.is_some_and(|s| s.line.detected)
                 && su.is_some_and(|s| s.line.detected),
-            position_bpfo_g: b.amplitude,
+            position_bpfo_g,
         })
     }
 }

@@ -25,8 +25,9 @@
 //! simulations it is compared with are noise-free.
 
 use bearing_model::Race;
+use bearing_report::labels::cwru_drive_end;
 use bearing_simulation::analysis::position_analysis;
-use diagnostics::frequencies::Line;
+use diagnostics::frequencies::{FaultFrequencies, Line};
 
 use crate::{edm_fault, CwruRig, Error};
 
@@ -54,21 +55,27 @@ impl PositionFigures {
     /// # Errors
     /// The analysis' errors (a record too short, non-finite samples).
     pub fn of(x: &[f64], fs: f64, rpm: f64, background_rms_g: f64) -> Result<Self, Error> {
-        let geometry = bearing_simulation::Bearing::Cwru6205
-            .builder()?
-            .build()?
-            .geometry()
-            .to_owned();
-        let f = geometry.fault_frequencies_hz(rpm / 60.0)?;
-        let line_g = position_analysis(x, fs, &f)?
-            .line(Line::Bpfo)
-            .map_or(0.0, |l| l.amplitude);
+        let f = cwru_drive_end()?.fault_frequencies_hz(rpm / 60.0)?;
+        let line_g = bpfo_line_g(x, fs, &f)?.unwrap_or(0.0);
         let rms = (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
         let rms_g = (rms * rms - background_rms_g * background_rms_g)
             .max(0.0)
             .sqrt();
         Ok(Self { line_g, rms_g })
     }
+}
+
+/// The position study's BPFO line of record `x` (g) at `fs` Hz with the fault
+/// frequencies `f`: the envelope amplitude at BPFO in the band `[4 BPFO, 0.45 fs]`
+/// (`bearing_simulation::analysis::position_analysis`), g; `None` if the line is not
+/// found.
+///
+/// # Errors
+/// The analysis' errors (a record too short, non-finite samples).
+pub fn bpfo_line_g(x: &[f64], fs: f64, f: &FaultFrequencies) -> Result<Option<f64>, Error> {
+    Ok(position_analysis(x, fs, f)?
+        .line(Line::Bpfo)
+        .map(|l| l.amplitude))
 }
 
 /// The noise-free records of `rig` (its settings, clearance and transmission path) with
